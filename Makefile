@@ -1,0 +1,36 @@
+# The README's two commands. Both install what they need first (Debian packages).
+#   make demo  — build and solve the built-in ARIA LAB example (min-max, fastest engine)
+#   make test  — build and run every test: release build, then the unit tests under ASan+UBSan
+JOBS ?= $(shell nproc)
+QUASAR := build/quasar
+
+.PHONY: deps build build-asan demo test test-release test-asan bench clean
+
+deps:
+	@bash scripts/install-deps.sh
+
+build: deps
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release -j $(JOBS)
+
+build-asan: deps
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset asan -j $(JOBS)
+
+demo: build
+	$(QUASAR) solve examples/aria-lab/scenario.json --rollout adversarial
+
+test-release: build
+	cd build && ctest --output-on-failure -j $(JOBS)
+
+# Sanitizers: every unit test; the whole-pipeline (e2e) tests run in the release build only.
+test-asan: build-asan
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -LE e2e
+
+test: test-release test-asan
+
+bench: build
+	build/bench/dd_bench
+
+clean:
+	rm -rf build build-asan

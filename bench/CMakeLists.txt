@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+find_library(BUDDY_LIB_BENCH bdd REQUIRED)
+file(GLOB _dd_bench_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/dd/*.cpp")
+if(_dd_bench_srcs)
+  add_executable(dd_bench ${_dd_bench_srcs})
+  target_link_libraries(dd_bench PRIVATE quasar_dd ${BUDDY_LIB_BENCH})
+endif()

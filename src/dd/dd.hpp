@@ -1,0 +1,283 @@
+// quasar::dd — the decision-diagram kernel: BDDs with complement edges and ADDs with
+// 64-bit integer leaves plus +infinity, in one Manager object (no globals; several
+// managers may coexist in a process).
+//
+// This header is the contract the rest of quasar (ltlf, game, synth, bench) is written
+// against. Its owner may add to it freely and change private parts; changing or removing a
+// public declaration means updating every caller.
+//
+// Variables: a Var is a dense index 0..num_vars()-1; the variable order is the creation
+// order (var 0 is the top). There is no dynamic reordering: callers choose the order by
+// the order in which they create variables.
+//
+// Errors: every misuse (handles of two managers mixed, an empty handle, a variable out of
+// range) throws quasar::Error(ErrorKind::usage); reaching the node limit throws
+// Error(ErrorKind::node_limit) and leaves the manager usable; a passed deadline throws
+// Error(ErrorKind::time_limit), likewise.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/error.hpp"
+#include "common/limits.hpp"
+
+namespace quasar::dd {
+
+using Var = std::uint32_t;
+
+/// ADD leaf values: 64-bit integers; kInf is +infinity (games need it).
+using Value = std::int64_t;
+inline constexpr Value kInf = std::numeric_limits<Value>::max();
+
+class Manager;
+
+/// BDD handle. Copy = new reference (cheap). Default-constructed = empty (invalid).
+class Bdd {
+ public:
+  Bdd() = default;
+  Bdd(const Bdd& other);
+  Bdd(Bdd&& other) noexcept;
+  Bdd& operator=(const Bdd& other);
+  Bdd& operator=(Bdd&& other) noexcept;
+  ~Bdd();
+
+  bool valid() const noexcept { return mgr_ != nullptr; }
+  Manager* manager() const noexcept { return mgr_; }
+  bool is_true() const;
+  bool is_false() const;
+  bool is_const() const;
+  /// Top variable (throws on a constant).
+  Var top_var() const;
+  /// Cofactors with respect to top_var() (throws on a constant).
+  Bdd high() const;
+  Bdd low() const;
+
+  Bdd operator!() const;
+  Bdd operator&(const Bdd& g) const;
+  Bdd operator|(const Bdd& g) const;
+  Bdd operator^(const Bdd& g) const;
+  Bdd& operator&=(const Bdd& g);
+  Bdd& operator|=(const Bdd& g);
+  Bdd& operator^=(const Bdd& g);
+  Bdd xnor(const Bdd& g) const;
+  Bdd implies(const Bdd& g) const;
+  /// Canonical: equal functions of one manager are equal handles (O(1)).
+  bool operator==(const Bdd& g) const noexcept { return mgr_ == g.mgr_ && edge_ == g.edge_; }
+  bool operator!=(const Bdd& g) const noexcept { return !(*this == g); }
+  /// A value unique to the function within its manager (for hashing).
+  std::uint64_t id() const noexcept { return edge_; }
+
+ private:
+  friend class Manager;
+  Bdd(Manager* m, std::uint32_t e);  // takes a new reference
+  Manager* mgr_ = nullptr;
+  std::uint32_t edge_ = 0;
+};
+
+/// ADD handle (integer leaves, +infinity allowed). Same handle rules as Bdd.
+class Add {
+ public:
+  Add() = default;
+  Add(const Add& other);
+  Add(Add&& other) noexcept;
+  Add& operator=(const Add& other);
+  Add& operator=(Add&& other) noexcept;
+  ~Add();
+
+  bool valid() const noexcept { return mgr_ != nullptr; }
+  Manager* manager() const noexcept { return mgr_; }
+  bool is_const() const;
+  /// Leaf value of a constant ADD (throws otherwise).
+  Value value() const;
+  Var top_var() const;
+  Add high() const;
+  Add low() const;
+
+  Add operator+(const Add& g) const;  // inf + x = inf
+  Add operator-(const Add& g) const;  // inf - finite = inf; x - inf throws usage
+  Add operator*(const Add& g) const;  // inf * 0 = 0, inf * positive = inf
+  bool operator==(const Add& g) const noexcept { return mgr_ == g.mgr_ && node_ == g.node_; }
+  bool operator!=(const Add& g) const noexcept { return !(*this == g); }
+  std::uint64_t id() const noexcept { return node_; }
+
+ private:
+  friend class Manager;
+  Add(Manager* m, std::uint32_t n);
+  Manager* mgr_ = nullptr;
+  std::uint32_t node_ = 0;
+};
+
+Add min(const Add& f, const Add& g);
+Add max(const Add& f, const Add& g);
+
+/// Binary ADD operators, passed as a tag.
+enum class AddOp { plus, minus, times, min, max };
+/// Comparisons that threshold an ADD into a BDD: {x : f(x) OP k}.
+enum class Cmp { lt, le, eq, ne, ge, gt };
+
+/// A set of variables, interned by the manager (cheap to copy; shares cache entries).
+class VarSet {
+ public:
+  VarSet() = default;
+  const std::vector<Var>& vars() const noexcept { return vars_; }
+  std::uint32_t id() const noexcept { return id_; }
+
+ private:
+  friend class Manager;
+  std::vector<Var> vars_;  // sorted, unique
+  std::uint32_t id_ = 0;
+  Bdd cube_;
+};
+
+/// Simultaneous substitution var -> BDD (vector compose), interned by the manager.
+class Substitution {
+ public:
+  Substitution() = default;
+  std::uint32_t id() const noexcept { return id_; }
+
+ private:
+  friend class Manager;
+  std::vector<Bdd> map_;  // indexed by Var; invalid = identity
+  std::uint32_t id_ = 0;
+};
+
+/// Variable renaming var -> var (must be injective), interned by the manager.
+class Permutation {
+ public:
+  Permutation() = default;
+  std::uint32_t id() const noexcept { return id_; }
+
+ private:
+  friend class Manager;
+  std::vector<Var> map_;  // indexed by Var
+  std::uint32_t id_ = 0;
+};
+
+struct Stats {
+  std::uint64_t nodes_created = 0;    ///< nodes ever made (BDD + ADD)
+  std::uint64_t live_nodes = 0;       ///< nodes referenced now (after the last GC: allocated)
+  std::uint64_t peak_live_nodes = 0;
+  std::uint64_t allocated_nodes = 0;  ///< slots in use in the node store, dead or alive
+  std::uint64_t gc_count = 0;
+  double gc_seconds = 0.0;
+  std::uint64_t cache_lookups = 0;
+  std::uint64_t cache_hits = 0;
+  double cache_hit_rate() const { return cache_lookups ? double(cache_hits) / double(cache_lookups) : 0.0; }
+  std::size_t bytes_per_node = 0;
+  std::uint64_t node_limit = 0;  ///< 0 = none
+};
+
+struct Options {
+  std::size_t initial_nodes = std::size_t{1} << 16;  ///< grows geometrically
+  std::size_t cache_entries = std::size_t{1} << 18;  ///< grows with the node store
+  std::uint64_t node_limit = 0;                      ///< 0 = unlimited
+};
+
+class Manager {
+ public:
+  explicit Manager(Options options = {});
+  ~Manager();
+  Manager(const Manager&) = delete;
+  Manager& operator=(const Manager&) = delete;
+
+  // --- variables
+  Var new_var();
+  std::vector<Var> new_vars(std::size_t n);
+  std::size_t num_vars() const;
+
+  // --- BDD constants and literals
+  Bdd bdd_true();
+  Bdd bdd_false();
+  Bdd var(Var v);
+  Bdd nvar(Var v);
+  /// Conjunction of literals: vars[i] if values[i] else !vars[i].
+  Bdd cube(std::span<const Var> vars, std::span<const bool> values);
+  Bdd ite(const Bdd& f, const Bdd& g, const Bdd& h);
+
+  // --- quantification and relational product
+  VarSet var_set(std::span<const Var> vars);
+  Bdd exists(const Bdd& f, const VarSet& vs);
+  Bdd forall(const Bdd& f, const VarSet& vs);
+  /// exists vs . (f & g), without building f & g.
+  Bdd and_exists(const Bdd& f, const Bdd& g, const VarSet& vs);
+
+  // --- cofactors, composition, renaming
+  Bdd restrict(const Bdd& f, Var v, bool value);
+  /// Cofactor by a cube (a conjunction of literals).
+  Bdd cofactor(const Bdd& f, const Bdd& cube);
+  Bdd compose(const Bdd& f, Var v, const Bdd& g);
+  Substitution substitution(std::span<const std::pair<Var, Bdd>> map);
+  Bdd vector_compose(const Bdd& f, const Substitution& s);
+  Permutation permutation(std::span<const std::pair<Var, Var>> map);
+  Bdd permute(const Bdd& f, const Permutation& p);
+
+  // --- inspection
+  std::vector<Var> support(const Bdd& f);
+  std::size_t node_count(const Bdd& f);
+  std::size_t node_count(std::span<const Bdd> roots);  ///< shared nodes counted once
+  /// Number of satisfying assignments over `nvars` variables (f's support must be among
+  /// the first nvars variables... or any nvars ≥ |support|: counts over 2^nvars).
+  double sat_count(const Bdd& f, std::size_t nvars);
+  /// One satisfying assignment of the support variables: (var, value) pairs, or nullopt
+  /// for false.
+  std::optional<std::vector<std::pair<Var, bool>>> pick_cube(const Bdd& f);
+  /// One full minterm over `vars` (which must contain f's support).
+  std::optional<std::vector<bool>> pick_minterm(const Bdd& f, std::span<const Var> vars);
+  /// Calls fn for each cube of f's disjoint cover (paths to true); values per var:
+  /// 0, 1, or -1 (don't care), indexed like `vars` (which must contain the support).
+  void for_each_cube(const Bdd& f, std::span<const Var> vars,
+                     const std::function<void(std::span<const std::int8_t>)>& fn);
+  /// Calls fn for each full assignment over `vars` satisfying f.
+  void for_each_minterm(const Bdd& f, std::span<const Var> vars,
+                        const std::function<void(std::span<const bool>)>& fn);
+  /// Value of f at an assignment indexed by Var (size ≥ num_vars()).
+  bool eval(const Bdd& f, std::span<const bool> assignment);
+  /// Graphviz DOT of the shared graph of roots; names[v] labels variable v if given.
+  std::string to_dot(std::span<const Bdd> roots, std::span<const std::string> names = {});
+
+  // --- ADD
+  Add add_const(Value v);
+  Add add_inf() { return add_const(kInf); }
+  /// ADD that is `then_value` where f holds and `else_value` elsewhere (0/1 and 0/inf forms).
+  Add add_from_bdd(const Bdd& f, Value then_value = 1, Value else_value = 0);
+  Add apply(AddOp op, const Add& f, const Add& g);
+  /// if c then t else e.
+  Add ite(const Bdd& c, const Add& t, const Add& e);
+  /// Abstract vs with min, max or plus (plus: inf absorbs).
+  Add abstract(AddOp op, const Add& f, const VarSet& vs);
+  /// {x : f(x) cmp k}; infinity compares above every finite k.
+  Bdd threshold(const Add& f, Cmp cmp, Value k);
+  /// {x : f(x) < inf}.
+  Bdd finite(const Add& f) { return threshold(f, Cmp::lt, kInf); }
+  Add restrict(const Add& f, Var v, bool value);
+  Add vector_compose(const Add& f, const Substitution& s);
+  Add permute(const Add& f, const Permutation& p);
+  /// The distinct leaf values of f, sorted ascending (kInf last if present).
+  std::vector<Value> leaves(const Add& f);
+  Value eval(const Add& f, std::span<const bool> assignment);
+  std::size_t node_count(const Add& f);
+
+  // --- memory, limits, statistics
+  /// Collect now (normally automatic when the store is full).
+  void gc();
+  void set_node_limit(std::uint64_t limit);  ///< 0 = unlimited
+  void set_deadline(Deadline d);
+  Stats stats() const;
+
+ private:
+  friend class Bdd;
+  friend class Add;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace quasar::dd

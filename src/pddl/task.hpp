@@ -1,0 +1,68 @@
+// quasar::pddl::Task — the finite-domain task the translator produces from a PDDL domain
+// and problem (grounded, simplified, atoms grouped into finite-domain variables by
+// invariant synthesis). The game module sees only this type, never PDDL syntax.
+//
+// Contract for the game module; the pddl module owns this header and may add to it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace quasar::pddl {
+
+/// A ground atom, e.g. on(b0,l1): predicate and object names, lower-case.
+struct GroundAtom {
+  std::string predicate;
+  std::vector<std::string> args;
+  /// "on(b0,l1)" — the spelling used for atomic propositions of tasks.
+  std::string str() const;
+};
+
+/// A finite-domain variable. values[k] names value k; atom[k] is the index into
+/// Task::atoms of the ground atom that value k stands for, or -1 for the value "none of
+/// the group's atoms holds" (present only when the group can be empty). A Boolean variable
+/// for an atom in no mutex group has values {atom false (-1), atom true}.
+struct Variable {
+  std::string name;
+  std::vector<std::string> values;
+  std::vector<std::int32_t> atom;
+};
+
+/// var == value (positive) or var != value (negative).
+struct Literal {
+  std::uint32_t var = 0;
+  std::uint32_t value = 0;
+  bool positive = true;
+};
+
+/// A conditional (or unconditional, when `condition` is empty) assignment var := value.
+struct Effect {
+  std::vector<Literal> condition;  ///< conjunction, evaluated in the state before the operator
+  std::uint32_t var = 0;
+  std::uint32_t value = 0;
+};
+
+struct Operator {
+  std::string name;               ///< action name, lower-case, e.g. "transit"
+  std::vector<std::string> args;  ///< object names
+  std::vector<Literal> precondition;  ///< conjunction (disjunctions are split into operators)
+  std::vector<Effect> effects;
+  std::int64_t cost = 1;          ///< from (increase (total-cost) …); 1 without :action-costs
+  /// "transit(b0,l0,l1)"
+  std::string str() const;
+};
+
+struct Task {
+  std::string domain_name;
+  std::string problem_name;
+  std::vector<GroundAtom> atoms;      ///< every ground atom that can be true
+  std::vector<Variable> variables;
+  std::vector<Operator> operators;    ///< in a deterministic order (by action, then arguments)
+  std::vector<std::uint32_t> initial; ///< initial value per variable
+  /// Where each atom lives: atom_var[i], atom_value[i] (the atom holds iff var == value).
+  std::vector<std::uint32_t> atom_var;
+  std::vector<std::uint32_t> atom_value;
+};
+
+}  // namespace quasar::pddl

@@ -68,7 +68,11 @@ if(QUASAR_BUILD_TESTS)
       target_compile_definitions(test_${name} PRIVATE
         QUASAR_SHARED_DIR="${QUASAR_SHARED_DIR}" QUASAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         QUASAR_BINARY="$<TARGET_FILE:quasar>")
-      add_dependencies(test_${name} quasar)
+      # Only the whole-pipeline tests run the binary; the others must build while the CLI
+      # (which links every module) may not.
+      if(name STREQUAL "e2e")
+        add_dependencies(test_${name} quasar)
+      endif()
       gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
     endif()
   endfunction()

@@ -1,0 +1,394 @@
+// Explicit engines: see explicit.hpp for the semantics. Values use saturating arithmetic
+// with dd::kInf as +infinity.
+#include "synth/explicit.hpp"
+
+#include <algorithm>
+#include <queue>
+#include <utility>
+
+#include "common/error.hpp"
+
+namespace quasar::synth {
+namespace {
+
+using dd::kInf;
+using dd::Value;
+using game::GameGraph;
+
+Value add_sat(Value a, Value b) {
+  if (a == kInf || b == kInf) return kInf;
+  return a + b;
+}
+
+/// Reverse adjacency of a game graph: for each target state, the responses leading to it;
+/// and for each response its choice, for each choice its state.
+struct Reverse {
+  std::vector<std::uint32_t> pred_begin;  // size n+1
+  std::vector<std::uint32_t> pred_resp;   // response indices
+  std::vector<std::uint32_t> resp_choice;
+  std::vector<std::uint32_t> choice_state;
+
+  explicit Reverse(const GameGraph& g) {
+    const std::uint32_t n = g.num_states();
+    const std::uint32_t nc = g.num_choices();
+    const std::size_t nr = g.resp_target.size();
+    choice_state.resize(nc);
+    for (std::uint32_t s = 0; s < n; ++s)
+      for (std::uint32_t c = g.choice_begin[s]; c < g.choice_begin[s + 1]; ++c) choice_state[c] = s;
+    resp_choice.resize(nr);
+    for (std::uint32_t c = 0; c < nc; ++c)
+      for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r) resp_choice[r] = c;
+    pred_begin.assign(std::size_t(n) + 1, 0);
+    for (std::size_t r = 0; r < nr; ++r) ++pred_begin[g.resp_target[r] + 1];
+    for (std::uint32_t s = 0; s < n; ++s) pred_begin[s + 1] += pred_begin[s];
+    pred_resp.resize(nr);
+    std::vector<std::uint32_t> fill(pred_begin.begin(), pred_begin.end() - 1);
+    for (std::size_t r = 0; r < nr; ++r) pred_resp[fill[g.resp_target[r]]++] = std::uint32_t(r);
+  }
+};
+
+void check_shape(const game::ProductGame& pg) {
+  const GameGraph& g = pg.graph;
+  const std::uint32_t n = g.num_states();
+  if (pg.accepting.size() != n || g.resp_begin.size() != std::size_t(g.num_choices()) + 1 ||
+      g.choice_cost.size() != g.num_choices() || (n > 0 && g.initial >= n))
+    throw Error(ErrorKind::usage, "synth: malformed product game (array sizes disagree)");
+}
+
+bool has_zero_cost(const GameGraph& g) {
+  return std::any_of(g.choice_cost.begin(), g.choice_cost.end(), [](std::int64_t c) {
+    if (c < 0) throw Error(ErrorKind::usage, "synth: negative action cost");
+    return c == 0;
+  });
+}
+
+Value q_value(const GameGraph& g, std::uint32_t c, const std::vector<Value>& w, bool adversarial) {
+  Value m = adversarial ? 0 : kInf;
+  for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r) {
+    const Value v = w[g.resp_target[r]];
+    if (adversarial) {
+      if (v == kInf) return kInf;
+      m = std::max(m, v);
+    } else {
+      m = std::min(m, v);
+    }
+  }
+  if (g.resp_begin[c] == g.resp_begin[c + 1]) return kInf;  // no successor: cannot be played
+  return add_sat(g.choice_cost[c], m);
+}
+
+/// Synchronous value iteration (min-max or min-min), frontier-driven.
+ProductValues value_iteration(const game::ProductGame& pg, bool adversarial,
+                              const ExplicitOptions& opt) {
+  const GameGraph& g = pg.graph;
+  const std::uint32_t n = g.num_states();
+  const Reverse rev(g);
+  const bool zero_cost = has_zero_cost(g);
+  ProductValues out;
+  std::vector<Value>& w = out.value;
+  w.assign(n, kInf);
+  std::vector<std::uint32_t> best(zero_cost ? n : 0, UINT32_MAX);
+  std::vector<std::uint32_t> changed;
+  for (std::uint32_t p = 0; p < n; ++p)
+    if (pg.accepting[p]) {
+      w[p] = 0;
+      changed.push_back(p);
+    }
+  std::uint32_t k = 0;
+  std::vector<std::uint8_t> mark(n, 0);
+  std::vector<std::uint32_t> cand;
+  std::vector<std::pair<std::uint32_t, Value>> updates;
+  if (opt.progress) opt.progress->phase("value iteration");
+  while (!changed.empty()) {
+    opt.deadline.check("value iteration");
+    cand.clear();
+    for (std::uint32_t t : changed)
+      for (std::uint32_t i = rev.pred_begin[t]; i < rev.pred_begin[t + 1]; ++i) {
+        const std::uint32_t s = rev.choice_state[rev.resp_choice[rev.pred_resp[i]]];
+        if (!mark[s] && !pg.accepting[s]) {
+          mark[s] = 1;
+          cand.push_back(s);
+        }
+      }
+    updates.clear();
+    std::size_t done = 0;
+    for (std::uint32_t s : cand) {
+      mark[s] = 0;
+      Value bestq = kInf;
+      std::uint32_t bestc = UINT32_MAX;
+      for (std::uint32_t c = g.choice_begin[s]; c < g.choice_begin[s + 1]; ++c) {
+        const Value q = q_value(g, c, w, adversarial);
+        if (q < bestq || (q == bestq && q != kInf && g.choice_op[c] < g.choice_op[bestc])) {
+          bestq = q;
+          bestc = c;
+        }
+      }
+      if (bestq < w[s]) {
+        updates.emplace_back(s, bestq);
+        if (zero_cost) best[s] = bestc;
+      }
+      if ((++done & 0xffff) == 0) opt.deadline.check("value iteration");
+    }
+    ++k;  // W_k computed
+    changed.clear();
+    for (auto [s, v] : updates) {
+      w[s] = v;
+      changed.push_back(s);
+    }
+    if (opt.progress) opt.progress->step(k, 0);
+  }
+  out.iterations = k;
+
+  // Optimal choices.
+  out.opt_begin.assign(std::size_t(n) + 1, 0);
+  std::vector<std::uint32_t> tmp;
+  for (std::uint32_t s = 0; s < n; ++s) {
+    tmp.clear();
+    if (!pg.accepting[s] && w[s] != kInf) {
+      if (zero_cost) {
+        tmp.push_back(best[s]);
+      } else {
+        for (std::uint32_t c = g.choice_begin[s]; c < g.choice_begin[s + 1]; ++c)
+          if (q_value(g, c, w, adversarial) == w[s]) tmp.push_back(c);
+      }
+      std::sort(tmp.begin(), tmp.end(),
+                [&](std::uint32_t a, std::uint32_t b) { return g.choice_op[a] < g.choice_op[b]; });
+    }
+    out.opt_choice.insert(out.opt_choice.end(), tmp.begin(), tmp.end());
+    out.opt_begin[s + 1] = std::uint32_t(out.opt_choice.size());
+  }
+  return out;
+}
+
+/// Layered attractor for the qualitative game (§2.6), with per-choice counters.
+ProductValues attractor(const game::ProductGame& pg, const ExplicitOptions& opt) {
+  const GameGraph& g = pg.graph;
+  const std::uint32_t n = g.num_states();
+  const Reverse rev(g);
+  constexpr std::uint32_t kNever = UINT32_MAX;
+  std::vector<std::uint32_t> layer(n, kNever);  // layer at which the state joined Win
+  std::vector<std::uint32_t> missing(g.num_choices());
+  for (std::uint32_t c = 0; c < g.num_choices(); ++c)
+    missing[c] = g.resp_begin[c + 1] - g.resp_begin[c];
+  std::vector<std::uint32_t> frontier, next;
+  for (std::uint32_t p = 0; p < n; ++p)
+    if (pg.accepting[p]) {
+      layer[p] = 0;
+      frontier.push_back(p);
+    }
+  if (opt.progress) opt.progress->phase("attractor");
+  std::uint32_t j = 0;
+  const bool has_init = n > 0;
+  while (true) {
+    opt.deadline.check("attractor");
+    if (has_init && layer[g.initial] != kNever) break;  // initial state winning at layer j
+    if (frontier.empty()) break;                        // Win_j = Win_{j-1} (j > 0), or empty
+    next.clear();
+    for (std::uint32_t t : frontier)
+      for (std::uint32_t i = rev.pred_begin[t]; i < rev.pred_begin[t + 1]; ++i) {
+        const std::uint32_t c = rev.resp_choice[rev.pred_resp[i]];
+        if (--missing[c] == 0) {
+          const std::uint32_t s = rev.choice_state[c];
+          if (layer[s] == kNever) {
+            layer[s] = j + 1;
+            next.push_back(s);
+          }
+        }
+      }
+    ++j;
+    frontier.swap(next);
+    if (frontier.empty()) break;  // Win_j = Win_{j-1}
+    if (opt.progress) opt.progress->step(j, 0);
+  }
+  // With no accepting state at all, W_0 = W_{-1}: the reference counts 0 layers.
+  ProductValues out;
+  out.iterations = j;
+  out.value.assign(n, kInf);
+  out.opt_begin.assign(std::size_t(n) + 1, 0);
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (layer[s] != kNever) out.value[s] = 0;
+    if (layer[s] != kNever && layer[s] > 0) {
+      const std::size_t first = out.opt_choice.size();
+      for (std::uint32_t c = g.choice_begin[s]; c < g.choice_begin[s + 1]; ++c) {
+        bool ok = g.resp_begin[c] < g.resp_begin[c + 1];
+        for (std::uint32_t r = g.resp_begin[c]; ok && r < g.resp_begin[c + 1]; ++r)
+          ok = layer[g.resp_target[r]] < layer[s];
+        if (ok) out.opt_choice.push_back(c);
+      }
+      std::sort(out.opt_choice.begin() + first, out.opt_choice.end(),
+                [&](std::uint32_t a, std::uint32_t b) { return g.choice_op[a] < g.choice_op[b]; });
+    }
+    out.opt_begin[s + 1] = std::uint32_t(out.opt_choice.size());
+  }
+  return out;
+}
+
+/// Dijkstra-like solver (costs ≥ 0). Min-max: a choice is ready once all its responses are
+/// settled; cooperative: once the first is.
+ProductValues dijkstra(const game::ProductGame& pg, bool adversarial, const ExplicitOptions& opt) {
+  const GameGraph& g = pg.graph;
+  const std::uint32_t n = g.num_states();
+  const Reverse rev(g);
+  has_zero_cost(g);  // rejects negative costs
+  std::vector<std::uint32_t> remaining(g.num_choices());
+  for (std::uint32_t c = 0; c < g.num_choices(); ++c)
+    remaining[c] = adversarial ? g.resp_begin[c + 1] - g.resp_begin[c] : 1;
+  std::vector<Value> worst(g.num_choices(), 0);
+  ProductValues out;
+  out.value.assign(n, kInf);
+  std::vector<std::uint8_t> settled(n, 0);
+  // Settle order matters for optimal choices with zero costs: remember the choice that fired.
+  std::vector<std::uint32_t> via(n, UINT32_MAX);
+  using Item = std::pair<Value, std::uint64_t>;  // (value, op << 32 | state)... see below
+  std::priority_queue<std::pair<Value, std::uint64_t>, std::vector<Item>, std::greater<Item>> heap;
+  // Heap items carry (value, choice+1) so that ties settle via the lowest choice index.
+  for (std::uint32_t p = 0; p < n; ++p)
+    if (pg.accepting[p]) heap.emplace(0, (std::uint64_t(p) << 32));
+  if (opt.progress) opt.progress->phase("dijkstra");
+  std::size_t pops = 0;
+  while (!heap.empty()) {
+    auto [v, item] = heap.top();
+    heap.pop();
+    const std::uint32_t p = std::uint32_t(item >> 32);
+    const std::uint32_t c1 = std::uint32_t(item & 0xffffffffu);
+    if (settled[p]) continue;
+    if ((++pops & 0xffff) == 0) opt.deadline.check("dijkstra");
+    settled[p] = 1;
+    out.value[p] = v;
+    if (c1 > 0) via[p] = c1 - 1;
+    for (std::uint32_t i = rev.pred_begin[p]; i < rev.pred_begin[p + 1]; ++i) {
+      const std::uint32_t c = rev.resp_choice[rev.pred_resp[i]];
+      if (remaining[c] == 0) continue;
+      worst[c] = std::max(worst[c], v);
+      if (--remaining[c] == 0) {
+        const std::uint32_t s = rev.choice_state[c];
+        if (!settled[s] && !pg.accepting[s])
+          heap.emplace(add_sat(g.choice_cost[c], worst[c]), (std::uint64_t(s) << 32) | (c + 1));
+      }
+    }
+  }
+  const bool zero_cost = has_zero_cost(g);
+  out.opt_begin.assign(std::size_t(n) + 1, 0);
+  std::vector<std::uint32_t> tmp;
+  for (std::uint32_t s = 0; s < n; ++s) {
+    tmp.clear();
+    if (!pg.accepting[s] && out.value[s] != kInf) {
+      if (zero_cost) {
+        tmp.push_back(via[s]);
+      } else {
+        for (std::uint32_t c = g.choice_begin[s]; c < g.choice_begin[s + 1]; ++c)
+          if (q_value(g, c, out.value, adversarial) == out.value[s]) tmp.push_back(c);
+      }
+      std::sort(tmp.begin(), tmp.end(),
+                [&](std::uint32_t a, std::uint32_t b) { return g.choice_op[a] < g.choice_op[b]; });
+    }
+    out.opt_choice.insert(out.opt_choice.end(), tmp.begin(), tmp.end());
+    out.opt_begin[s + 1] = std::uint32_t(out.opt_choice.size());
+  }
+  out.iterations = 0;
+  return out;
+}
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  return h * 0xff51afd7ed558ccdULL;
+}
+
+}  // namespace
+
+ProductValues solve_product(const game::ProductGame& product, Objective objective,
+                            const ExplicitOptions& options) {
+  check_shape(product);
+  if (objective == Objective::qual) return attractor(product, options);
+  const bool adversarial = objective == Objective::minmax;
+  if (options.algorithm == ExplicitAlgorithm::dijkstra)
+    return dijkstra(product, adversarial, options);
+  return value_iteration(product, adversarial, options);
+}
+
+ExplicitSolution::ExplicitSolution(std::shared_ptr<const game::ExplicitGame> game,
+                                   std::shared_ptr<const game::ProductGame> product,
+                                   Objective objective, ProductValues values,
+                                   ExplicitAlgorithm algorithm)
+    : game_(std::move(game)),
+      product_(std::move(product)),
+      objective_(objective),
+      values_(std::move(values)),
+      algorithm_(algorithm) {
+  const std::uint32_t n = product_->graph.num_states();
+  if (values_.value.size() != n || product_->game_state.size() != n ||
+      product_->dfa_state.size() != n)
+    throw Error(ErrorKind::usage, "synth: values do not match the product game");
+  for (std::uint32_t p = 0; p < n; ++p) {
+    const std::uint32_t s = product_->game_state[p];
+    const std::span<const std::uint32_t> vals(
+        game_->state_values.data() + std::size_t(s) * game_->num_vars, game_->num_vars);
+    index_[key(vals, product_->dfa_state[p])].push_back(p);
+  }
+}
+
+std::uint64_t ExplicitSolution::key(std::span<const std::uint32_t> state,
+                                    std::uint32_t dfa_state) const {
+  std::uint64_t h = mix(0x1234567ULL, dfa_state);
+  for (std::uint32_t v : state) h = mix(h, v);
+  return h;
+}
+
+std::int64_t ExplicitSolution::find(std::span<const std::uint32_t> state,
+                                    std::uint32_t dfa_state) const {
+  if (state.size() != game_->num_vars) return -1;
+  auto it = index_.find(key(state, dfa_state));
+  if (it == index_.end()) return -1;
+  for (std::uint32_t p : it->second) {
+    if (product_->dfa_state[p] != dfa_state) continue;
+    const std::uint32_t* vals =
+        game_->state_values.data() + std::size_t(product_->game_state[p]) * game_->num_vars;
+    if (std::equal(state.begin(), state.end(), vals)) return p;
+  }
+  return -1;
+}
+
+dd::Value ExplicitSolution::initial_value() const {
+  if (product_->graph.num_states() == 0) return kInf;
+  return values_.value[product_->graph.initial];
+}
+
+dd::Value ExplicitSolution::value(std::span<const std::uint32_t> state,
+                                  std::uint32_t dfa_state) const {
+  const std::int64_t p = find(state, dfa_state);
+  return p < 0 ? kInf : values_.value[std::size_t(p)];
+}
+
+std::span<const std::uint32_t> ExplicitSolution::optimal_choices(std::uint32_t p) const {
+  return {values_.opt_choice.data() + values_.opt_begin[p],
+          values_.opt_choice.data() + values_.opt_begin[p + 1]};
+}
+
+std::vector<std::uint32_t> ExplicitSolution::optimal_ops(std::span<const std::uint32_t> state,
+                                                         std::uint32_t dfa_state) const {
+  const std::int64_t p = find(state, dfa_state);
+  std::vector<std::uint32_t> ops;
+  if (p < 0) return ops;
+  for (std::uint32_t c : optimal_choices(std::uint32_t(p)))
+    ops.push_back(product_->graph.choice_op[c]);
+  return ops;
+}
+
+std::map<std::string, std::uint64_t> ExplicitSolution::stats() const {
+  return {{"product_states", product_->graph.num_states()},
+          {"product_edges", product_->graph.num_edges()},
+          {"dijkstra", algorithm_ == ExplicitAlgorithm::dijkstra ? 1u : 0u}};
+}
+
+std::unique_ptr<ExplicitSolution> solve_explicit(std::shared_ptr<const game::ExplicitGame> game,
+                                                 std::shared_ptr<const game::ProductGame> product,
+                                                 Objective objective,
+                                                 const ExplicitOptions& options) {
+  ProductValues vals = solve_product(*product, objective, options);
+  const ExplicitAlgorithm alg =
+      objective == Objective::qual ? ExplicitAlgorithm::value_iteration : options.algorithm;
+  return std::make_unique<ExplicitSolution>(std::move(game), std::move(product), objective,
+                                            std::move(vals), alg);
+}
+
+}  // namespace quasar::synth

@@ -62,6 +62,9 @@ class Bdd {
   Bdd low() const;
 
   Bdd operator!() const;
+  /// Same as operator!; `~a | b` compiles without g++'s -Wparentheses warning that
+  /// `!a | b` triggers.
+  Bdd operator~() const { return !*this; }
   Bdd operator&(const Bdd& g) const;
   Bdd operator|(const Bdd& g) const;
   Bdd operator^(const Bdd& g) const;
@@ -148,6 +151,7 @@ class Substitution {
   friend class Manager;
   std::vector<Bdd> map_;  // indexed by Var; invalid = identity
   std::uint32_t id_ = 0;
+  const Manager* mgr_ = nullptr;
 };
 
 /// Variable renaming var -> var (must be injective), interned by the manager.
@@ -160,18 +164,21 @@ class Permutation {
   friend class Manager;
   std::vector<Var> map_;  // indexed by Var
   std::uint32_t id_ = 0;
+  const Manager* mgr_ = nullptr;
 };
 
 struct Stats {
-  std::uint64_t nodes_created = 0;    ///< nodes ever made (BDD + ADD)
-  std::uint64_t live_nodes = 0;       ///< nodes referenced now (after the last GC: allocated)
+  std::uint64_t nodes_created = 0;  ///< nodes ever made (BDD + ADD)
+  std::uint64_t live_nodes = 0;     ///< nodes referenced now (after the last GC: allocated)
   std::uint64_t peak_live_nodes = 0;
   std::uint64_t allocated_nodes = 0;  ///< slots in use in the node store, dead or alive
   std::uint64_t gc_count = 0;
   double gc_seconds = 0.0;
   std::uint64_t cache_lookups = 0;
   std::uint64_t cache_hits = 0;
-  double cache_hit_rate() const { return cache_lookups ? double(cache_hits) / double(cache_lookups) : 0.0; }
+  double cache_hit_rate() const {
+    return cache_lookups ? double(cache_hits) / double(cache_lookups) : 0.0;
+  }
   std::size_t bytes_per_node = 0;
   std::uint64_t node_limit = 0;  ///< 0 = none
 };
@@ -201,6 +208,8 @@ class Manager {
   Bdd nvar(Var v);
   /// Conjunction of literals: vars[i] if values[i] else !vars[i].
   Bdd cube(std::span<const Var> vars, std::span<const bool> values);
+  /// std::vector<bool> does not convert to std::span<const bool>; these overloads take it.
+  Bdd cube(std::span<const Var> vars, const std::vector<bool>& values);
   Bdd ite(const Bdd& f, const Bdd& g, const Bdd& h);
 
   // --- quantification and relational product
@@ -241,6 +250,7 @@ class Manager {
                         const std::function<void(std::span<const bool>)>& fn);
   /// Value of f at an assignment indexed by Var (size ≥ num_vars()).
   bool eval(const Bdd& f, std::span<const bool> assignment);
+  bool eval(const Bdd& f, const std::vector<bool>& assignment);
   /// Graphviz DOT of the shared graph of roots; names[v] labels variable v if given.
   std::string to_dot(std::span<const Bdd> roots, std::span<const std::string> names = {});
 
@@ -264,6 +274,7 @@ class Manager {
   /// The distinct leaf values of f, sorted ascending (kInf last if present).
   std::vector<Value> leaves(const Add& f);
   Value eval(const Add& f, std::span<const bool> assignment);
+  Value eval(const Add& f, const std::vector<bool>& assignment);
   std::size_t node_count(const Add& f);
 
   // --- memory, limits, statistics

@@ -1,0 +1,359 @@
+// Private to src/dd: the node store, unique table, operation cache and the recursive
+// operations of quasar::dd. Nothing outside src/dd includes this header.
+//
+// Layout (one array of 16-byte nodes, Sylvan style):
+//
+//   struct Node { u32 lo; u32 hi; u32 var; u32 ref; }
+//
+//   var: bit 31 = ADD node, bit 30 = mark (GC / traversals only; clear between operations),
+//        bits 0..29 = level (= variable index; kTermLevel for terminals, kFreeLevel for a
+//        slot on the free list).
+//   BDD internal node: lo/hi are BDD *edges* (index << 1 | complement). The high edge is
+//        never complemented (canonical form); the complement of a function is the same
+//        node reached through a complemented edge. Node 0 is the only BDD terminal:
+//        edge 0 = true, edge 1 = false.
+//   ADD internal node: var has bit 31 set; lo/hi are plain node indices (no complement).
+//   ADD terminal: var = kAddFlag | kTermLevel; the 64-bit leaf value is hi:lo.
+//   Free slot: var = kFreeLevel, lo = next free slot (0 ends the list).
+//   ref: number of external handles (Bdd, Add, VarSet cubes, interned substitutions).
+//
+// Unique table: one power-of-two open-addressing (linear probing) array of u64 slots shared
+// by BDD and ADD nodes: slot = hash_tag << 32 | node index (0 = empty; node 0 is never
+// hashed). Its size is ≥ 2 × the node capacity, so the load stays ≤ 1/2. It is rebuilt on
+// GC and on growth, so there are no tombstones.
+//
+// Operation cache: direct mapped, lossy, 20-byte entries {a, b, c, op, result}; the op tag
+// says which fields are BDD edges / ADD nodes / raw data (so GC can drop entries that
+// mention a freed node). Commutative operands are sorted before lookup.
+//
+// Memory management: mark-and-sweep from the nodes with ref > 0. GC never runs inside an
+// operation, so intermediate results need no protection: a public operation first
+// collects if the store is ≥ kGcFill full; when the store fills up mid-operation it grows
+// (doubling); only when growth would pass the node limit does the operation unwind
+// (NeedGc), the manager collects and retries once, and then reports node_limit. Dead nodes
+// stay in the unique table until the next GC and are resurrected when found again.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <vector>
+
+#include "dd/dd.hpp"
+
+namespace quasar::dd {
+namespace detail {
+
+constexpr std::uint32_t kAddFlag = 1u << 31;
+constexpr std::uint32_t kMarkFlag = 1u << 30;
+constexpr std::uint32_t kLevelMask = kMarkFlag - 1;
+constexpr std::uint32_t kTermLevel = kLevelMask;      // terminals sit below every variable
+constexpr std::uint32_t kFreeLevel = kLevelMask - 1;  // slot on the free list
+constexpr std::uint32_t kMaxVars = kFreeLevel - 1;
+constexpr std::uint32_t kAddTermVar = kAddFlag | kTermLevel;
+constexpr std::uint32_t kTrue = 0;
+constexpr std::uint32_t kFalse = 1;
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;  // "identity" in substitution maps
+constexpr std::uint64_t kMaxNodes = (std::uint64_t{1} << 31) - 1;  // edges must fit u32
+
+struct Node {
+  std::uint32_t lo;
+  std::uint32_t hi;
+  std::uint32_t var;
+  std::uint32_t ref;
+};
+static_assert(sizeof(Node) == 16);
+
+struct CacheEntry {
+  std::uint32_t a, b, c, op, res;
+};
+
+// Operation tags. Ranges follow the enum order of AddOp / Cmp.
+enum Op : std::uint32_t {
+  op_none = 0,
+  op_and,
+  op_xor,
+  op_ite,
+  op_exists,
+  op_and_exists,
+  op_cofactor,
+  op_compose,                          // a = f, b = g, c = var (raw)
+  op_vcompose,                         // a = f, b = substitution id (raw)
+  op_permute,                          // a = f, b = permutation id (raw)
+  op_add_apply,                        // + AddOp
+  op_add_ite = op_add_apply + 5,       // a = BDD cond, b/c = ADD
+  op_add_abstract,                     // + AddOp; a = ADD, b = cube
+  op_threshold = op_add_abstract + 5,  // + Cmp; a = ADD, b/c = raw value
+  op_add_restrict = op_threshold + 6,  // a = ADD, b = var (raw), c = value (raw)
+  op_add_vcompose,                     // a = ADD, b = id (raw)
+  op_add_permute,                      // a = ADD, b = id (raw)
+  op_count
+};
+
+// Field kinds for the GC cache sweep: 0 raw, 1 BDD edge, 2 ADD node; fields a, b, c, res.
+struct FieldKinds {
+  std::uint8_t k[4];
+};
+
+/// Thrown inside an operation when the store is full at the node limit; caught by the
+/// public entry point, which collects and retries once.
+struct NeedGc {};
+
+inline std::uint64_t mix64(std::uint64_t x) {
+  x ^= x >> 32;
+  x *= 0xD6E8FEB86659FD93ull;
+  x ^= x >> 32;
+  x *= 0xD6E8FEB86659FD93ull;
+  x ^= x >> 32;
+  return x;
+}
+inline std::uint64_t hash3(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  std::uint64_t x = (std::uint64_t(b) << 32 | a) * 0x9E3779B97F4A7C15ull;
+  x += std::uint64_t(c) * 0xC2B2AE3D27D4EB4Full;
+  return mix64(x);
+}
+inline std::uint64_t hash4(std::uint32_t op, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  std::uint64_t x = (std::uint64_t(b) << 32 | a) * 0x9E3779B97F4A7C15ull;
+  x += (std::uint64_t(op) << 32 | c) * 0xC2B2AE3D27D4EB4Full;
+  return mix64(x);
+}
+
+struct SubstRec {
+  std::vector<std::uint32_t> map;  // var -> BDD edge, kNone = identity
+  std::uint32_t max_var = 0;       // largest var with a non-identity entry (+1; 0 = none)
+};
+struct PermRec {
+  std::vector<std::uint32_t> map;  // var -> var, kNone = identity
+  std::uint32_t max_var = 0;       // largest mapped var + 1 (0 = none)
+};
+
+}  // namespace detail
+
+struct Manager::Impl {
+  using Node = detail::Node;
+  using CacheEntry = detail::CacheEntry;
+
+  Manager* owner;
+  Options options;
+
+  // --- node store
+  std::vector<Node> nodes;        // capacity = nodes.size()
+  std::uint32_t next_unused = 1;  // bump pointer
+  std::uint32_t free_head = 0;    // free list through Node::lo
+  std::uint64_t allocated = 1;    // slots in use (incl. node 0)
+  std::uint64_t node_limit = 0;   // 0 = none
+
+  // --- unique table
+  std::vector<std::uint64_t> table;
+  std::uint64_t table_mask = 0;
+
+  // --- operation cache
+  std::vector<CacheEntry> cache;
+  std::uint64_t cache_mask = 0;
+
+  std::uint32_t num_vars = 0;
+  Deadline deadline;
+  std::uint32_t deadline_countdown = kDeadlineStride;
+  static constexpr std::uint32_t kDeadlineStride = 4096;
+
+  // --- statistics
+  std::uint64_t nodes_created = 0;
+  std::uint64_t peak_allocated = 1;
+  std::uint64_t gc_count = 0;
+  double gc_seconds = 0.0;
+  std::uint64_t cache_lookups = 0;
+  std::uint64_t cache_hits = 0;
+
+  // --- interned objects (ids start at 1; index 0 unused)
+  std::map<std::vector<Var>, std::uint32_t> varset_ids;
+  std::vector<detail::SubstRec> substs;
+  std::map<std::vector<std::uint32_t>, std::uint32_t> subst_ids;
+  std::vector<detail::PermRec> perms;
+  std::map<std::vector<std::uint32_t>, std::uint32_t> perm_ids;
+
+  std::vector<std::uint32_t> scratch;  // traversal stack
+
+  Impl(Manager* m, Options o);
+
+  // ---------------------------------------------------------------- node accessors
+  const Node& node(std::uint32_t i) const { return nodes[i]; }
+  /// Level of a BDD edge (variable index, kTermLevel for constants).
+  std::uint32_t level(std::uint32_t e) const { return nodes[e >> 1].var; }
+  /// Level of an ADD node.
+  std::uint32_t alevel(std::uint32_t n) const { return nodes[n].var & detail::kLevelMask; }
+  bool is_aterm(std::uint32_t n) const { return nodes[n].var == detail::kAddTermVar; }
+  Value aval(std::uint32_t n) const {
+    return Value(std::uint64_t(nodes[n].hi) << 32 | nodes[n].lo);
+  }
+  /// Cofactors of BDD edge e with respect to level v.
+  void cof(std::uint32_t e, std::uint32_t v, std::uint32_t& e0, std::uint32_t& e1) const {
+    const Node& n = nodes[e >> 1];
+    if (n.var == v) {
+      std::uint32_t c = e & 1u;
+      e0 = n.lo ^ c;
+      e1 = n.hi ^ c;
+    } else {
+      e0 = e1 = e;
+    }
+  }
+  void acof(std::uint32_t f, std::uint32_t v, std::uint32_t& f0, std::uint32_t& f1) const {
+    const Node& n = nodes[f];
+    if ((n.var & detail::kLevelMask) == v && !is_aterm(f)) {
+      f0 = n.lo;
+      f1 = n.hi;
+    } else {
+      f0 = f1 = f;
+    }
+  }
+
+  // ---------------------------------------------------------------- unique table
+  std::uint32_t find_or_add(std::uint32_t var, std::uint32_t lo, std::uint32_t hi) {
+    const std::uint64_t h = detail::hash3(var, lo, hi);
+    const std::uint32_t tag = std::uint32_t(h >> 32);
+    for (std::uint64_t pos = h & table_mask;; pos = (pos + 1) & table_mask) {
+      const std::uint64_t s = table[pos];
+      if (s == 0) break;
+      if (std::uint32_t(s >> 32) == tag) {
+        const std::uint32_t i = std::uint32_t(s);
+        const Node& n = nodes[i];
+        if (n.lo == lo && n.hi == hi && n.var == var) return i;
+      }
+    }
+    return add_node(var, lo, hi, h);
+  }
+  std::uint32_t add_node(std::uint32_t var, std::uint32_t lo, std::uint32_t hi, std::uint64_t h);
+  void table_insert(std::uint32_t i, std::uint64_t h) {
+    std::uint64_t pos = h & table_mask;
+    while (table[pos] != 0) pos = (pos + 1) & table_mask;
+    table[pos] = (h >> 32) << 32 | i;
+  }
+
+  /// The BDD node (v, lo, hi), reduced and in complement-edge canonical form.
+  std::uint32_t make_bdd(std::uint32_t v, std::uint32_t lo, std::uint32_t hi) {
+    if (lo == hi) return lo;
+    const std::uint32_t c = hi & 1u;
+    return find_or_add(v, lo ^ c, hi ^ c) << 1 | c;
+  }
+  std::uint32_t literal(std::uint32_t v) { return make_bdd(v, detail::kFalse, detail::kTrue); }
+  std::uint32_t make_add(std::uint32_t v, std::uint32_t lo, std::uint32_t hi) {
+    if (lo == hi) return lo;
+    return find_or_add(v | detail::kAddFlag, lo, hi);
+  }
+  std::uint32_t aconst(Value x) {
+    const std::uint64_t u = std::uint64_t(x);
+    return find_or_add(detail::kAddTermVar, std::uint32_t(u), std::uint32_t(u >> 32));
+  }
+
+  // ---------------------------------------------------------------- cache
+  bool cache_get(std::uint32_t op, std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                 std::uint32_t& res) {
+    ++cache_lookups;
+    const CacheEntry& e = cache[detail::hash4(op, a, b, c) & cache_mask];
+    if (e.op == op && e.a == a && e.b == b && e.c == c) {
+      ++cache_hits;
+      res = e.res;
+      return true;
+    }
+    return false;
+  }
+  void cache_put(std::uint32_t op, std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                 std::uint32_t res) {
+    cache[detail::hash4(op, a, b, c) & cache_mask] = CacheEntry{a, b, c, op, res};
+  }
+
+  // ---------------------------------------------------------------- memory
+  void grow();
+  void resize_cache(std::uint64_t entries);
+  void rebuild_table();
+  void gc();
+  bool can_grow() const;
+  void maybe_gc();
+  std::uint64_t capacity() const { return nodes.size(); }
+  void ref(std::uint32_t i) { ++nodes[i].ref; }
+  void deref(std::uint32_t i) { --nodes[i].ref; }
+
+  /// Runs one public operation: collects first if due, retries once after a GC when the
+  /// node limit is reached, then reports node_limit.
+  template <class F>
+  std::uint32_t run(F&& f) {
+    maybe_gc();
+    try {
+      return f();
+    } catch (const detail::NeedGc&) {
+    }
+    gc();
+    try {
+      return f();
+    } catch (const detail::NeedGc&) {
+      throw Error(ErrorKind::node_limit,
+                  "decision-diagram node limit reached (" + std::to_string(node_limit) + " nodes)");
+    }
+  }
+
+  // ---------------------------------------------------------------- BDD recursion
+  std::uint32_t and_rec(std::uint32_t f, std::uint32_t g);
+  std::uint32_t or_rec(std::uint32_t f, std::uint32_t g) { return and_rec(f ^ 1, g ^ 1) ^ 1; }
+  std::uint32_t xor_rec(std::uint32_t f, std::uint32_t g);
+  std::uint32_t ite_rec(std::uint32_t f, std::uint32_t g, std::uint32_t h);
+  std::uint32_t exists_rec(std::uint32_t f, std::uint32_t cube);
+  std::uint32_t and_exists_rec(std::uint32_t f, std::uint32_t g, std::uint32_t cube);
+  std::uint32_t cofactor_rec(std::uint32_t f, std::uint32_t cube);
+  std::uint32_t compose_rec(std::uint32_t f, std::uint32_t v, std::uint32_t g);
+  std::uint32_t vcompose_rec(std::uint32_t f, std::uint32_t sid);
+  std::uint32_t permute_rec(std::uint32_t f, std::uint32_t pid);
+  /// ite(var v, hi, lo) for arbitrary hi/lo (makes the node directly when both are below v).
+  std::uint32_t ite_var(std::uint32_t v, std::uint32_t hi, std::uint32_t lo) {
+    if (level(hi) > v && level(lo) > v) return make_bdd(v, lo, hi);
+    return ite_rec(literal(v), hi, lo);
+  }
+
+  // ---------------------------------------------------------------- ADD recursion
+  std::uint32_t add_apply_rec(AddOp op, std::uint32_t f, std::uint32_t g);
+  std::uint32_t add_ite_rec(std::uint32_t c, std::uint32_t t, std::uint32_t e);
+  std::uint32_t add_abstract_rec(AddOp op, std::uint32_t f, std::uint32_t cube);
+  std::uint32_t threshold_rec(std::uint32_t f, Cmp cmp, Value k);
+  std::uint32_t add_restrict_rec(std::uint32_t f, std::uint32_t v, std::uint32_t val);
+  std::uint32_t add_vcompose_rec(std::uint32_t f, std::uint32_t sid);
+  std::uint32_t add_permute_rec(std::uint32_t f, std::uint32_t pid);
+
+  // ---------------------------------------------------------------- helpers
+  std::uint32_t positive_cube(const std::vector<Var>& sorted_vars);
+  void check_var(Var v) const;
+  // Argument checks of the public API (empty handle, other manager -> usage error).
+  std::uint32_t bdd_arg(const Bdd& g) const;
+  std::uint32_t add_arg(const Add& g) const;
+  std::uint32_t cube_arg(const Bdd& cube) const;
+  /// Visits every node reachable from the given BDD edges / ADD nodes once (marks, then
+  /// clears the marks). fn(index).
+  template <class Fn>
+  void visit(std::span<const std::uint32_t> roots, bool add, Fn&& fn);
+};
+
+template <class Fn>
+void Manager::Impl::visit(std::span<const std::uint32_t> roots, bool add, Fn&& fn) {
+  std::vector<std::uint32_t> seen;
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t r : roots) stack.push_back(add ? r : r >> 1);
+  while (!stack.empty()) {
+    const std::uint32_t i = stack.back();
+    stack.pop_back();
+    Node& n = nodes[i];
+    if (n.var & detail::kMarkFlag) continue;
+    n.var |= detail::kMarkFlag;
+    seen.push_back(i);
+    fn(i);
+    const std::uint32_t lvl = n.var & detail::kLevelMask;
+    if (lvl == detail::kTermLevel) continue;
+    if (add) {
+      stack.push_back(n.lo);
+      stack.push_back(n.hi);
+    } else {
+      stack.push_back(n.lo >> 1);
+      stack.push_back(n.hi >> 1);
+    }
+  }
+  for (std::uint32_t i : seen) nodes[i].var &= ~detail::kMarkFlag;
+}
+
+}  // namespace quasar::dd

@@ -1,0 +1,205 @@
+// Node store, unique table, cache sizing and garbage collection (layout: internal.hpp).
+#include <chrono>
+#include <new>
+
+#include "dd/internal.hpp"
+
+namespace quasar::dd {
+
+using namespace detail;
+
+namespace {
+
+std::uint64_t pow2_at_least(std::uint64_t x) {
+  std::uint64_t p = 1;
+  while (p < x) p <<= 1;
+  return p;
+}
+
+// Which fields of a cache entry name nodes (for the GC sweep).
+FieldKinds field_kinds(std::uint32_t op) {
+  if (op >= op_add_apply && op < op_add_apply + 5) return {{2, 2, 0, 2}};
+  if (op == op_add_ite) return {{1, 2, 2, 2}};
+  if (op >= op_add_abstract && op < op_add_abstract + 5) return {{2, 1, 0, 2}};
+  if (op >= op_threshold && op < op_threshold + 6) return {{2, 0, 0, 1}};
+  if (op == op_add_restrict || op == op_add_vcompose || op == op_add_permute) return {{2, 0, 0, 2}};
+  switch (op) {
+    case op_and:
+    case op_xor:
+    case op_exists:
+    case op_cofactor:
+      return {{1, 1, 0, 1}};
+    case op_ite:
+    case op_and_exists:
+      return {{1, 1, 1, 1}};
+    case op_compose:
+      return {{1, 1, 0, 1}};
+    case op_vcompose:
+    case op_permute:
+      return {{1, 0, 0, 1}};
+    default:
+      return {{0, 0, 0, 0}};
+  }
+}
+
+}  // namespace
+
+Manager::Impl::Impl(Manager* m, Options o) : owner(m), options(o), node_limit(o.node_limit) {
+  std::uint64_t cap = std::max<std::uint64_t>(o.initial_nodes, 1024);
+  if (node_limit != 0) cap = std::min<std::uint64_t>(cap, std::max<std::uint64_t>(node_limit, 2));
+  cap = std::min(cap, kMaxNodes);
+  nodes.assign(cap, Node{0, 0, kFreeLevel, 0});
+  nodes[0] = Node{0, 0, kTermLevel, 0};  // the BDD terminal (edge 0 = true, 1 = false)
+  table.assign(pow2_at_least(2 * cap), 0);
+  table_mask = table.size() - 1;
+  cache.assign(pow2_at_least(std::max<std::uint64_t>(o.cache_entries, 1024)), CacheEntry{});
+  cache_mask = cache.size() - 1;
+  substs.emplace_back();
+  perms.emplace_back();
+}
+
+bool Manager::Impl::can_grow() const {
+  const std::uint64_t cap = capacity();
+  if (cap >= kMaxNodes) return false;
+  return node_limit == 0 || cap < node_limit;
+}
+
+std::uint32_t Manager::Impl::add_node(std::uint32_t var, std::uint32_t lo, std::uint32_t hi,
+                                      std::uint64_t h) {
+  if (--deadline_countdown == 0) {
+    deadline_countdown = kDeadlineStride;
+    deadline.check("a decision-diagram operation");
+  }
+  if (node_limit != 0 && allocated >= node_limit) throw NeedGc{};
+  std::uint32_t i;
+  if (free_head != 0) {
+    i = free_head;
+    free_head = nodes[i].lo;
+  } else {
+    if (next_unused >= capacity()) {
+      if (!can_grow()) throw NeedGc{};
+      grow();  // rebuilds the table; h stays valid, positions do not
+    }
+    i = next_unused++;
+  }
+  nodes[i] = Node{lo, hi, var, 0};
+  table_insert(i, h);
+  ++allocated;
+  ++nodes_created;
+  if (allocated > peak_allocated) peak_allocated = allocated;
+  return i;
+}
+
+void Manager::Impl::rebuild_table() {
+  std::fill(table.begin(), table.end(), 0);
+  for (std::uint32_t i = 1; i < next_unused; ++i) {
+    const Node& n = nodes[i];
+    if (n.var == kFreeLevel) continue;
+    table_insert(i, hash3(n.var, n.lo, n.hi));
+  }
+}
+
+void Manager::Impl::resize_cache(std::uint64_t entries) {
+  std::vector<CacheEntry> fresh;
+  try {
+    fresh.assign(entries, CacheEntry{});
+  } catch (const std::bad_alloc&) {
+    return;  // keep the smaller cache: it is only a cache
+  }
+  const std::uint64_t mask = entries - 1;
+  for (const CacheEntry& e : cache)
+    if (e.op != op_none) fresh[hash4(e.op, e.a, e.b, e.c) & mask] = e;
+  cache.swap(fresh);
+  cache_mask = mask;
+}
+
+void Manager::Impl::grow() {
+  std::uint64_t cap = capacity();
+  std::uint64_t want = std::min(cap * 2, kMaxNodes);
+  if (node_limit != 0) want = std::min(want, node_limit);
+  if (want <= cap) throw NeedGc{};
+  try {
+    std::vector<std::uint64_t> new_table(pow2_at_least(2 * want), 0);
+    nodes.resize(want, Node{0, 0, kFreeLevel, 0});
+    table.swap(new_table);
+  } catch (const std::bad_alloc&) {
+    throw Error(ErrorKind::memory_limit, "out of memory growing the decision-diagram store");
+  }
+  table_mask = table.size() - 1;
+  rebuild_table();
+  // Keep the cache about as large as the node store (results stay reusable longer).
+  const std::uint64_t want_cache = pow2_at_least(want);
+  if (want_cache > cache.size()) resize_cache(want_cache);
+}
+
+void Manager::Impl::maybe_gc() {
+  // Collect when the store is mostly used; then make sure at least half is free for the
+  // coming operations (grow otherwise) so that a collection frees a fair share next time.
+  const std::uint64_t cap = capacity();
+  if (free_head == 0 && next_unused >= cap - cap / 8) {
+    gc();
+    if (allocated > cap / 2 && can_grow()) grow();
+  }
+}
+
+void Manager::Impl::gc() {
+  const auto t0 = std::chrono::steady_clock::now();
+  // Mark from externally referenced nodes.
+  std::vector<std::uint32_t>& stack = scratch;
+  stack.clear();
+  for (std::uint32_t i = 1; i < next_unused; ++i) {
+    Node& n = nodes[i];
+    if (n.ref == 0 || n.var == kFreeLevel || (n.var & kMarkFlag)) continue;
+    stack.push_back(i);
+    while (!stack.empty()) {
+      const std::uint32_t j = stack.back();
+      stack.pop_back();
+      Node& m = nodes[j];
+      if (j == 0 || (m.var & kMarkFlag)) continue;
+      m.var |= kMarkFlag;
+      const std::uint32_t lvl = m.var & kLevelMask;
+      if (lvl == kTermLevel) continue;
+      if (m.var & kAddFlag) {
+        stack.push_back(m.lo);
+        stack.push_back(m.hi);
+      } else {
+        stack.push_back(m.lo >> 1);
+        stack.push_back(m.hi >> 1);
+      }
+    }
+  }
+  // Sweep: unmarked slots go to the free list (lowest index first, for locality).
+  free_head = 0;
+  std::uint64_t live = 1;
+  for (std::uint32_t i = next_unused; i-- > 1;) {
+    Node& n = nodes[i];
+    if (n.var & kMarkFlag) {
+      n.var &= ~kMarkFlag;
+      ++live;
+    } else {
+      n = Node{free_head, 0, kFreeLevel, 0};
+      free_head = i;
+    }
+  }
+  // Trim the bump pointer back over a free tail so fresh allocation stays compact.
+  allocated = live;
+  rebuild_table();
+  // Drop cache entries that mention a freed node.
+  for (CacheEntry& e : cache) {
+    if (e.op == op_none) continue;
+    const FieldKinds fk = field_kinds(e.op);
+    const std::uint32_t vals[4] = {e.a, e.b, e.c, e.res};
+    bool dead = false;
+    for (int k = 0; k < 4 && !dead; ++k) {
+      if (fk.k[k] == 1)
+        dead = nodes[vals[k] >> 1].var == kFreeLevel;
+      else if (fk.k[k] == 2)
+        dead = nodes[vals[k]].var == kFreeLevel;
+    }
+    if (dead) e = CacheEntry{};
+  }
+  ++gc_count;
+  gc_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace quasar::dd

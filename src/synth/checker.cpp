@@ -29,15 +29,9 @@ std::string value_str(Value v) {
 class Explorer {
  public:
   explicit Explorer(const CheckGame& g) : g_(g) {
-    // props are matched to the DFA's propositions by name.
-    for (const std::string& name : g.dfa.propositions()) {
-      auto it = std::find_if(g.props.begin(), g.props.end(),
-                             [&](const game::Proposition& p) { return p.name == name; });
-      if (it == g.props.end())
-        throw Error(ErrorKind::usage, "checker: no meaning given for proposition '" + name + "'");
-      props_.push_back(*it);
-    }
-    label_ = std::make_unique<bool[]>(props_.size() + 1);
+    if (!g.dfa.step || g.dfa.accepting.size() != g.dfa.num_states)
+      throw Error(ErrorKind::usage, "checker: incomplete DFA view");
+    label_ = std::make_unique<bool[]>(g.dfa.props.size() + 1);
   }
 
   std::span<const std::uint32_t> values(std::uint32_t s) const {
@@ -47,13 +41,14 @@ class Explorer {
   /// DFA state after moving to game state s from DFA state z (reads s's label).
   std::uint32_t step(std::uint32_t z, std::uint32_t s) {
     const auto vals = values(s);
-    for (std::size_t i = 0; i < props_.size(); ++i) {
-      const auto& p = props_[i];
+    const auto& props = g_.dfa.props;
+    for (std::size_t i = 0; i < props.size(); ++i) {
+      const auto& p = props[i];
       if (p.var >= vals.size())
         throw Error(ErrorKind::usage, "checker: proposition variable out of range");
       label_[i] = vals[p.var] == p.value;
     }
-    return g_.dfa.successor(z, std::span<const bool>(label_.get(), props_.size()));
+    return g_.dfa.step(z, std::span<const bool>(label_.get(), props.size()));
   }
 
   std::uint32_t node(std::uint32_t s, std::uint32_t z) {
@@ -68,7 +63,7 @@ class Explorer {
   std::uint32_t size() const { return std::uint32_t(state_.size()); }
   std::uint32_t state(std::uint32_t n) const { return state_[n]; }
   std::uint32_t dfa(std::uint32_t n) const { return dfa_[n]; }
-  bool accepting(std::uint32_t n) const { return g_.dfa.accepting(dfa_[n]); }
+  bool accepting(std::uint32_t n) const { return g_.dfa.accepting[dfa_[n]] != 0; }
   const game::GameGraph& graph() const { return g_.game.graph; }
 
   /// The choice at game state s that plays operator op, or -1.
@@ -90,8 +85,7 @@ class Explorer {
 
  private:
   const CheckGame& g_;
-  std::vector<game::Proposition> props_;  // aligned with dfa.propositions()
-  std::unique_ptr<bool[]> label_;         // not vector<bool>: Dfa::successor takes a bool span
+  std::unique_ptr<bool[]> label_;  // not vector<bool>: Dfa::successor takes a bool span
   std::unordered_map<std::uint64_t, std::uint32_t> ids_;
   std::vector<std::uint32_t> state_, dfa_;
 };
@@ -177,7 +171,7 @@ CheckResult check_strategy(const CheckGame& g, Objective objective, dd::Value cl
     return res;
   }
   Explorer ex(g);
-  const std::uint32_t root = ex.node(gr.initial, g.dfa.initial());
+  const std::uint32_t root = ex.node(gr.initial, g.dfa.initial);
 
   if (claimed == kInf) {
     // Nothing to replay: prove there is no winning (coop: no reaching) play.

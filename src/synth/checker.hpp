@@ -3,7 +3,7 @@
 // Replays a memoryless strategy against every human response from the initial product
 // state, using only the reachable game graph (game::ExplicitGame), the task's DFA and the
 // propositions' meaning — its own product exploration (labels evaluated here, DFA stepped by
-// Dfa::successor), its own outcome-graph analysis, no code shared with the solvers. It works
+// DfaView::step), its own outcome-graph analysis, no code shared with the solvers. It works
 // for strategies from any engine: the strategy is a function of (state values, DFA state).
 //
 // Checks, by objective:
@@ -32,7 +32,6 @@
 #include "common/limits.hpp"
 #include "game/arena.hpp"
 #include "game/explicit_game.hpp"
-#include "ltlf/dfa.hpp"
 #include "synth/solution.hpp"
 
 namespace quasar::synth {
@@ -60,11 +59,11 @@ struct CheckResult {
   bool optimality_certified = false;
 };
 
-/// The game the checker replays on. props give the meaning of dfa.propositions() (by name).
+/// The game the checker replays on: the reachable game graph and the task's DFA (its
+/// propositions resolved to task facts; see game::dfa_view).
 struct CheckGame {
   const game::ExplicitGame& game;
-  const ltlf::Dfa& dfa;
-  std::span<const game::Proposition> props;
+  const game::DfaView& dfa;
 };
 
 CheckResult check_strategy(const CheckGame& g, Objective objective, dd::Value claimed,

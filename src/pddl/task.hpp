@@ -44,25 +44,35 @@ struct Effect {
 };
 
 struct Operator {
-  std::string name;               ///< action name, lower-case, e.g. "transit"
-  std::vector<std::string> args;  ///< object names
+  std::string name;                   ///< action name, lower-case, e.g. "transit"
+  std::vector<std::string> args;      ///< object names
   std::vector<Literal> precondition;  ///< conjunction (disjunctions are split into operators)
   std::vector<Effect> effects;
-  std::int64_t cost = 1;          ///< from (increase (total-cost) …); 1 without :action-costs
-  /// "transit(b0,l0,l1)"
+  std::int64_t cost = 1;  ///< from (increase (total-cost) …); 1 without :action-costs
+  /// When the action instance's precondition is a disjunction, it is split into `disjuncts`
+  /// operators with pairwise exclusive preconditions; this is the index of this one.
+  std::uint32_t disjunct = 0;
+  std::uint32_t disjuncts = 1;
+  /// "transit(b0,l0,l1)"; a split operator gets the suffix "[k]" (k = disjunct).
   std::string str() const;
 };
 
 struct Task {
   std::string domain_name;
   std::string problem_name;
-  std::vector<GroundAtom> atoms;      ///< every ground atom that can be true
+  std::vector<GroundAtom> atoms;  ///< every ground atom that can be true
   std::vector<Variable> variables;
-  std::vector<Operator> operators;    ///< in a deterministic order (by action, then arguments)
-  std::vector<std::uint32_t> initial; ///< initial value per variable
+  std::vector<Operator> operators;     ///< in a deterministic order (by action, then arguments)
+  std::vector<std::uint32_t> initial;  ///< initial value per variable
   /// Where each atom lives: atom_var[i], atom_value[i] (the atom holds iff var == value).
   std::vector<std::uint32_t> atom_var;
   std::vector<std::uint32_t> atom_value;
+  /// True atoms of static predicates (never in an effect); compiled away, not in `atoms`.
+  std::vector<GroundAtom> static_atoms;
+  /// Whether the domain uses action costs (then an action without an increase costs 0).
+  bool has_costs = false;
+  /// Non-fatal remarks (e.g. the problem names another domain); library code never prints.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace quasar::pddl

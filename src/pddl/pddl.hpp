@@ -1,0 +1,60 @@
+// quasar::pddl — the PDDL front end: parse a domain and a problem, ground them, synthesise
+// mutex invariants and produce the finite-domain Task (task.hpp).
+//
+// Supported subset (anything else is an Error naming file:line:column):
+//   requirements :strips :typing :negative-preconditions :equality
+//   :disjunctive-preconditions :existential-preconditions :universal-preconditions
+//   :quantified-preconditions :conditional-effects :action-costs :adl (and :numeric-fluents /
+//   :fluents, but numbers may only be used as action costs); constants, `either` types,
+//   type names as static unary predicates in conditions, `=`, `not`, `and`, `or`, `imply`,
+//   `exists`, `forall` in conditions; `and`, `not`, `forall`, `when` in effects;
+//   `(increase (total-cost) EXPR)` where EXPR is a number, a static function term or
+//   + - * / over those, and any enclosing `when` condition is static.
+// See /work/notes/pddl.md for the guarantees on ordering and naming.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+
+#include "pddl/task.hpp"
+
+namespace quasar::pddl {
+
+struct TranslateOptions {
+  /// Values of static functions, overriding (or supplying) the problem's :init values.
+  /// Key: the ground function term without parentheses, lower-case: "weight" for a 0-ary
+  /// function, "cost(l0,l1)" for one with arguments. Unknown function names are an error.
+  std::map<std::string, double> numeric_overrides;
+  /// Keep only operators applicable in the delete relaxation from the initial state and
+  /// only atoms reachable there. Off: every type-consistent instantiation whose static
+  /// conditions hold is kept (the reference's pyperplan grounding, REFERENCE-SEMANTICS §1.2).
+  bool reachability_pruning = true;
+  /// Group atoms into finite-domain variables by mutex invariants. Off: one Boolean
+  /// variable per atom.
+  bool invariant_synthesis = true;
+  /// Keep operators whose effects can never change the state (dropped by default).
+  bool keep_noop_operators = false;
+  /// Upper bound on ground operators (after splitting); exceeded = Error(input).
+  std::uint64_t max_operators = 50'000'000;
+};
+
+/// Reads, parses and translates a domain file and a problem file.
+/// Throws quasar::Error (ErrorKind::io if a file cannot be read, ErrorKind::input for any
+/// syntax or semantic problem, with the file:line:column of the offending token).
+Task translate(const std::string& domain_path, const std::string& problem_path,
+               const TranslateOptions& options = {});
+
+/// The same from texts already in memory; the names are used in error positions.
+Task translate_text(const std::string& domain_text, const std::string& problem_text,
+                    const TranslateOptions& options = {},
+                    const std::string& domain_name = "domain.pddl",
+                    const std::string& problem_name = "problem.pddl");
+
+/// Parses "NAME=VALUE" (as given to --set) into a key of TranslateOptions::numeric_overrides
+/// and its value. NAME is lower-cased and its spaces removed ("cost(l0, l1)" -> "cost(l0,l1)").
+/// Throws Error(usage) on a malformed assignment.
+std::pair<std::string, double> parse_numeric_assignment(const std::string& assignment);
+
+}  // namespace quasar::pddl

@@ -57,6 +57,12 @@ struct Operator {
   std::string str() const;
 };
 
+/// An object of the problem (domain constants included).
+struct Object {
+  std::string name;
+  std::vector<std::string> types;  ///< declared type(s) and all their ancestors, incl. "object"
+};
+
 struct Task {
   std::string domain_name;
   std::string problem_name;
@@ -67,6 +73,8 @@ struct Task {
   /// Where each atom lives: atom_var[i], atom_value[i] (the atom holds iff var == value).
   std::vector<std::uint32_t> atom_var;
   std::vector<std::uint32_t> atom_value;
+  /// Domain constants (declaration order), then problem objects (declaration order).
+  std::vector<Object> objects;
   /// True atoms of static predicates (never in an effect); compiled away, not in `atoms`.
   std::vector<GroundAtom> static_atoms;
   /// Whether the domain uses action costs (then an action without an increase costs 0).

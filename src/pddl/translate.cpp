@@ -69,6 +69,14 @@ class Encoder {
     if (!p_.domain_name.empty() && p_.domain_name != d_.name)
       t.warnings.push_back("problem '" + p_.name + "' names domain '" + p_.domain_name +
                            "', used with domain '" + d_.name + "'");
+    for (const auto& o : p_.objects) {
+      Object ob;
+      ob.name = o.name;
+      for (std::size_t ty = 0; ty < d_.types.size(); ++ty)
+        if (detail::object_has_type(d_, o.type, {static_cast<int>(ty)}))
+          ob.types.push_back(d_.types[ty].name);
+      t.objects.push_back(std::move(ob));
+    }
     for (const auto& [pred, args] : gt_.atoms) t.atoms.push_back(atom(pred, args));
     for (const auto& [pred, args] : gt_.static_true) t.static_atoms.push_back(atom(pred, args));
     choose_variables(t);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -39,6 +40,15 @@ class Dfa {
 
   /// Successor under a letter: label[i] = truth value of propositions()[i].
   std::uint32_t successor(std::uint32_t state, std::span<const bool> label) const;
+  /// Successor under a letter given as a BDD over prop_vars() (a minterm, or any
+  /// non-false set of letters that all lead to the same target); throws usage if the
+  /// letters lead to several targets or the BDD is false.
+  std::uint32_t successor(std::uint32_t state, const dd::Bdd& letter) const;
+  /// Run from the initial state; accepts iff the last state is accepting (the empty word
+  /// ends in the initial state).
+  bool accepts(std::span<const std::vector<bool>> word) const;
+  std::vector<std::uint32_t> accepting_states() const;
+  std::uint32_t num_accepting() const;
 
   // Construction (used by the translators).
   std::uint32_t add_state(bool accepting);
@@ -55,5 +65,29 @@ class Dfa {
   std::vector<std::uint8_t> accepting_;
   std::vector<std::vector<DfaEdge>> edges_;
 };
+
+/// Checks the class invariants (guards over prop_vars only, pairwise disjoint, covering
+/// true, one edge per target, initial state in range); throws Error(internal) if broken.
+void check_dfa(const Dfa& dfa);
+
+/// The unique minimal DFA of the same language (partition refinement on symbolic guards),
+/// states renumbered in breadth-first order from the initial state (= 0), unreachable
+/// states dropped. Same manager and propositions.
+Dfa minimize(const Dfa& dfa);
+
+/// The complement (same states, acceptance flipped; the DFA is complete).
+Dfa complement(const Dfa& dfa);
+
+/// Copy of dfa into another manager; vars[i] is the new kernel variable of
+/// propositions()[i].
+Dfa transfer(const Dfa& dfa, dd::Manager& target, const std::vector<dd::Var>& vars);
+
+/// A shortest word accepted by exactly one of a and b (both over the same kernel
+/// variables, in the same manager), or nullopt if their languages are equal. Letters are
+/// indexed like a.propositions().
+std::optional<std::vector<std::vector<bool>>> distinguishing_word(const Dfa& a, const Dfa& b);
+
+/// True iff no word is accepted by both a and b (product reachability).
+bool intersection_empty(const Dfa& a, const Dfa& b);
 
 }  // namespace quasar::ltlf

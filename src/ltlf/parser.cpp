@@ -1,0 +1,389 @@
+#include "ltlf/parser.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include "common/error.hpp"
+
+namespace quasar::ltlf {
+
+namespace {
+
+enum class Tok {
+  end,
+  lparen,
+  rparen,
+  constant,  // value in `kind` (tt/ff)
+  prop,      // name in `text`
+  prefix,    // kind: not_, next, weak_next, finally, globally
+  equiv,
+  implies,
+  or_,
+  xor_,
+  and_,
+  temporal,  // kind: until, release, weak_until, strong_release
+};
+
+struct Token {
+  Tok tok = Tok::end;
+  Kind kind = Kind::ff;
+  std::string text;  // the source text (for messages) or the proposition name
+  int line = 1;
+  int column = 1;
+};
+
+bool ident_char(unsigned char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '.';
+}
+
+// Printable rendering of arbitrary bytes for error messages.
+std::string show(std::string_view s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
+class Parser {
+ public:
+  Parser(FormulaStore& store, std::string_view text, const ParseOptions& opt)
+      : store_(store), text_(text), opt_(opt) {}
+
+  Formula run() {
+    lex();
+    Formula f = parse_equiv();
+    if (cur().tok != Tok::end)
+      fail(cur(), "unexpected '" + show(cur().text) + "' after a complete formula");
+    return f;
+  }
+
+ private:
+  [[noreturn]] void fail(int line, int column, const std::string& msg) const {
+    throw Error(ErrorKind::input, SourceLoc{opt_.source_name, line, column},
+                "LTLf syntax error: " + msg);
+  }
+  [[noreturn]] void fail(const Token& t, const std::string& msg) const {
+    fail(t.line, t.column, msg);
+  }
+
+  void push(Tok tok, Kind kind, std::string text, int line, int col) {
+    toks_.push_back(Token{tok, kind, std::move(text), line, col});
+  }
+
+  void lex() {
+    std::size_t i = 0;
+    int line = 1;
+    std::size_t line_start = 0;
+    const std::size_t n = text_.size();
+    auto starts = [&](std::string_view s) { return text_.substr(i, s.size()) == s; };
+    while (i < n) {
+      const unsigned char c = static_cast<unsigned char>(text_[i]);
+      const int col = static_cast<int>(i - line_start) + 1;
+      if (c == '\n') {
+        ++i;
+        ++line;
+        line_start = i;
+        continue;
+      }
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+        ++i;
+        continue;
+      }
+      auto sym = [&](std::string_view s, Tok tok, Kind kind = Kind::ff) {
+        push(tok, kind, std::string(s), line, col);
+        i += s.size();
+      };
+      if (c == '(') {
+        sym("(", Tok::lparen);
+        continue;
+      }
+      if (c == ')') {
+        sym(")", Tok::rparen);
+        continue;
+      }
+      if (starts("<->")) {
+        sym("<->", Tok::equiv);
+        continue;
+      }
+      if (starts("<=>")) {
+        sym("<=>", Tok::equiv);
+        continue;
+      }
+      if (starts("<-->")) {
+        sym("<-->", Tok::equiv);
+        continue;
+      }
+      if (starts("<>")) {
+        sym("<>", Tok::prefix, Kind::finally);
+        continue;
+      }
+      if (starts("[]")) {
+        sym("[]", Tok::prefix, Kind::globally);
+        continue;
+      }
+      if (starts("-->")) {
+        sym("-->", Tok::implies);
+        continue;
+      }
+      if (starts("->")) {
+        sym("->", Tok::implies);
+        continue;
+      }
+      if (starts("=>")) {
+        sym("=>", Tok::implies);
+        continue;
+      }
+      if (starts("||")) {
+        sym("||", Tok::or_);
+        continue;
+      }
+      if (starts("\\/")) {
+        sym("\\/", Tok::or_);
+        continue;
+      }
+      if (c == '|') {
+        sym("|", Tok::or_);
+        continue;
+      }
+      if (starts("&&")) {
+        sym("&&", Tok::and_);
+        continue;
+      }
+      if (starts("/\\")) {
+        sym("/\\", Tok::and_);
+        continue;
+      }
+      if (c == '&') {
+        sym("&", Tok::and_);
+        continue;
+      }
+      if (c == '^') {
+        sym("^", Tok::xor_);
+        continue;
+      }
+      if (c == '!' || c == '~') {
+        sym(std::string_view(&text_[i], 1), Tok::prefix, Kind::not_);
+        continue;
+      }
+      if (c == '"') {
+        std::string name;
+        std::size_t j = i + 1;
+        bool closed = false;
+        while (j < n) {
+          char d = text_[j];
+          if (d == '\\' && j + 1 < n) {
+            name += text_[j + 1];
+            j += 2;
+            continue;
+          }
+          if (d == '"') {
+            closed = true;
+            break;
+          }
+          if (d == '\n') break;
+          name += d;
+          ++j;
+        }
+        if (!closed)
+          fail(line, col, "unterminated quoted proposition '" + show(text_.substr(i, 20)) + "'");
+        if (name.empty()) fail(line, col, "empty quoted proposition '\"\"'");
+        push(Tok::prop, Kind::ap, std::move(name), line, col);
+        i = j + 1;
+        continue;
+      }
+      if (ident_char(c)) {
+        std::size_t j = i;
+        while (j < n && ident_char(static_cast<unsigned char>(text_[j]))) ++j;
+        std::string word(text_.substr(i, j - i));
+        i = j;
+        if (word == "true" || word == "tt" || word == "1") {
+          push(Tok::constant, Kind::tt, word, line, col);
+        } else if (word == "false" || word == "ff" || word == "0") {
+          push(Tok::constant, Kind::ff, word, line, col);
+        } else if (word == "xor") {
+          push(Tok::xor_, Kind::ff, word, line, col);
+        } else if (word == "U") {
+          push(Tok::temporal, Kind::until, word, line, col);
+        } else if (word == "R" || word == "V") {
+          push(Tok::temporal, Kind::release, word, line, col);
+        } else if (word == "W") {
+          push(Tok::temporal, Kind::weak_until, word, line, col);
+        } else if (word == "M") {
+          push(Tok::temporal, Kind::strong_release, word, line, col);
+        } else if (word == "WX") {
+          push(Tok::prefix, Kind::weak_next, word, line, col);
+        } else if (std::all_of(word.begin(), word.end(), [](char d) {
+                     return d == 'F' || d == 'G' || d == 'X' || d == 'N';
+                   })) {
+          for (std::size_t k = 0; k < word.size(); ++k) {
+            const char d = word[k];
+            Kind kind = d == 'F' ? Kind::finally : d == 'G' ? Kind::globally : Kind::weak_next;
+            std::string t(1, d);
+            if (d == 'X') {
+              kind = opt_.weak_x ? Kind::weak_next : Kind::next;
+              // X[!] (strong) and X[] (weak) directly after the last letter of the run.
+              if (k + 1 == word.size()) {
+                if (text_.substr(i, 3) == "[!]") {
+                  kind = Kind::next;
+                  t = "X[!]";
+                  i += 3;
+                } else if (text_.substr(i, 2) == "[]") {
+                  kind = Kind::weak_next;
+                  t = "X[]";
+                  i += 2;
+                }
+              }
+            }
+            push(Tok::prefix, kind, t, line, col + static_cast<int>(k));
+          }
+        } else {
+          push(Tok::prop, Kind::ap, word, line, col);
+        }
+        continue;
+      }
+      fail(line, col, "unexpected character '" + show(text_.substr(i, 1)) + "'");
+    }
+    const int col = static_cast<int>(n - line_start) + 1;
+    push(Tok::end, Kind::ff, "end of input", line, col);
+  }
+
+  const Token& cur() const { return toks_[pos_]; }
+  void advance() {
+    if (pos_ + 1 < toks_.size()) ++pos_;
+  }
+
+  void enter() {
+    if (++depth_ > opt_.max_depth)
+      fail(cur(), "formula nested deeper than " + std::to_string(opt_.max_depth) + " levels");
+  }
+
+  Formula parse_equiv() {
+    enter();
+    Formula lhs = parse_implies();
+    if (cur().tok == Tok::equiv) {
+      advance();
+      Formula rhs = parse_equiv();
+      lhs = store_.equiv(lhs, rhs);
+    }
+    --depth_;
+    return lhs;
+  }
+
+  Formula parse_implies() {
+    Formula lhs = parse_or();
+    if (cur().tok == Tok::implies) {
+      advance();
+      enter();
+      Formula rhs = parse_implies();
+      --depth_;
+      lhs = store_.implies(lhs, rhs);
+    }
+    return lhs;
+  }
+
+  Formula parse_or() {
+    std::vector<Formula> ops{parse_xor()};
+    while (cur().tok == Tok::or_) {
+      advance();
+      ops.push_back(parse_xor());
+    }
+    return ops.size() == 1 ? ops[0] : store_.or_(std::move(ops));
+  }
+
+  Formula parse_xor() {
+    Formula lhs = parse_and();
+    while (cur().tok == Tok::xor_) {
+      advance();
+      lhs = store_.xor_(lhs, parse_and());
+    }
+    return lhs;
+  }
+
+  Formula parse_and() {
+    std::vector<Formula> ops{parse_temporal()};
+    while (cur().tok == Tok::and_) {
+      advance();
+      ops.push_back(parse_temporal());
+    }
+    return ops.size() == 1 ? ops[0] : store_.and_(std::move(ops));
+  }
+
+  Formula parse_temporal() {
+    Formula lhs = parse_prefix();
+    if (cur().tok == Tok::temporal) {
+      Kind k = cur().kind;
+      advance();
+      enter();
+      Formula rhs = parse_temporal();
+      --depth_;
+      lhs = store_.make(k, {lhs, rhs});
+    }
+    return lhs;
+  }
+
+  Formula parse_prefix() {
+    if (cur().tok == Tok::prefix) {
+      Kind k = cur().kind;
+      advance();
+      enter();
+      Formula a = parse_prefix();
+      --depth_;
+      return store_.make(k, {a});
+    }
+    return parse_primary();
+  }
+
+  Formula parse_primary() {
+    const Token& t = cur();
+    switch (t.tok) {
+      case Tok::constant: {
+        Formula f = t.kind == Kind::tt ? store_.tt() : store_.ff();
+        advance();
+        return f;
+      }
+      case Tok::prop: {
+        Formula f = store_.ap(t.text);
+        advance();
+        return f;
+      }
+      case Tok::lparen: {
+        const Token open = t;
+        advance();
+        if (cur().tok == Tok::rparen) fail(cur(), "empty parentheses '()'");
+        Formula f = parse_equiv();
+        if (cur().tok != Tok::rparen)
+          fail(cur(), "expected ')' to close the '(' at column " + std::to_string(open.column) +
+                          ", found '" + show(cur().text) + "'");
+        advance();
+        return f;
+      }
+      default:
+        fail(t, "expected a formula, found '" + show(t.text) + "'");
+    }
+  }
+
+  FormulaStore& store_;
+  std::string_view text_;
+  const ParseOptions& opt_;
+  std::vector<Token> toks_;
+  std::size_t pos_ = 0;
+  std::size_t depth_ = 0;
+};
+
+}  // namespace
+
+Formula parse(FormulaStore& store, std::string_view text, const ParseOptions& options) {
+  Parser p(store, text, options);
+  return p.run();
+}
+
+}  // namespace quasar::ltlf

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,74 @@ struct Arena {
   /// Human-intervention bound K: a counter in the state, decremented by every human move;
   /// no bound when empty (alternating requires one).
   std::optional<std::uint32_t> human_bound;
+
+  /// Number of values per game-state variable: the task's variables, plus the counter
+  /// (K + 1 values) when there is a human bound. Same layout as ExplicitGame::state_values.
+  std::vector<std::uint32_t> state_domain_sizes() const;
+  /// The initial game state (task initial values, plus k = K).
+  std::vector<std::uint32_t> initial_state() const;
+  /// Cost of robot operator `op` (index into task.operators).
+  std::int64_t cost(std::uint32_t op) const { return task.operators.at(op).cost; }
 };
+
+/// Which operators belong to the human: an operator is the human's iff its action name
+/// starts with one of `prefixes` or equals one of `names` (case-insensitive). Default: the
+/// prefix "human".
+struct HumanRule {
+  std::vector<std::string> prefixes{"human"};
+  std::vector<std::string> names;
+  bool is_human(const std::string& action_name) const;
+};
+
+struct ArenaOptions {
+  HumanRule human;
+  TurnModel turns = TurnModel::reactive;
+  std::optional<std::uint32_t> human_bound;
+  /// Every robot operator costs 1 (the reference's plain min-max / cooperative games);
+  /// the operators' own costs otherwise.
+  bool unit_costs = false;
+};
+
+/// Splits the task's operators into robot and human ones and records the turn model.
+/// Throws Error(usage) for the alternating model without a bound, and Error(input) when
+/// the task has no robot operator.
+Arena make_arena(pddl::Task task, const ArenaOptions& options = {});
+
+const char* turn_model_name(TurnModel t);
+/// "reactive" | "sequential" | "alternating"; throws Error(usage) otherwise.
+TurnModel parse_turn_model(const std::string& s);
+
+// --- atomic propositions ----------------------------------------------------------------
+
+/// Short names for atoms: alias -> atom spelling ("p01" -> "on(b0,l1)").
+using AliasTable = std::map<std::string, std::string>;
+
+/// Parses "NAME=ATOM" (as given to --alias); throws Error(usage) when malformed.
+std::pair<std::string, std::string> parse_alias(const std::string& spec);
+
+/// The reference's propositions: pIJ ≡ on(bI,lJ) for every atom on(bI,lJ) of the task
+/// whose box and location numbers are single digits (the reference's parser reads one
+/// digit each, REFERENCE-SEMANTICS.md §1.5).
+AliasTable reference_aliases(const pddl::Task& task);
+
+/// The canonical spelling of an atom: "on(b0,l1)"; a 0-ary atom is its predicate name.
+std::string atom_name(const pddl::GroundAtom& atom);
+/// "transit(b0,l0,l1)".
+std::string operator_name(const pddl::Operator& op);
+
+/// Resolves an atomic proposition written in a formula: an alias name, or a ground atom
+/// spelled `on(b0,l1)`, `on(b0, l1)` or `(on b0 l1)` (case-insensitive). Throws
+/// Error(input) naming the closest atoms / aliases when nothing matches.
+Proposition resolve_proposition(const pddl::Task& task, const std::string& name,
+                                const AliasTable& aliases = {});
+
+/// True iff proposition p holds in game state `state` (task variables first).
+inline bool holds(const Proposition& p, std::span<const std::uint32_t> state) {
+  return state[p.var] == p.value;
+}
+
+/// The true ground atoms of a state (the state's label in the reference's sense is the
+/// subset of these that a task mentions), as indices into task.atoms.
+std::vector<std::uint32_t> true_atoms(const pddl::Task& task, std::span<const std::uint32_t> state);
 
 }  // namespace quasar::game

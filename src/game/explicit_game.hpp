@@ -12,10 +12,17 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <span>
 #include <vector>
 
+#include "common/limits.hpp"
 #include "game/arena.hpp"
+
+namespace quasar::ltlf {
+class Dfa;
+}
 
 namespace quasar::game {
 
@@ -30,7 +37,9 @@ struct GameGraph {
   std::vector<std::uint32_t> resp_target;
   std::vector<std::uint32_t> resp_op;
 
-  std::uint32_t num_states() const { return choice_begin.empty() ? 0 : std::uint32_t(choice_begin.size() - 1); }
+  std::uint32_t num_states() const {
+    return choice_begin.empty() ? 0 : std::uint32_t(choice_begin.size() - 1);
+  }
   std::uint32_t num_choices() const { return std::uint32_t(choice_op.size()); }
   /// Edges as the reference counts them: Σ over choices of the number of responses.
   std::uint64_t num_edges() const { return resp_target.size(); }
@@ -55,5 +64,49 @@ struct ProductGame {
   std::vector<std::uint8_t> accepting;
   std::uint64_t num_accepting() const;
 };
+
+/// The edge count as the reference reports it (REFERENCE-SEMANTICS.md §2.1 `ecount`).
+/// Reactive/sequential: graph.num_edges(). Alternating (§2.6): per state, one edge per
+/// robot choice plus one per human move — the human's moves appear among the responses of
+/// every robot choice in the CSR graph (the human intervenes instead of whatever the robot
+/// chose), but the reference counts each once.
+std::uint64_t reference_edges(const GameGraph& graph, TurnModel turns);
+
+struct ExploreOptions {
+  Deadline deadline;
+  /// Stop with Error(memory_limit) beyond this many states (0 = no limit).
+  std::uint64_t max_states = 0;
+  Progress* progress = nullptr;
+};
+
+/// Forward BFS of the arena's game from its initial state (state 0). States are numbered
+/// in BFS order; choices follow the order of arena.robot_ops, responses the pass first and
+/// then arena.human_ops order. Turn models as in arena.hpp; with a human bound the human
+/// moves only while k > 0 and each move decrements k.
+ExplicitGame explore(const Arena& arena, const ExploreOptions& options = {});
+
+/// What the product needs of a DFA: its size, initial and accepting states, the
+/// propositions it reads (resolved to task facts) and its transition function on letters
+/// (label[i] = truth of props[i]). Lets the product be built without the ltlf module.
+struct DfaView {
+  std::uint32_t num_states = 0;
+  std::uint32_t initial = 0;
+  std::vector<std::uint8_t> accepting;  ///< size num_states
+  std::vector<Proposition> props;
+  std::function<std::uint32_t(std::uint32_t, std::span<const bool>)> step;
+};
+
+/// View of an ltlf::Dfa: its propositions resolved against the arena's task (aliases
+/// first, then atom spellings; Error(input) naming the closest atoms when one is unknown).
+DfaView dfa_view(const ltlf::Dfa& dfa, const pddl::Task& task, const AliasTable& aliases = {});
+
+/// The reachable product of a game with a DFA (BFS from (game.initial, dfa.initial)).
+/// DFA steps are cached per (DFA state, label) since labels take few distinct values.
+ProductGame build_product(const ExplicitGame& game, const DfaView& dfa,
+                          const ExploreOptions& options = {});
+
+/// Label of a game state under a list of propositions.
+std::vector<bool> label_of(const ExplicitGame& game, std::uint32_t state,
+                           std::span<const Proposition> props);
 
 }  // namespace quasar::game

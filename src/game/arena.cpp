@@ -1,0 +1,240 @@
+// Arena construction, turn-model names, and atomic-proposition resolution.
+#include "game/arena.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <unordered_map>
+
+#include "common/error.hpp"
+
+namespace quasar::game {
+
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool starts_with_ci(const std::string& s, const std::string& prefix) {
+  if (prefix.size() > s.size()) return false;
+  for (std::size_t i = 0; i < prefix.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(s[i])) !=
+        std::tolower(static_cast<unsigned char>(prefix[i])))
+      return false;
+  return true;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+// "on(b0, l1)", "(on b0 l1)", "ON(B0,L1)" -> "on(b0,l1)"; anything else lower-cased and
+// stripped of blanks.
+std::string canonical_atom_spelling(const std::string& raw) {
+  std::string s;
+  for (char c : raw) s += std::isspace(static_cast<unsigned char>(c)) ? ' ' : c;
+  s = lower(s);
+  // Trim.
+  auto b = s.find_first_not_of(' ');
+  if (b == std::string::npos) return "";
+  s = s.substr(b, s.find_last_not_of(' ') - b + 1);
+  if (s.front() == '(' && s.back() == ')') {  // PDDL spelling
+    std::vector<std::string> words;
+    std::string w;
+    for (char c : s.substr(1, s.size() - 2)) {
+      if (c == ' ') {
+        if (!w.empty()) words.push_back(w), w.clear();
+      } else {
+        w += c;
+      }
+    }
+    if (!w.empty()) words.push_back(w);
+    if (words.empty()) return s;
+    std::string out = words[0];
+    if (words.size() > 1) {
+      out += '(';
+      for (std::size_t i = 1; i < words.size(); ++i) out += (i > 1 ? "," : "") + words[i];
+      out += ')';
+    }
+    return out;
+  }
+  std::string out;
+  for (char c : s)
+    if (c != ' ') out += c;
+  if (out.size() > 2 && out.ends_with("()")) out.resize(out.size() - 2);
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> Arena::state_domain_sizes() const {
+  std::vector<std::uint32_t> sizes;
+  sizes.reserve(task.variables.size() + 1);
+  for (const auto& v : task.variables) sizes.push_back(static_cast<std::uint32_t>(v.values.size()));
+  if (human_bound) sizes.push_back(*human_bound + 1);
+  return sizes;
+}
+
+std::vector<std::uint32_t> Arena::initial_state() const {
+  std::vector<std::uint32_t> s = task.initial;
+  if (human_bound) s.push_back(*human_bound);
+  return s;
+}
+
+bool HumanRule::is_human(const std::string& action_name) const {
+  for (const auto& p : prefixes)
+    if (starts_with_ci(action_name, p)) return true;
+  for (const auto& n : names)
+    if (lower(n) == lower(action_name)) return true;
+  return false;
+}
+
+Arena make_arena(pddl::Task task, const ArenaOptions& options) {
+  if (options.turns == TurnModel::alternating && !options.human_bound)
+    throw Error(ErrorKind::usage,
+                "the alternating turn model needs a human bound (--human-bound K)");
+  if (task.initial.size() != task.variables.size())
+    throw Error(ErrorKind::internal, "task: initial state size differs from the variable count");
+  Arena arena;
+  for (std::uint32_t i = 0; i < task.operators.size(); ++i) {
+    if (options.human.is_human(task.operators[i].name))
+      arena.human_ops.push_back(i);
+    else
+      arena.robot_ops.push_back(i);
+    if (options.unit_costs) task.operators[i].cost = 1;
+  }
+  if (arena.robot_ops.empty())
+    throw Error(ErrorKind::input,
+                "the task has no robot operator (every ground operator is the human's)");
+  arena.task = std::move(task);
+  arena.turns = options.turns;
+  arena.human_bound = options.human_bound;
+  return arena;
+}
+
+const char* turn_model_name(TurnModel t) {
+  switch (t) {
+    case TurnModel::reactive:
+      return "reactive";
+    case TurnModel::sequential:
+      return "sequential";
+    case TurnModel::alternating:
+      return "alternating";
+  }
+  return "?";
+}
+
+TurnModel parse_turn_model(const std::string& s) {
+  std::string l = lower(s);
+  if (l == "reactive") return TurnModel::reactive;
+  if (l == "sequential") return TurnModel::sequential;
+  if (l == "alternating") return TurnModel::alternating;
+  throw Error(ErrorKind::usage,
+              "unknown turn model '" + s + "' (expected reactive, sequential or alternating)");
+}
+
+std::pair<std::string, std::string> parse_alias(const std::string& spec) {
+  auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+    throw Error(ErrorKind::usage, "alias '" + spec + "' is not of the form NAME=ATOM");
+  std::string name = spec.substr(0, eq);
+  std::string atom = spec.substr(eq + 1);
+  auto trim = [](std::string x) {
+    auto b = x.find_first_not_of(" \t");
+    if (b == std::string::npos) return std::string();
+    return x.substr(b, x.find_last_not_of(" \t") - b + 1);
+  };
+  name = trim(name);
+  atom = trim(atom);
+  if (name.empty() || atom.empty())
+    throw Error(ErrorKind::usage, "alias '" + spec + "' is not of the form NAME=ATOM");
+  return {lower(name), atom};
+}
+
+std::string atom_name(const pddl::GroundAtom& atom) {
+  if (atom.args.empty()) return atom.predicate;
+  std::string s = atom.predicate + '(';
+  for (std::size_t i = 0; i < atom.args.size(); ++i) s += (i ? "," : "") + atom.args[i];
+  return s + ')';
+}
+
+std::string operator_name(const pddl::Operator& op) {
+  std::string s = op.name + '(';
+  for (std::size_t i = 0; i < op.args.size(); ++i) s += (i ? "," : "") + op.args[i];
+  return s + ')';
+}
+
+AliasTable reference_aliases(const pddl::Task& task) {
+  AliasTable table;
+  auto single_digit = [](const std::string& obj, char prefix) -> int {
+    if (obj.size() != 2 || obj[0] != prefix || !std::isdigit(static_cast<unsigned char>(obj[1])))
+      return -1;
+    return obj[1] - '0';
+  };
+  for (const auto& a : task.atoms) {
+    if (a.predicate != "on" || a.args.size() != 2) continue;
+    int b = single_digit(a.args[0], 'b');
+    int l = single_digit(a.args[1], 'l');
+    if (b < 0 || l < 0) continue;
+    table["p" + std::to_string(b) + std::to_string(l)] = atom_name(a);
+  }
+  return table;
+}
+
+Proposition resolve_proposition(const pddl::Task& task, const std::string& name,
+                                const AliasTable& aliases) {
+  if (task.atom_var.size() != task.atoms.size() || task.atom_value.size() != task.atoms.size())
+    throw Error(ErrorKind::internal, "task: atom_var/atom_value do not cover the atoms");
+  std::string key = lower(name);
+  std::string target = name;
+  for (const auto& [alias, atom] : aliases)
+    if (lower(alias) == key) {
+      target = atom;
+      break;
+    }
+  std::string want = canonical_atom_spelling(target);
+  for (std::uint32_t i = 0; i < task.atoms.size(); ++i)
+    if (atom_name(task.atoms[i]) == want)
+      return Proposition{name, task.atom_var[i], task.atom_value[i]};
+
+  // Nothing matched: name the closest atoms and aliases.
+  std::vector<std::pair<std::size_t, std::string>> cands;
+  for (const auto& a : task.atoms) {
+    std::string n = atom_name(a);
+    cands.emplace_back(edit_distance(want, n), n);
+  }
+  for (const auto& [alias, atom] : aliases)
+    cands.emplace_back(edit_distance(key, lower(alias)), alias + " (= " + atom + ")");
+  std::stable_sort(cands.begin(), cands.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::string msg = "unknown atomic proposition '" + name + "'";
+  if (target != name) msg += " (alias of '" + target + "')";
+  msg += ": no ground atom of the task is spelled '" + want + "'";
+  if (!cands.empty()) {
+    msg += "; closest: ";
+    for (std::size_t i = 0; i < std::min<std::size_t>(3, cands.size()); ++i)
+      msg += (i ? ", " : "") + cands[i].second;
+  }
+  throw Error(ErrorKind::input, msg);
+}
+
+std::vector<std::uint32_t> true_atoms(const pddl::Task& task,
+                                      std::span<const std::uint32_t> state) {
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t i = 0; i < task.atoms.size(); ++i)
+    if (state[task.atom_var[i]] == task.atom_value[i]) out.push_back(i);
+  return out;
+}
+
+}  // namespace quasar::game

@@ -1,0 +1,218 @@
+#include "game/compiled_ops.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
+#include "common/error.hpp"
+
+namespace quasar::game::detail {
+
+namespace {
+constexpr std::uint32_t kLeaf = 0xffffffffu;
+}
+
+CompiledOps::CompiledOps(const pddl::Task& task, std::span<const std::uint32_t> ops,
+                         std::span<const std::uint32_t> domain) {
+  local_of_.assign(task.operators.size(), kNone);
+  auto check_lit = [&](const pddl::Literal& l, const pddl::Operator& op) {
+    if (l.var >= domain.size() || l.value >= domain[l.var])
+      throw Error(ErrorKind::internal,
+                  "task: operator " + op.name + " refers to a variable value out of range");
+  };
+  for (std::uint32_t op : ops) {
+    const pddl::Operator& o = task.operators.at(op);
+    std::uint32_t local = static_cast<std::uint32_t>(task_index_.size());
+    task_index_.push_back(op);
+    local_of_[op] = local;
+    pre_begin_.push_back(static_cast<std::uint32_t>(pre_.size()));
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pos;
+    for (const auto& l : o.precondition) {
+      check_lit(l, o);
+      pre_.push_back({l.var, l.value, l.positive});
+      if (l.positive) pos.emplace_back(l.var, l.value);
+    }
+    std::sort(pos.begin(), pos.end());
+    pos.erase(std::unique(pos.begin(), pos.end()), pos.end());
+    pos_.push_back(std::move(pos));
+    eff_begin_.push_back(static_cast<std::uint32_t>(eff_.size()));
+    for (const auto& e : o.effects) {
+      if (e.var >= domain.size() || e.value >= domain[e.var])
+        throw Error(ErrorKind::internal,
+                    "task: operator " + o.name + " assigns a value out of range");
+      Eff f{static_cast<std::uint32_t>(cond_.size()), 0, e.var, e.value};
+      for (const auto& c : e.condition) {
+        check_lit(c, o);
+        cond_.push_back({c.var, c.value, c.positive});
+      }
+      f.cond_end = static_cast<std::uint32_t>(cond_.size());
+      eff_.push_back(f);
+    }
+  }
+  pre_begin_.push_back(static_cast<std::uint32_t>(pre_.size()));
+  eff_begin_.push_back(static_cast<std::uint32_t>(eff_.size()));
+
+  std::vector<std::uint32_t> all(task_index_.size());
+  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+  root_ = build(std::move(all), 0, domain);
+}
+
+std::uint32_t CompiledOps::build(std::vector<std::uint32_t> local_ops, std::uint32_t var_from,
+                                 std::span<const std::uint32_t> domain) {
+  if (local_ops.empty()) return kNone;
+  // Immediate ops: no positive literal on a variable >= var_from.
+  std::vector<std::uint32_t> imm, rest;
+  std::uint32_t switch_var = kLeaf;
+  for (std::uint32_t op : local_ops) {
+    const auto& pos = pos_[op];
+    auto it = std::lower_bound(pos.begin(), pos.end(), std::make_pair(var_from, 0u));
+    if (it == pos.end()) {
+      imm.push_back(op);
+    } else {
+      rest.push_back(op);
+      switch_var = std::min(switch_var, it->first);
+    }
+  }
+  std::uint32_t id = static_cast<std::uint32_t>(nodes_.size());
+  nodes_.push_back(Node{kLeaf, static_cast<std::uint32_t>(node_ops_.size()), 0, kNone, kNone});
+  node_ops_.insert(node_ops_.end(), imm.begin(), imm.end());
+  nodes_[id].imm_end = static_cast<std::uint32_t>(node_ops_.size());
+  if (rest.empty()) return id;
+
+  std::vector<std::vector<std::uint32_t>> by_value(domain[switch_var]);
+  std::vector<std::uint32_t> dontcare;
+  for (std::uint32_t op : rest) {
+    const auto& pos = pos_[op];
+    auto it = std::lower_bound(pos.begin(), pos.end(), std::make_pair(switch_var, 0u));
+    if (it != pos.end() && it->first == switch_var)
+      by_value[it->second].push_back(op);
+    else
+      dontcare.push_back(op);
+  }
+  std::uint32_t child_begin = static_cast<std::uint32_t>(children_.size());
+  children_.resize(children_.size() + by_value.size(), kNone);
+  nodes_[id].var = switch_var;
+  nodes_[id].child_begin = child_begin;
+  for (std::uint32_t v = 0; v < by_value.size(); ++v) {
+    std::uint32_t c = build(std::move(by_value[v]), switch_var + 1, domain);
+    children_[child_begin + v] = c;
+  }
+  std::uint32_t dc = build(std::move(dontcare), switch_var + 1, domain);
+  nodes_[id].dontcare = dc;
+  return id;
+}
+
+bool CompiledOps::holds_local(std::uint32_t local, std::span<const std::uint32_t> state) const {
+  for (std::uint32_t i = pre_begin_[local], e = pre_begin_[local + 1]; i < e; ++i) {
+    const Lit& l = pre_[i];
+    if ((state[l.var] == l.value) != l.positive) return false;
+  }
+  return true;
+}
+
+void CompiledOps::visit(std::uint32_t node, std::span<const std::uint32_t> state,
+                        std::vector<std::uint32_t>& out) const {
+  while (node != kNone) {
+    const Node& n = nodes_[node];
+    for (std::uint32_t i = n.imm_begin; i < n.imm_end; ++i)
+      if (holds_local(node_ops_[i], state)) out.push_back(task_index_[node_ops_[i]]);
+    if (n.var == kLeaf) return;
+    std::uint32_t c = children_[n.child_begin + state[n.var]];
+    if (c != kNone) visit(c, state, out);
+    node = n.dontcare;  // tail position: loop instead of recursing
+  }
+}
+
+void CompiledOps::applicable(std::span<const std::uint32_t> state,
+                             std::vector<std::uint32_t>& out) const {
+  std::size_t first = out.size();
+  visit(root_, state, out);
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+}
+
+bool CompiledOps::holds(std::uint32_t op, std::span<const std::uint32_t> state) const {
+  return holds_local(local_of_[op], state);
+}
+
+void CompiledOps::apply(std::uint32_t op, std::span<const std::uint32_t> state,
+                        std::span<std::uint32_t> out) const {
+  std::copy(state.begin(), state.end(), out.begin());
+  std::uint32_t local = local_of_[op];
+  for (std::uint32_t i = eff_begin_[local], e = eff_begin_[local + 1]; i < e; ++i) {
+    const Eff& f = eff_[i];
+    bool fire = true;
+    for (std::uint32_t c = f.cond_begin; c < f.cond_end && fire; ++c)
+      fire = (state[cond_[c].var] == cond_[c].value) == cond_[c].positive;
+    if (fire) out[f.var] = f.value;
+  }
+}
+
+// --- StateStore ----------------------------------------------------------------------
+
+StateStore::StateStore(std::span<const std::uint32_t> domain) {
+  std::uint32_t word = 0, used = 0;
+  for (std::uint32_t size : domain) {
+    std::uint32_t b = size <= 1 ? 0 : static_cast<std::uint32_t>(std::bit_width(size - 1));
+    if (used + b > 64) {
+      ++word;
+      used = 0;
+    }
+    word_of_.push_back(word);
+    shift_.push_back(used);
+    used += b;
+    bits_ += b;
+  }
+  words_ = word + 1;
+  scratch_.resize(words_);
+  slots_.assign(1024, 0);
+}
+
+std::uint64_t StateStore::hash(const std::uint64_t* w) const {
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (std::uint32_t i = 0; i < words_; ++i) {
+    h ^= w[i] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    h *= 0xff51afd7ed558ccdull;
+  }
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  h ^= h >> 33;
+  return h;
+}
+
+void StateStore::grow() {
+  std::vector<std::uint32_t> bigger(slots_.size() * 2, 0);
+  std::size_t mask = bigger.size() - 1;
+  for (std::uint32_t id = 0; id < count_; ++id) {
+    std::size_t p = hash(&packed_[std::size_t(id) * words_]) & mask;
+    while (bigger[p] != 0) p = (p + 1) & mask;
+    bigger[p] = id + 1;
+  }
+  slots_.swap(bigger);
+}
+
+std::uint32_t StateStore::intern(std::span<const std::uint32_t> values, bool& inserted) {
+  std::fill(scratch_.begin(), scratch_.end(), 0);
+  for (std::size_t v = 0; v < values.size(); ++v)
+    scratch_[word_of_[v]] |= std::uint64_t(values[v]) << shift_[v];
+  std::size_t mask = slots_.size() - 1;
+  std::size_t p = hash(scratch_.data()) & mask;
+  while (true) {
+    std::uint32_t s = slots_[p];
+    if (s == 0) break;
+    const std::uint64_t* w = &packed_[std::size_t(s - 1) * words_];
+    if (std::memcmp(w, scratch_.data(), words_ * sizeof(std::uint64_t)) == 0) {
+      inserted = false;
+      return s - 1;
+    }
+    p = (p + 1) & mask;
+  }
+  if (count_ == 0xfffffffeu) throw Error(ErrorKind::memory_limit, "more than 2^32-2 game states");
+  std::uint32_t id = count_++;
+  packed_.insert(packed_.end(), scratch_.begin(), scratch_.end());
+  slots_[p] = id + 1;
+  if (std::size_t(count_) * 2 > slots_.size()) grow();
+  inserted = true;
+  return id;
+}
+
+}  // namespace quasar::game::detail

@@ -108,11 +108,12 @@ class Synthesizer {
       queue.pop_front();
       ++checked;
       std::vector<Candidate> refinements;
-      if (!check(c, &refinements)) {
-        if (c.parts.size() < kMaxParts)
-          for (auto& r : refinements) push(std::move(r));
-        continue;
-      }
+      bool valid = check(c, &refinements);
+      // Refine also when valid: an add that is safe only because the group has no other
+      // possibly-true atom yet may still belong to a larger invariant (e.g. {q} -> {p, q}).
+      if (c.parts.size() < kMaxParts)
+        for (auto& r : refinements) push(std::move(r));
+      if (!valid) continue;
       bool any = false;
       for (auto& g : groups_) {
         if (g.atoms.size() < 2) continue;
@@ -247,22 +248,22 @@ class Synthesizer {
             if (!x.add && x.atom == b && subset(x.cond, ctx)) return true;
           return false;
         };
-        bool safe = true;
-        if (ds.size() == 1) {
-          safe = deleted(ds[0]);
-        } else {
-          for (int b : groups_[g].atoms) {
-            if (b == e.atom) continue;
-            if (std::binary_search(ctx.begin(), ctx.end(), lit_of(b, true)) || deleted(b)) continue;
-            safe = false;
-            break;
-          }
+        // Balanced (as in Fast Downward): a group atom that must hold is deleted.
+        if (ds.size() == 1 && deleted(ds[0])) continue;
+        bool safe = ds.empty();  // otherwise ds[0] stays true beside the added atom
+        for (int b : groups_[g].atoms) {
+          if (!safe) break;
+          if (b == e.atom) continue;
+          if (std::binary_search(ctx.begin(), ctx.end(), lit_of(b, true)) || deleted(b)) continue;
+          safe = false;
+        }
+        if (refinements->empty()) {
+          std::vector<int> key = groups_[g].key;
+          for (const auto& x : op.effects)
+            if (!x.add && subset(x.cond, ctx) && !has_pred(c, gt_.atoms[x.atom].first))
+              extend(c, x.atom, key, refinements);
         }
         if (safe) continue;
-        std::vector<int> key = groups_[g].key;
-        for (const auto& x : op.effects)
-          if (!x.add && subset(x.cond, ctx) && !has_pred(c, gt_.atoms[x.atom].first))
-            extend(c, x.atom, key, refinements);
         return false;
       }
     }

@@ -808,7 +808,9 @@ Problem parse_problem(const std::string& text, const std::string& file, const Do
         pr.init_values[key] = v;
         continue;
       }
-      if (h == "not" || h == "at")
+      double when = 0;
+      if (h == "not" || (h == "at" && p.predicate_index(h) < 0 && a.items.size() == 3 &&
+                         !a.items[1].is_list && is_number(a.items[1].text, &when)))
         fail(file, a.items[0], "'" + h + "' is not supported in :init (closed-world atoms only)");
       if (p.predicate_index(h) < 0 && p.type_index(h) >= 0)
         fail(file, a.items[0], "type '" + h + "' cannot be used as an atom in :init");

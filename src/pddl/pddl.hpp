@@ -18,6 +18,7 @@
 #include <string>
 #include <utility>
 
+#include "common/error.hpp"
 #include "pddl/task.hpp"
 
 namespace quasar::pddl {

@@ -375,8 +375,9 @@ Task translate_text(const std::string& domain_text, const std::string& problem_t
 
 Task translate(const std::string& domain_path, const std::string& problem_path,
                const TranslateOptions& options) {
-  return translate_text(read_file(domain_path), read_file(problem_path), options, domain_path,
-                        problem_path);
+  const std::string domain = read_file(domain_path);  // domain first: its error comes first
+  const std::string problem = read_file(problem_path);
+  return translate_text(domain, problem, options, domain_path, problem_path);
 }
 
 std::pair<std::string, double> parse_numeric_assignment(const std::string& assignment) {

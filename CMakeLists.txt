@@ -53,7 +53,8 @@ quasar_module(io quasar_play nlohmann_json::nlohmann_json)
 file(GLOB _cli_srcs CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/cli/*.cpp")
 add_executable(quasar ${_cli_srcs})
 target_link_libraries(quasar PRIVATE quasar_io CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(quasar PRIVATE QUASAR_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(quasar PRIVATE QUASAR_VERSION="${PROJECT_VERSION}"
+  QUASAR_DOMAINS_DIR="${CMAKE_SOURCE_DIR}/domains")  # default domains of `quasar game`
 
 if(QUASAR_BUILD_TESTS)
   enable_testing()

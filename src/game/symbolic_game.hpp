@@ -1,0 +1,183 @@
+// quasar::game::SymbolicGame — the product of an Arena with a DFA encoded in a dd::Manager.
+//
+// Encoding. Every finite-domain task variable v with domain size d gets ceil(log2 d) bits
+// (value k = the binary code of k, MSB first; a domain of size 1 gets no bit); a human
+// bound K adds a counter variable with domain 0..K (last); the DFA state gets
+// ceil(log2 N) bits (state q = binary code of q). Invalid codes never occur in the
+// reachable set, which restricts every result, so they need no special treatment and no
+// "all-zero code" edges exist (REFERENCE-SEMANTICS.md §9.3): every relation below is
+// built from explicit successor functions.
+//
+// Copies of the state bits: x (current state s), t (after the robot's operator, t =
+// eff_a(s)) and y (after the human's response, s'), plus z / zn for the DFA state (current
+// / next; zn only for the forward image).
+//
+// Variable order (creation order, after the DFA's proposition variables, which the
+// translator created first and which no relation here depends on): the DFA bits first,
+// interleaved z0 zn0 z1 zn1 …, then for every state bit b (variables in task order, MSB
+// first, the counter last) the three copies interleaved x_b t_b y_b. Interleaving keeps
+// the frame conditions "t_b <-> x_b" and "y_b <-> t_b" linear in size.
+//
+// Relations.
+//  * robot: R_a(x, t) = pre_a(x) ∧ t = eff_a(x) per robot operator a (per_operator), or
+//    OR-ed per distinct cost (per_cost). The counter is copied.
+//  * human: H(x, t, y) = OR_h [valid_h ∧ y = eff_h(·)] over human operators h:
+//      reactive:    pre_h(x) ∧ pre_h(t), y = eff_h(t);
+//      sequential:  pre_h(t),            y = eff_h(t);
+//      alternating: pre_h(x),            y = eff_h(x) (the human acts instead of the robot);
+//    with a bound: counter > 0 and it decrements. The pass response is always y = t, so
+//    the successors of (s, a) are {t} ∪ {y : H(s, t, y)} — each (s, a, h) has exactly one
+//    successor and the human's choice is universally (or, cooperatively, existentially)
+//    quantified over y.
+//  * DFA: the step reads the successor's label: z' = δ(z, L(s')). dfa_step() is the
+//    substitution z_j := F_j(z, x) (proposition (var == value) replaced by the BDD of that
+//    equality over the x bits), so W(x, δ(z, L(x))) = vector_compose(W, dfa_step()).
+//
+// Reachable product: forward closure from (s0, z0) (counter = K), not expanding accepting
+// product states — the same product the explicit engine builds. Also available: the
+// reference's domain P = (game states reachable in the game alone) × (every DFA state),
+// REFERENCE-SEMANTICS.md §5.1, on which the reference counted its iterations; values of the
+// reachable product's states are the same on both, iteration counts may differ.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/limits.hpp"
+#include "dd/dd.hpp"
+#include "game/arena.hpp"
+#include "ltlf/dfa.hpp"
+
+namespace quasar::game {
+
+enum class TrGrouping {
+  per_operator,  ///< partitioned: one relation per robot operator
+  per_cost,      ///< monolithic: one relation per distinct cost
+};
+
+struct RobotRelation {
+  dd::Bdd rel;  ///< R(x, t)
+  std::int64_t cost = 1;
+  std::vector<std::uint32_t> ops;  ///< task operator indices OR-ed into rel, ascending
+};
+
+/// A full kernel assignment (indexed by Var). std::vector<bool> is not contiguous, so a
+/// plain array backs the span the kernel's eval takes.
+class Assignment {
+ public:
+  explicit Assignment(std::size_t n) : data_(new bool[n > 0 ? n : 1]()), size_(n) {}
+  bool& operator[](std::size_t i) { return data_[i]; }
+  std::span<const bool> span() const { return {data_.get(), size_}; }
+
+ private:
+  std::unique_ptr<bool[]> data_;
+  std::size_t size_;
+};
+
+class SymbolicGame {
+ public:
+  /// Encodes arena × dfa in dfa.manager(). props: one per DFA proposition (matched by
+  /// name). Throws Error(usage) for a missing proposition or an arena without a bound in
+  /// the alternating model; kernel limits (deadline, node limit) propagate as Error.
+  SymbolicGame(const Arena& arena, const ltlf::Dfa& dfa, std::span<const Proposition> props,
+               TrGrouping grouping, const Deadline& deadline = {});
+
+  dd::Manager& manager() const { return *mgr_; }
+  const Arena& arena() const { return *arena_; }
+  const ltlf::Dfa& dfa() const { return *dfa_; }
+
+  // --- encoding
+  /// Game-state variables: task variables, plus the counter when bounded.
+  std::uint32_t num_state_vars() const { return std::uint32_t(domain_.size()); }
+  std::uint32_t num_state_bits() const { return std::uint32_t(x_.size()); }
+  std::uint32_t num_dfa_bits() const { return std::uint32_t(z_.size()); }
+  const std::vector<dd::Var>& x_vars() const { return x_; }
+  const std::vector<dd::Var>& t_vars() const { return t_; }
+  const std::vector<dd::Var>& y_vars() const { return y_; }
+  const std::vector<dd::Var>& z_vars() const { return z_; }
+  const dd::VarSet& x_set() const { return x_set_; }
+  const dd::VarSet& t_set() const { return t_set_; }
+  const dd::VarSet& y_set() const { return y_set_; }
+  const dd::VarSet& z_set() const { return z_set_; }
+  /// x <-> t and x <-> y swaps (renamings).
+  const dd::Permutation& swap_xt() const { return swap_xt_; }
+  const dd::Permutation& swap_xy() const { return swap_xy_; }
+  /// z_j := F_j(z, x): the DFA step on the label of the state in x.
+  const dd::Substitution& dfa_step() const { return dfa_step_; }
+
+  /// A kernel assignment (indexed by Var, size num_vars()) with x = state (game-state
+  /// values: task variables, then the counter if bounded), z = dfa_state, t = t_state if
+  /// given; all other variables false.
+  Assignment assignment(std::span<const std::uint32_t> state, std::uint32_t dfa_state,
+                        std::span<const std::uint32_t> t_state = {}) const;
+  /// The x cube of a game state.
+  dd::Bdd state_cube(std::span<const std::uint32_t> state) const;
+
+  // --- relations and sets
+  const std::vector<RobotRelation>& robot_relations() const { return relations_; }
+  /// R_a(x, t) of one robot operator (index into task.operators); per_operator or not.
+  const dd::Bdd& operator_relation(std::uint32_t op) const;
+  /// OR of all robot relations.
+  const dd::Bdd& robot_any() const { return robot_any_; }
+  const dd::Bdd& human() const { return human_; }
+  /// (x, z) of the initial product state.
+  const dd::Bdd& initial() const { return initial_; }
+  /// Accepting DFA states (over z).
+  const dd::Bdd& accepting() const { return accepting_; }
+  /// Reachable product states (over x, z), accepting ones included (but not expanded).
+  const dd::Bdd& reachable() const { return reachable_; }
+  /// Game states reachable from s0 in the game alone (over x; every state expanded).
+  const dd::Bdd& game_reachable() const { return game_reachable_; }
+  /// The reference's product domain P = reachable game states × every DFA state
+  /// (REFERENCE-SEMANTICS.md §5.1), over x, z.
+  const dd::Bdd& reference_domain() const { return reference_domain_; }
+  /// Robot successor t = eff_a(s) if a is enabled at s, by the relation (not by re-running
+  /// the task semantics), else nullopt.
+  std::optional<std::vector<std::uint32_t>> robot_successor(std::span<const std::uint32_t> state,
+                                                            std::uint32_t op) const;
+
+  /// Number of states of a set over (x, z) / game states (∃z) of it.
+  double count_product_states(const dd::Bdd& set) const;
+  double count_game_states(const dd::Bdd& set) const;
+  double num_product_states() const { return count_product_states(reachable_); }
+  double num_game_states() const { return count_game_states(reachable_); }
+  std::size_t relation_nodes() const;
+  /// Breadth-first layers of the forward reachability (for reports).
+  std::uint32_t reach_layers() const { return reach_layers_; }
+
+ private:
+  enum class Copy { x, t, y };
+  const std::vector<dd::Var>& copy_vars(Copy c) const;
+  dd::Bdd eq(Copy c, std::uint32_t var, std::uint32_t value) const;
+  dd::Bdd literal(Copy c, const pddl::Literal& l) const;
+  dd::Bdd conjunction(Copy c, std::span<const pddl::Literal> lits) const;
+  dd::Bdd same(Copy from, Copy to, std::uint32_t var) const;
+  /// to = eff_op(from), every variable (counter included) constrained.
+  dd::Bdd effect_relation(Copy from, Copy to, const pddl::Operator& op, bool decrement) const;
+  dd::Bdd dfa_code(const std::vector<dd::Var>& bits, std::uint32_t q) const;
+  void build_dfa(std::span<const Proposition> props);
+  void build_relations(TrGrouping grouping, const Deadline& deadline);
+  void build_reachable(const Deadline& deadline);
+
+  dd::Manager* mgr_;
+  const Arena* arena_;
+  const ltlf::Dfa* dfa_;
+  std::vector<std::uint32_t> domain_;     ///< per state variable: domain size
+  std::vector<std::uint32_t> first_bit_;  ///< per state variable: first bit index
+  std::vector<std::uint32_t> num_bits_;   ///< per state variable
+  std::vector<dd::Var> x_, t_, y_, z_, zn_;
+  dd::VarSet x_set_, t_set_, y_set_, z_set_, xt_set_;
+  dd::Permutation swap_xt_, swap_xy_, swap_zzn_;
+  dd::Substitution dfa_step_;
+  dd::Bdd dfa_rel_;  ///< Δ(z, x, zn)
+  std::vector<RobotRelation> relations_;
+  std::vector<dd::Bdd> op_rel_;  ///< per task operator (invalid for non-robot operators)
+  dd::Bdd robot_any_, human_, initial_, accepting_, reachable_, game_reachable_, reference_domain_;
+  std::uint32_t reach_layers_ = 0;
+};
+
+}  // namespace quasar::game

@@ -1,0 +1,263 @@
+// Symbolic engines (monolithic and partitioned TR; value iteration, cost-layered attractor,
+// BDD attractor) on the reference's games (REFERENCE-SEMANTICS.md §8.1–8.3): the reference
+// numbers, and agreement with the explicit engine at every reachable product state.
+#include <gtest/gtest.h>
+
+#include "common/error.hpp"
+#include "game/symbolic_game.hpp"
+#include "symbolic_test_util.hpp"
+
+namespace quasar::synth::symtest {
+namespace {
+
+namespace gt = game::testing;
+using game::TurnModel;
+
+const dd::Value none = dd::kInf;
+
+// The four formulas of the quantitative tests on problem.pddl; `qualitative` swaps in the
+// qualitative test's third formula F(p01 & p16 & F(p17 & F(p16))).
+std::unique_ptr<ltlf::Dfa> quant_formula(dd::Manager& m, int i, bool qualitative = false) {
+  switch (i) {
+    case 0:
+      return eventually(m, {"p00", "p11"}, [](const Letter& l) { return l[0] && l[1]; });
+    case 1:
+      return eventually_then(m, "p01", "p17");
+    case 2:
+      return qualitative ? nested(m, "p01", "p16", "p17") : nested(m, "p11", "p06", "p07");
+    default:
+      return eventually(m, {"p01", "p11"}, [](const Letter& l) { return l[0] || l[1]; });
+  }
+}
+
+// F(p00 & p12 & p21) & G(~(p00 & p21) -> ~p12) over {p00, p12, p21} (variant 0), and
+// F(((p00 & p21) | (p01 & p20)) & p12) & G(!((p00 & p21) | (p01 & p20)) -> !p12) (variant 1).
+std::unique_ptr<ltlf::Dfa> arch_formula(dd::Manager& m, int variant) {
+  if (variant == 0) {
+    return reach_safe(
+        m, {"p00", "p12", "p21"}, [](const Letter& l) { return l[0] && l[1] && l[2]; },
+        [](const Letter& l) { return !l[1] || (l[0] && l[2]); });
+  }
+  auto support = [](const Letter& l) { return (l[0] && l[3]) || (l[1] && l[2]); };
+  return reach_safe(
+      m, {"p00", "p01", "p20", "p21", "p12"}, [=](const Letter& l) { return support(l) && l[4]; },
+      [=](const Letter& l) { return !l[4] || support(l); });
+}
+
+GameCase quant_setup(int formula, bool qualitative = false) {
+  GameCase s;
+  s.arena = franka_arena(gt::quantitative_problem(), 1, true);
+  s.dfa = quant_formula(*s.mgr, formula, qualitative);
+  s.finish();
+  return s;
+}
+
+// --- §8.1 quantitative tests -------------------------------------------------------------
+
+TEST(SymbolicEngine, AdversarialReferenceVectors) {
+  const dd::Value budget[] = {none, 9, none, 4};
+  const std::uint32_t layers[] = {9, 17, 24, 5};
+  for (int i = 0; i < 4; ++i) {
+    SCOPED_TRACE("formula " + std::to_string(i + 1));
+    GameCase s = quant_setup(i);
+    const Outcome o = compare_engines(s, Objective::minmax);
+    EXPECT_EQ(o.value, budget[i]);
+    EXPECT_EQ(o.ref_iterations, layers[i]);
+  }
+}
+
+TEST(SymbolicEngine, CooperativeReferenceVectors) {
+  const dd::Value value[] = {8, 5, 10, 4};
+  const std::uint32_t layers[] = {13, 13, 13, 5};
+  for (int i = 0; i < 4; ++i) {
+    SCOPED_TRACE("formula " + std::to_string(i + 1));
+    GameCase s = quant_setup(i);
+    const Outcome o = compare_engines(s, Objective::coop);
+    EXPECT_EQ(o.value, value[i]);
+    EXPECT_EQ(o.ref_iterations, layers[i]);
+  }
+}
+
+TEST(SymbolicEngine, QualitativeReferenceVectors) {
+  const std::uint32_t layers[] = {9, 9, 16, 4};
+  const bool winning[] = {false, true, true, true};
+  for (int i = 0; i < 4; ++i) {
+    SCOPED_TRACE("formula " + std::to_string(i + 1));
+    GameCase s = quant_setup(i, true);
+    const Outcome o = compare_engines(s, Objective::qual);
+    EXPECT_EQ(o.value, winning[i] ? 0 : none);
+    EXPECT_EQ(o.ref_iterations, layers[i]);
+  }
+}
+
+// --- §8.1 arch tests -----------------------------------------------------------------------
+
+TEST(SymbolicEngine, ArchAdversarialAndCooperative) {
+  const gt::FrankaProblem problems[] = {gt::arch1_problem(), gt::arch2_problem()};
+  const dd::Value budget[] = {12, none};
+  const std::uint32_t adv_layers[] = {17, 3};
+  const dd::Value coop[] = {12, 12};
+  const std::uint32_t coop_layers[] = {20, 16};
+  for (int i = 0; i < 2; ++i) {
+    SCOPED_TRACE("arch" + std::to_string(i + 1));
+    GameCase s;
+    s.arena = franka_arena(problems[i], 1, true);
+    s.dfa = arch_formula(*s.mgr, 0);
+    s.finish();
+    const Outcome a = compare_engines(s, Objective::minmax);
+    EXPECT_EQ(a.value, budget[i]);
+    EXPECT_EQ(a.ref_iterations, adv_layers[i]);
+    const Outcome c = compare_engines(s, Objective::coop);
+    EXPECT_EQ(c.value, coop[i]);
+    EXPECT_EQ(c.ref_iterations, coop_layers[i]);
+  }
+}
+
+TEST(SymbolicEngine, ArchQualitative) {
+  for (int v = 0; v < 2; ++v) {
+    SCOPED_TRACE("arch formula " + std::to_string(v + 1));
+    GameCase s;
+    s.arena = franka_arena(gt::arch1_problem(), 1, true);
+    s.dfa = arch_formula(*s.mgr, v);
+    s.finish();
+    const Outcome o = compare_engines(s, Objective::qual);
+    EXPECT_EQ(o.value, 0);
+    EXPECT_EQ(o.ref_iterations, 12u);
+  }
+}
+
+// --- §8.1 bounded (alternating, K = 3) qualitative tests ------------------------------------
+
+TEST(SymbolicEngine, BoundedQualitative) {
+  const std::uint32_t layers[] = {38, 35, 46, 7};
+  for (int i = 0; i < 4; ++i) {
+    SCOPED_TRACE("formula " + std::to_string(i + 1));
+    GameCase s;
+    s.arena = franka_arena(gt::bounded_problem(), 1, true, TurnModel::alternating, 3u);
+    s.dfa = quant_formula(*s.mgr, i);
+    s.finish();
+    const Outcome o = compare_engines(s, Objective::qual);
+    EXPECT_EQ(o.value, 0);
+    EXPECT_EQ(o.ref_iterations, layers[i]);
+  }
+}
+
+TEST(SymbolicEngine, BoundedArchQualitative) {
+  for (int v = 0; v < 2; ++v) {
+    SCOPED_TRACE("arch formula " + std::to_string(v + 1));
+    GameCase s;
+    s.arena = franka_arena(gt::bounded_arch_problem(), 1, true, TurnModel::alternating, 3u);
+    s.dfa = arch_formula(*s.mgr, v);
+    s.finish();
+    const Outcome o =
+        compare_engines(s, Objective::qual, {TrMode::monolithic, TrMode::partitioned}, false);
+    EXPECT_EQ(o.value, 0);
+    EXPECT_EQ(o.ref_iterations, 42u);
+  }
+}
+
+// --- §8.2 / §8.3 min budgets with weights (1 in the human region, f outside) ---------------
+
+TEST(SymbolicEngine, RegretMinBudgets) {
+  struct Case {
+    const char* name;
+    gt::FrankaProblem problem;
+    std::int64_t f;
+    bool formula_f_p00;  // F(p00) instead of F(p01) | F(p17)
+    dd::Value budget;
+  };
+  const Case cases[] = {
+      {"problem f=2", gt::regret_problem(), 2, false, 8},
+      {"problem f=3", gt::regret_problem(), 3, false, 12},
+      {"problem_1 f=3", gt::regret_problem_1(), 3, false, 4},
+      {"problem_1 F(p00) f=3", gt::regret_problem_1(), 3, true, 1},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    GameCase s;
+    s.arena = franka_arena(c.problem, c.f, false);
+    if (c.formula_f_p00) {
+      s.dfa = eventually(*s.mgr, {"p00"}, [](const Letter& l) { return l[0]; });
+    } else {
+      s.dfa = eventually(*s.mgr, {"p01", "p17"}, [](const Letter& l) { return l[0] || l[1]; });
+    }
+    s.finish();
+    const Outcome o = compare_engines(s, Objective::minmax);
+    EXPECT_EQ(o.value, c.budget);
+  }
+}
+
+TEST(SymbolicEngine, IrosVaryingBoxesP00) {
+  GameCase s;
+  s.arena = franka_arena(gt::iros_boxes_p00(), 3, false);
+  s.dfa = eventually(*s.mgr, {"p01"}, [](const Letter& l) { return l[0]; });
+  s.finish();
+  const Outcome o = compare_engines(s, Objective::minmax);
+  EXPECT_EQ(o.value, 12);
+  EXPECT_EQ(o.ref_iterations, 12u);  // §8.3: min-max fixed point at 12 layers
+}
+
+// --- encoding --------------------------------------------------------------------------------
+
+TEST(SymbolicGame, EncodingSizesAndReachability) {
+  GameCase s = quant_setup(1);
+  game::SymbolicGame g(s.arena, *s.dfa, s.view.props, game::TrGrouping::per_operator);
+  // robot: |{else} ∪ L|·2 + |O| = 12 values -> 4 bits; boxes: |L| + 2 = 6 values -> 3 bits each.
+  EXPECT_EQ(g.num_state_bits(), 4u + 3u + 3u);
+  EXPECT_EQ(g.num_dfa_bits(), 2u);  // 3 DFA states
+  EXPECT_EQ(g.robot_relations().size(), s.arena.robot_ops.size());
+  const std::set<std::uint32_t> in_product(s.product->game_state.begin(),
+                                           s.product->game_state.end());
+  EXPECT_EQ(g.num_game_states(), double(in_product.size()));
+  EXPECT_EQ(g.count_game_states(g.game_reachable()), double(s.game->graph.num_states()));
+  EXPECT_EQ(g.num_product_states(), double(s.product->graph.num_states()));
+  game::SymbolicGame mono(s.arena, *s.dfa, s.view.props, game::TrGrouping::per_cost);
+  EXPECT_EQ(mono.robot_relations().size(), 1u);  // unit costs
+  // Robot successors by the relation equal the explicit game's.
+  const auto& gg = s.game->graph;
+  for (std::uint32_t st = 0; st < gg.num_states(); ++st) {
+    const auto vals = state_of(*s.game, st);
+    for (auto c = gg.choice_begin[st]; c < gg.choice_begin[st + 1]; ++c) {
+      const auto t = g.robot_successor(vals, gg.choice_op[c]);
+      ASSERT_TRUE(t.has_value());
+      // The pass response (first) leads to t itself.
+      ASSERT_EQ(gg.resp_op[gg.resp_begin[c]], game::kNoMove);
+      EXPECT_EQ(*t, state_of(*s.game, gg.resp_target[gg.resp_begin[c]]));
+    }
+  }
+}
+
+TEST(SymbolicGame, MissingPropositionIsAnError) {
+  GameCase s = quant_setup(0);
+  std::vector<game::Proposition> props = {s.view.props[0]};
+  EXPECT_THROW(solve_symbolic(s.arena, *s.dfa, props), Error);
+}
+
+TEST(SymbolicEngine, LimitsThrowAndAreRemoved) {
+  GameCase s;
+  s.arena = franka_arena(gt::arch1_problem(), 1, true);
+  s.dfa = arch_formula(*s.mgr, 0);
+  s.finish();
+  SymbolicOptions o;
+  o.node_limit = 2000;
+  try {
+    (void)solve_symbolic(s.arena, *s.dfa, s.view.props, o);
+    ADD_FAILURE() << "node limit not reached";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::node_limit);
+  }
+  SymbolicOptions d;
+  d.deadline = Deadline::after_seconds(0.0);
+  try {
+    (void)solve_symbolic(s.arena, *s.dfa, s.view.props, d);
+    ADD_FAILURE() << "deadline not reached";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::time_limit);
+  }
+  // The limits are gone: the same manager solves normally afterwards.
+  auto sol = solve_symbolic(s.arena, *s.dfa, s.view.props);
+  EXPECT_EQ(sol->initial_value(), 12);
+}
+
+}  // namespace
+}  // namespace quasar::synth::symtest

@@ -1,0 +1,220 @@
+// Shared helpers of the symbolic-engine tests: hand-built DFAs (from a letter function, so
+// they do not depend on the LTLf translator), a solved setup (arena + DFA + explicit
+// product) and the engine-agreement check (values and optimal operators at every
+// reachable product state, iteration counts, checker acceptance).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "../game/franka_fixture.hpp"
+#include "dd/dd.hpp"
+#include "game/arena.hpp"
+#include "game/explicit_game.hpp"
+#include "ltlf/dfa.hpp"
+#include "synth/checker.hpp"
+#include "synth/explicit.hpp"
+#include "synth/symbolic_engine.hpp"
+
+namespace quasar::synth::symtest {
+
+using Letter = std::vector<bool>;
+using DeltaFn = std::function<std::uint32_t(std::uint32_t, const Letter&)>;
+
+/// A complete DFA over `props` with states 0..n-1, initial 0, from a transition function
+/// on letters (every letter enumerated; guards are ORs of minterms).
+inline std::unique_ptr<ltlf::Dfa> make_dfa(dd::Manager& m, const std::vector<std::string>& props,
+                                           std::uint32_t n, const std::vector<bool>& accepting,
+                                           const DeltaFn& delta) {
+  std::vector<dd::Var> vars = m.new_vars(props.size());
+  auto dfa = std::make_unique<ltlf::Dfa>(m, props, vars);
+  for (std::uint32_t q = 0; q < n; ++q) dfa->add_state(accepting[q]);
+  dfa->set_initial(0);
+  const std::size_t k = props.size();
+  for (std::uint32_t q = 0; q < n; ++q) {
+    for (std::uint64_t bits = 0; bits < (std::uint64_t{1} << k); ++bits) {
+      Letter l(k);
+      dd::Bdd g = m.bdd_true();
+      for (std::size_t i = 0; i < k; ++i) {
+        l[i] = ((bits >> i) & 1u) != 0;
+        g &= l[i] ? m.var(vars[i]) : m.nvar(vars[i]);
+      }
+      dfa->add_edge(q, delta(q, l), g);
+    }
+  }
+  return dfa;
+}
+
+/// F(goal) & G(safe): 0 = not yet, 1 = done (accepting), 2 = violated (sink).
+inline std::unique_ptr<ltlf::Dfa> reach_safe(dd::Manager& m, const std::vector<std::string>& props,
+                                             std::function<bool(const Letter&)> goal,
+                                             std::function<bool(const Letter&)> safe) {
+  return make_dfa(m, props, 3, {false, true, false},
+                  [=](std::uint32_t q, const Letter& l) -> std::uint32_t {
+                    if (q == 2 || !safe(l)) return 2;
+                    if (q == 1 || goal(l)) return 1;
+                    return 0;
+                  });
+}
+inline std::unique_ptr<ltlf::Dfa> eventually(dd::Manager& m, const std::vector<std::string>& props,
+                                             std::function<bool(const Letter&)> goal) {
+  return make_dfa(m, props, 2, {false, true},
+                  [=](std::uint32_t q, const Letter& l) -> std::uint32_t {
+                    return (q == 1 || goal(l)) ? 1 : 0;
+                  });
+}
+
+/// F(a & X F(b)) over props {a, b}.
+inline std::unique_ptr<ltlf::Dfa> eventually_then(dd::Manager& m, const std::string& a,
+                                                  const std::string& b) {
+  return make_dfa(m, {a, b}, 3, {false, false, true},
+                  [](std::uint32_t q, const Letter& l) -> std::uint32_t {
+                    if (q == 2) return 2;
+                    if (q == 1) return l[1] ? 2 : 1;
+                    return l[0] ? 1 : 0;
+                  });
+}
+
+/// F(a & b & F(c & F(b))) over props {a, b, c} (the reference's third formula, e.g.
+/// F(p11 & p06 & F(p07 & F(p06))) with a = p11, b = p06, c = p07).
+inline std::unique_ptr<ltlf::Dfa> nested(dd::Manager& m, const std::string& a, const std::string& b,
+                                         const std::string& c) {
+  // 0: nothing yet; 1: need F(c & F b); 2: need F b; 3: done.
+  return make_dfa(m, {a, b, c}, 4, {false, false, false, true},
+                  [](std::uint32_t q, const Letter& l) -> std::uint32_t {
+                    auto from1 = [&]() -> std::uint32_t { return l[2] ? (l[1] ? 3 : 2) : 1; };
+                    switch (q) {
+                      case 0:
+                        return (l[0] && l[1]) ? from1() : 0;
+                      case 1:
+                        return from1();
+                      case 2:
+                        return l[1] ? 3 : 2;
+                      default:
+                        return 3;
+                    }
+                  });
+}
+
+/// Everything one comparison needs. Members are destroyed in reverse order: the manager last.
+struct GameCase {
+  std::unique_ptr<dd::Manager> mgr = std::make_unique<dd::Manager>();
+  game::Arena arena;
+  std::unique_ptr<ltlf::Dfa> dfa;
+  game::DfaView view;
+  std::shared_ptr<game::ExplicitGame> game;
+  std::shared_ptr<game::ProductGame> product;
+
+  /// Call after arena and dfa are set.
+  void finish() {
+    view = game::dfa_view(*dfa, arena.task, game::reference_aliases(arena.task));
+    game = std::make_shared<game::ExplicitGame>(game::explore(arena));
+    product = std::make_shared<game::ProductGame>(game::build_product(*game, view));
+  }
+};
+
+inline game::Arena franka_arena(const game::testing::FrankaProblem& p, std::int64_t f,
+                                bool unit_costs, game::TurnModel turns = game::TurnModel::reactive,
+                                std::optional<std::uint32_t> bound = {}) {
+  game::ArenaOptions o;
+  o.turns = turns;
+  o.human_bound = bound;
+  o.unit_costs = unit_costs;
+  return game::make_arena(game::testing::franka_task(p, f, turns == game::TurnModel::alternating),
+                          o);
+}
+
+struct Outcome {
+  dd::Value value = dd::kInf;
+  std::uint32_t iterations = 0;
+  std::uint32_t layers = 0;  ///< cost-layered (minmax/coop only)
+  /// Symbolic value iteration / attractor on the reference's domain (reachable game ×
+  /// every DFA state, §5.1): the count the reference reports.
+  std::uint32_t ref_iterations = 0;
+  std::uint64_t bool_vars = 0;
+};
+
+inline std::vector<std::uint32_t> state_of(const game::ExplicitGame& g, std::uint32_t s) {
+  return {g.state_values.begin() + std::ptrdiff_t(s) * g.num_vars,
+          g.state_values.begin() + std::ptrdiff_t(s + 1) * g.num_vars};
+}
+
+/// Solves with the explicit engine and the requested symbolic variants; asserts agreement
+/// at every reachable product state and that the checker accepts every symbolic strategy.
+inline Outcome compare_engines(GameCase& s, Objective obj,
+                               std::vector<TrMode> trs = {TrMode::monolithic, TrMode::partitioned},
+                               bool cost_layered = true, bool compare_ops = true) {
+  Outcome out;
+  auto ex = solve_explicit(s.game, s.product, obj);
+  out.value = ex->initial_value();
+  out.iterations = ex->iterations();
+  const game::ProductGame& pg = *s.product;
+  struct Variant {
+    SymbolicAlgorithm alg;
+    ProductDomain domain;
+  };
+  std::vector<Variant> variants = {{SymbolicAlgorithm::value_iteration, ProductDomain::reachable},
+                                   {SymbolicAlgorithm::value_iteration, ProductDomain::reference}};
+  if (cost_layered && obj != Objective::qual)
+    variants.push_back({SymbolicAlgorithm::cost_layered, ProductDomain::reachable});
+  std::optional<std::uint32_t> ref_iters;
+  for (TrMode tr : trs) {
+    for (const Variant& var : variants) {
+      const bool reference = var.domain == ProductDomain::reference;
+      SCOPED_TRACE(std::string(tr == TrMode::monolithic ? "monolithic " : "partitioned ") +
+                   to_string(var.alg) + (reference ? " reference domain" : ""));
+      SymbolicOptions o;
+      o.objective = obj;
+      o.tr = tr;
+      o.algorithm = var.alg;
+      o.domain = var.domain;
+      auto sym = solve_symbolic(s.arena, *s.dfa, s.view.props, o);
+      EXPECT_EQ(sym->initial_value(), ex->initial_value());
+      if (reference) {
+        if (ref_iters) {
+          EXPECT_EQ(sym->iterations(), *ref_iters);
+        }
+        ref_iters = sym->iterations();
+        out.ref_iterations = sym->iterations();
+      } else if (var.alg == SymbolicAlgorithm::value_iteration) {
+        EXPECT_EQ(sym->iterations(), ex->iterations());
+      } else {
+        out.layers = sym->iterations();
+      }
+      EXPECT_EQ(sym->stats().at("product_states"), pg.graph.num_states());
+      std::set<std::uint32_t> game_states(pg.game_state.begin(), pg.game_state.end());
+      EXPECT_EQ(sym->stats().at("reachable_states"), game_states.size());
+      out.bool_vars = sym->stats().at("bool_vars");
+      std::uint32_t bad = 0;
+      for (std::uint32_t p = 0; p < pg.graph.num_states() && bad < 5; ++p) {
+        const auto st = state_of(*s.game, pg.game_state[p]);
+        const std::uint32_t z = pg.dfa_state[p];
+        const dd::Value ve = ex->value(st, z), vs = sym->value(st, z);
+        if (ve != vs) {
+          ++bad;
+          ADD_FAILURE() << "value differs at product state " << p << ": explicit " << ve
+                        << " symbolic " << vs;
+        }
+        // With an early stop (qualitative) the reference domain may know fewer strategies.
+        if (compare_ops && !(reference && obj == Objective::qual)) {
+          const auto oe = ex->optimal_ops(st, z), os = sym->optimal_ops(st, z);
+          if (oe != os) {
+            ++bad;
+            ADD_FAILURE() << "optimal operators differ at product state " << p;
+          }
+        }
+      }
+      const CheckResult cr = check_solution(CheckGame{*s.game, s.view}, *sym);
+      EXPECT_TRUE(cr.ok) << cr.message;
+    }
+  }
+  return out;
+}
+
+}  // namespace quasar::synth::symtest

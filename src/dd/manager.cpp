@@ -503,26 +503,34 @@ std::size_t Manager::node_count(std::span<const Bdd> roots) {
 double Manager::sat_count(const Bdd& f, std::size_t nvars) {
   Impl& m = *impl_;
   const std::uint32_t a = m.bdd_arg(f);
-  // Density (fraction of satisfying assignments) is independent of the variable count and
-  // respects complement edges: d(!e) = 1 - d(e).
-  std::unordered_map<std::uint32_t, double> memo;
-  auto density = [&](auto&& self, std::uint32_t e) -> double {
-    if (e == kTrue) return 1.0;
-    if (e == kFalse) return 0.0;
-    const std::uint32_t i = e >> 1;
-    double d;
-    auto it = memo.find(i);
-    if (it != memo.end()) {
-      d = it->second;
-    } else {
-      const Node& n = m.node(i);
-      const std::uint32_t lo = n.lo, hi = n.hi;
-      d = 0.5 * (self(self, lo) + self(self, hi));
-      memo.emplace(i, d);
-    }
-    return (e & 1u) ? 1.0 - d : d;
+  if (a <= 1u) return a == kTrue ? std::ldexp(1.0, int(nvars)) : 0.0;
+  // Density (fraction of satisfying assignments), independent of the variable count. Each
+  // node keeps the densities of itself and of its complement, both computed as averages:
+  // 1 - d would cancel catastrophically for sparse functions. long double widens the
+  // exponent range (densities down to 2^-16382).
+  using D = long double;
+  struct Pair {
+    D pos, neg;
   };
-  return std::ldexp(density(density, a), int(nvars));
+  std::unordered_map<std::uint32_t, Pair> memo;
+  memo.reserve(64);
+  auto rec = [&](auto&& self, std::uint32_t i) -> Pair {
+    if (i == 0) return {1.0L, 0.0L};
+    auto it = memo.find(i);
+    if (it != memo.end()) return it->second;
+    const Node& n = m.node(i);
+    const std::uint32_t lo = n.lo, hi = n.hi;
+    Pair pl = self(self, lo >> 1);
+    if (lo & 1u) std::swap(pl.pos, pl.neg);
+    Pair ph = self(self, hi >> 1);
+    if (hi & 1u) std::swap(ph.pos, ph.neg);
+    const Pair r{0.5L * (pl.pos + ph.pos), 0.5L * (pl.neg + ph.neg)};
+    memo.emplace(i, r);
+    return r;
+  };
+  const Pair p = rec(rec, a >> 1);
+  const D d = (a & 1u) ? p.neg : p.pos;
+  return double(std::ldexp(d, int(nvars)));
 }
 
 std::optional<std::vector<std::pair<Var, bool>>> Manager::pick_cube(const Bdd& f) {

@@ -14,6 +14,11 @@ option(QUASAR_BUILD_TESTS "Build the unit tests" ON)
 option(QUASAR_BUILD_BENCH "Build the benchmarks (needs BuDDy and Google Benchmark)" ON)
 
 add_compile_options(-Wall -Wextra -Werror)
+# GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string operator+ at -O2
+# (GCC bug 105329); the warning is disabled for that compiler only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(QUASAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -71,6 +71,7 @@ struct Config {
   std::vector<int> ns;
   Libs libs = Libs::both;
   std::optional<std::size_t> nodes, cache;
+  int repeat = 1;
 };
 
 /// Table sizes: the same for both libraries; larger cases start with larger tables so
@@ -95,7 +96,7 @@ std::string json_number(double v) {
 
 void print_usage(std::ostream& os) {
   os << "usage: dd_bench [--json] [--bench NAME] [--n N[,N...]] [--lib both|ours|buddy]\n"
-        "                [--nodes K] [--cache K] [--list] [--help]\n"
+        "                [--repeat R] [--nodes K] [--cache K] [--list] [--help]\n"
         "Runs each case against our kernel and against BuDDy in this process, checks the\n"
         "results and prints CPU seconds per library and the ratio ours/BuDDy.\n"
         "  --json         one JSON object per case and line: {\"bench\", \"n\", \"ours_s\",\n"
@@ -103,6 +104,7 @@ void print_usage(std::ostream& os) {
         "  --bench NAME   only this benchmark (see --list); default: all\n"
         "  --n N,...      only these sizes (needs --bench); default: the benchmark's list\n"
         "  --lib L        run only one library (no ratio; for profiling)\n"
+        "  --repeat R     run each library R times (alternating), report the fastest\n"
         "  --nodes K      initial node table of both libraries (default by case: 4M or 16M)\n"
         "  --cache K      operation cache entries of both (default 1M or 4M; BuDDy: per cache)\n"
         "Exit status: 0 all results correct, 1 a wrong result or a failed run, 2 usage.\n";
@@ -136,10 +138,22 @@ bool run_case(const Case& c, int n, const Config& cfg) {
   const qb::Sizes sizes = sizes_for(c, n, cfg);
   std::string ours_err, buddy_err;
   std::optional<qb::SideResult> ours, buddy;
-  if (cfg.libs != Libs::buddy) ours = run_side(c.ours, n, sizes, &ours_err);
-  if (cfg.libs != Libs::ours) buddy = run_side(c.buddy, n, sizes, &buddy_err);
-
+  // Repeats alternate the libraries; the fastest run of each counts (timing noise on a
+  // shared machine only ever adds time). Every run's result is checked.
   std::vector<std::string> problems;
+  auto keep_fastest = [&](std::optional<qb::SideResult>& best, std::optional<qb::SideResult> r,
+                          const char* who) {
+    if (!r) return;
+    if (best && (r->count != best->count || r->detail != best->detail))
+      problems.push_back(std::string(who) + ": repeated runs disagree");
+    if (!best || r->seconds < best->seconds) best = std::move(r);
+  };
+  for (int rep = 0; rep < cfg.repeat; ++rep) {
+    if (cfg.libs != Libs::buddy) keep_fastest(ours, run_side(c.ours, n, sizes, &ours_err), "ours");
+    if (cfg.libs != Libs::ours)
+      keep_fastest(buddy, run_side(c.buddy, n, sizes, &buddy_err), "BuDDy");
+  }
+
   if (cfg.libs != Libs::buddy && !ours) problems.push_back("ours failed: " + ours_err);
   if (cfg.libs != Libs::ours && !buddy) problems.push_back("BuDDy failed: " + buddy_err);
 
@@ -181,7 +195,7 @@ bool run_case(const Case& c, int n, const Config& cfg) {
        << ", \"buddy_s\": " << (buddy ? json_number(buddy->seconds) : "null")
        << ", \"ratio\": " << json_number(ratio);
     if (any) os << ", \"" << c.count_key << "\": " << json_number(any->count);
-    os << ", \"ok\": " << (ok ? "true" : "false");
+    os << ", \"ok\": " << (ok ? "true" : "false") << ", \"repeat\": " << cfg.repeat;
     os << ", \"nodes_init\": " << sizes.nodes << ", \"cache_init\": " << sizes.cache;
     auto emit = [&](const qb::SideResult& side, bool skip_shared) {
       for (const auto& [k, v] : side.extra) {
@@ -270,6 +284,9 @@ int main(int argc, char** argv) {
           cfg.libs = Libs::buddy;
         else
           throw std::invalid_argument("--lib takes both, ours or buddy");
+      } else if (arg == "--repeat") {
+        cfg.repeat = std::stoi(value());
+        if (cfg.repeat < 1) throw std::invalid_argument("--repeat needs a positive count");
       } else if (arg == "--nodes") {
         cfg.nodes = std::stoull(value());
       } else if (arg == "--cache") {

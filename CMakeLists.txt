@@ -9,6 +9,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# -O2 rather than CMake's default -O3: GCC 12 emits false -Warray-bounds/-Wstringop positives
+# from inlined std::vector code at -O3, and -O2 measured no slower on our kernel.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
+
 option(QUASAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUASAR_BUILD_TESTS "Build the unit tests" ON)
 option(QUASAR_BUILD_BENCH "Build the benchmarks (needs BuDDy and Google Benchmark)" ON)

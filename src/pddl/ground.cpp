@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -69,7 +70,13 @@ void normalize(Dnf& d) {
   d = std::move(out);
 }
 
+bool is_true(const Dnf& d) {
+  return d.size() == 1 && d[0].empty();
+}
+
 Dnf product(const Dnf& a, const Dnf& b) {
+  if (is_true(a)) return b;
+  if (is_true(b)) return a;
   Dnf out;
   Clause m;
   for (const auto& x : a)
@@ -156,6 +163,15 @@ class Grounder {
     return out;
   }
 
+  /// Objects a variable slot ranges over (cached per action; slots don't change types).
+  const std::vector<int>& slot_objects(int slot) {
+    if (slot_cache_.size() <= static_cast<std::size_t>(slot)) slot_cache_.resize(slot + 1);
+    auto& c = slot_cache_[slot];
+    if (!c) c = objects_of(action_slots()[slot].type);
+    return *c;
+  }
+  std::vector<std::optional<std::vector<int>>> slot_cache_;
+
   int value_of(const Term& t) const { return t.var >= 0 ? binding_[t.var] : t.obj; }
 
   std::vector<int> args_of(const std::vector<Term>& ts) const {
@@ -199,7 +215,7 @@ class Grounder {
       f();
       return;
     }
-    for (int o : objects_of(action_slots()[slots[i]].type)) {
+    for (int o : slot_objects(slots[i])) {
       binding_[slots[i]] = o;
       for_each_tuple(slots, i + 1, f);
     }
@@ -226,6 +242,7 @@ class Grounder {
             acc = product(acc, x);
             if (acc.empty()) return acc;
           } else {
+            if (is_true(x)) return x;  // short-circuit: a true disjunct
             acc.insert(acc.end(), x.begin(), x.end());
             normalize(acc);
           }
@@ -235,7 +252,9 @@ class Grounder {
       case K::imply: {
         // a -> b  ==  (not a) or b
         if (positive) {
-          Dnf x = dnf(c.kids[0], false), y = dnf(c.kids[1], true);
+          Dnf x = dnf(c.kids[0], false);
+          if (is_true(x)) return x;
+          Dnf y = dnf(c.kids[1], true);
           x.insert(x.end(), y.begin(), y.end());
           normalize(x);
           return x;
@@ -253,6 +272,9 @@ class Grounder {
           if (is_product) {
             acc = product(acc, x);
             if (acc.empty()) done = true;
+          } else if (is_true(x)) {
+            acc = std::move(x);
+            done = true;
           } else {
             acc.insert(acc.end(), x.begin(), x.end());
             normalize(acc);
@@ -400,6 +422,7 @@ void Grounder::parse_overrides() {
 
 void Grounder::instantiate(const ActionDef& a, std::vector<GOperator>& ops) {
   action_ = &a;
+  slot_cache_.clear();
   binding_.assign(a.slots.size(), -1);
   // Static conjuncts at the top level of the precondition, checked as soon as their
   // parameters are bound (prunes the Cartesian product early).
@@ -564,6 +587,7 @@ GroundTask Grounder::run() {
   for (const auto& a : d_.actions) instantiate(a, ops);
   if (p_.has_goal) {  // validate the goal's grounding (it is not part of the task)
     action_ = nullptr;
+    slot_cache_.clear();
     binding_.assign(p_.goal_slots.size(), -1);
     (void)dnf(p_.goal, true);
   }

@@ -180,6 +180,15 @@ TEST(PddlErrors, FunctionsAndNumbers) {
                "function 'weight' has no value");
 }
 
+TEST(PddlErrors, GoalIsCheckedButOptional) {
+  std::string p =
+      replaced(kProblem, "(= (weight) 2))", "(= (weight) 2))\n (:goal (and (on b0 l2)))");
+  expect_error(kDomain, p, "p.pddl", pos_of(p, "l2"), "undefined object 'l2' (did you mean 'l0'?)");
+  std::string ok = replaced(kProblem, "(= (weight) 2))",
+                            "(= (weight) 2))\n (:goal (exists (?l - location) (on b0 ?l)))");
+  EXPECT_NO_THROW(quasar::pddl::translate_text(kDomain, ok, {}, "d.pddl", "p.pddl"));
+}
+
 TEST(PddlErrors, TypesAreNotEffects) {
   std::string d = replaced(kDomain, "(free ?from) (not", "(box ?b) (not");
   expect_error(d, kProblem, "d.pddl", pos_of(d, "box ?b)"), "type 'box' cannot be used here");

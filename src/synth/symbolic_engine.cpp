@@ -218,7 +218,8 @@ std::unique_ptr<Solution> solve_symbolic(const game::Arena& arena, const ltlf::D
     Bdd win = ops.target();
     w = m.ite(win, m.add_const(0), inf);
     std::uint32_t j = 0;
-    while (true) {
+    // Win_{-1} = ∅: with no reachable target the fixpoint is found at j = 0.
+    while (!win.is_false()) {
       options.deadline.check("symbolic attractor");
       if (initial_in(*g, win)) break;
       const Bdd good = ops.good(win);

@@ -1,0 +1,147 @@
+// Differential test: random small PDDL problems over domains/franka-hri.pddl (and the
+// alternating variant) with random LTLf formulas over their propositions, seeded. Every
+// symbolic variant agrees with the explicit engine at every reachable product state (values,
+// optimal operators, iteration counts), and the checker accepts every symbolic strategy.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "ltlf/translate.hpp"
+#include "pddl/pddl.hpp"
+#include "symbolic_test_util.hpp"
+
+namespace quasar::synth::symtest {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kGames = 120;
+#else
+constexpr int kGames = 1000;
+#endif
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct RandomProblem {
+  std::vector<std::string> robot_locs, human_locs;
+  std::string robot_init;
+  std::vector<std::string> box_init;
+
+  std::string pddl() const {
+    std::ostringstream o;
+    o << "(define (problem random) (:domain franka-hri)\n(:objects";
+    for (const auto& l : robot_locs) o << " " << l << " - box_loc";
+    for (const auto& l : human_locs) o << " " << l << " - hbox_loc";
+    for (std::size_t b = 0; b < box_init.size(); ++b) o << " b" << b << " - box";
+    o << ")\n(:init (ready " << robot_init << ")";
+    for (std::size_t b = 0; b < box_init.size(); ++b)
+      o << " (on b" << b << " " << box_init[b] << ")";
+    o << ")\n(:goal (and (on b0 " << (robot_locs.empty() ? human_locs[0] : robot_locs[0])
+      << "))))\n";
+    return o.str();
+  }
+};
+
+RandomProblem random_problem(std::mt19937& rng) {
+  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  RandomProblem p;
+  const int nr = pick(0, 2), nh = pick(nr == 0 ? 1 : 0, 3), nb = pick(1, 2);
+  for (int i = 0; i < nr; ++i) p.robot_locs.push_back("l" + std::to_string(i));
+  for (int i = 0; i < nh; ++i) p.human_locs.push_back("l" + std::to_string(6 + i));
+  std::vector<std::string> locs = p.robot_locs;
+  locs.insert(locs.end(), p.human_locs.begin(), p.human_locs.end());
+  p.robot_init = pick(0, 2) == 0 ? "else" : locs[std::size_t(pick(0, int(locs.size()) - 1))];
+  std::vector<std::string> free = locs;
+  for (int b = 0; b < nb; ++b) {
+    if (free.empty() || pick(0, 3) == 0) {
+      p.box_init.push_back("else");
+    } else {
+      const std::size_t k = std::size_t(pick(0, int(free.size()) - 1));
+      p.box_init.push_back(free[k]);
+      free.erase(free.begin() + std::ptrdiff_t(k));
+    }
+  }
+  return p;
+}
+
+std::string random_formula(std::mt19937& rng, const std::vector<std::string>& aps, int depth) {
+  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  if (depth == 0 || pick(0, 4) == 0) return aps[std::size_t(pick(0, int(aps.size()) - 1))];
+  const std::string a = random_formula(rng, aps, depth - 1);
+  switch (pick(0, 9)) {
+    case 0:
+      return "!" + a;
+    case 1:
+      return "(" + a + " & " + random_formula(rng, aps, depth - 1) + ")";
+    case 2:
+      return "(" + a + " | " + random_formula(rng, aps, depth - 1) + ")";
+    case 3:
+      return "X(" + a + ")";
+    case 4:
+      return "G(" + a + ")";
+    case 5:
+      return "(" + a + " U " + random_formula(rng, aps, depth - 1) + ")";
+    default:
+      return "F(" + a + ")";  // mostly reachability-like tasks
+  }
+}
+
+TEST(SymbolicRandom, AgreesWithExplicitOnRandomGames) {
+  const std::string dir = std::string(QUASAR_SOURCE_DIR) + "/domains/";
+  const std::string domain = read_file(dir + "franka-hri.pddl");
+  const std::string domain_alt = read_file(dir + "franka-hri-alternating.pddl");
+  ASSERT_FALSE(domain.empty());
+  ASSERT_FALSE(domain_alt.empty());
+  std::mt19937 rng(20261213);
+  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  int winning = 0, losing = 0;
+  for (int n = 0; n < kGames; ++n) {
+    const RandomProblem p = random_problem(rng);
+    game::ArenaOptions ao;
+    const int tm = pick(0, 9);
+    if (tm == 7) ao.turns = game::TurnModel::sequential;
+    if (tm == 8) ao.human_bound = std::uint32_t(pick(1, 2));
+    if (tm == 9) {
+      ao.turns = game::TurnModel::alternating;
+      ao.human_bound = std::uint32_t(pick(1, 2));
+    }
+    pddl::TranslateOptions to;
+    to.numeric_overrides["weight"] = pick(1, 3);
+    const std::string text = p.pddl();
+    SCOPED_TRACE("game " + std::to_string(n) + ":\n" + text);
+    GameCase s;
+    s.arena = game::make_arena(
+        pddl::translate_text(ao.turns == game::TurnModel::alternating ? domain_alt : domain, text,
+                             to),
+        ao);
+    std::vector<std::string> aps;
+    for (std::size_t b = 0; b < p.box_init.size(); ++b) {
+      for (const auto& l : p.robot_locs) aps.push_back("p" + std::to_string(b) + l.substr(1));
+      for (const auto& l : p.human_locs) aps.push_back("p" + std::to_string(b) + l.substr(1));
+    }
+    std::shuffle(aps.begin(), aps.end(), rng);
+    aps.resize(std::min<std::size_t>(aps.size(), std::size_t(pick(1, 3))));
+    const std::string formula = random_formula(rng, aps, pick(1, 3));
+    SCOPED_TRACE("formula " + formula);
+    s.dfa = std::make_unique<ltlf::Dfa>(ltlf::translate(formula, *s.mgr));
+    s.finish();
+    const Objective obj =
+        std::array{Objective::minmax, Objective::coop, Objective::qual}[std::size_t(n % 3)];
+    const TrMode tr = pick(0, 1) ? TrMode::monolithic : TrMode::partitioned;
+    const Outcome o = compare_engines(s, obj, {tr});
+    (o.value == dd::kInf ? losing : winning)++;
+    if (::testing::Test::HasFailure()) break;  // one broken game is enough to debug
+  }
+  // The generator must produce both kinds of games, or the test proves little.
+  EXPECT_GT(winning, kGames / 10);
+  EXPECT_GT(losing, kGames / 20);
+}
+
+}  // namespace
+}  // namespace quasar::synth::symtest

@@ -103,7 +103,9 @@ void expect_same_semantics(const std::string& dom, const std::string& prob) {
   auto [sb, eb] = explore(b);
   EXPECT_EQ(sa, sb);
   EXPECT_EQ(ea, eb);
-  EXPECT_EQ(a.operators.size(), b.operators.size());
+  // (The encoding with invariants may have fewer operators: those whose precondition needs
+  // two atoms of one mutex group can never apply.)
+  EXPECT_LE(a.operators.size(), b.operators.size());
 }
 
 // A franka-like domain using every feature the game's domain needs.
@@ -423,6 +425,34 @@ TEST(PddlFeatures, TypePredicatesEitherConstantsAndGoal) {
   EXPECT_EQ(t.objects[0].name, "home");
   EXPECT_EQ(t.objects[0].types, (std::vector<std::string>{"object", "hall", "place"}));
   EXPECT_EQ(t.objects[2].name, "k");
+}
+
+const char* kBlocks = R"(
+(define (domain blocksworld) (:requirements :strips)
+ (:predicates (clear ?x) (ontable ?x) (handempty) (holding ?x) (on ?x ?y))
+ (:action pick-up :parameters (?x) :precondition (and (clear ?x) (ontable ?x) (handempty))
+  :effect (and (not (ontable ?x)) (not (clear ?x)) (not (handempty)) (holding ?x)))
+ (:action put-down :parameters (?x) :precondition (holding ?x)
+  :effect (and (not (holding ?x)) (clear ?x) (handempty) (ontable ?x)))
+ (:action stack :parameters (?x ?y) :precondition (and (holding ?x) (clear ?y))
+  :effect (and (not (holding ?x)) (not (clear ?y)) (clear ?x) (handempty) (on ?x ?y)))
+ (:action unstack :parameters (?x ?y) :precondition (and (on ?x ?y) (clear ?x) (handempty))
+  :effect (and (holding ?x) (clear ?y) (not (clear ?x)) (not (handempty)) (not (on ?x ?y)))))
+)";
+
+TEST(PddlFeatures, BlocksworldMultiPredicateInvariants) {
+  const char* prob = R"((define (problem bw3) (:domain blocksworld) (:objects a b c)
+    (:init (clear a) (on a b) (on b c) (ontable c) (handempty)) (:goal (on c a))))";
+  Task t = tr(kBlocks, prob);
+  // Greedy cover: the three 5-atom groups "clear(x) | holding(x) | on(*,x)" first; what
+  // remains of {on(x,*), ontable(x), holding(x)} and {handempty, holding(*)} is single atoms.
+  ASSERT_EQ(t.variables.size(), 7u);
+  EXPECT_EQ(t.variables[0].name, "clear(a)|holding(a)|on(*,a)");
+  EXPECT_EQ(t.variables[0].values,
+            (std::vector<std::string>{"clear(a)", "holding(a)", "on(a,a)", "on(b,a)", "on(c,a)"}));
+  EXPECT_EQ(t.variables[1].values[t.initial[1]], "on(a,b)");
+  EXPECT_EQ(t.variables[6].name, "handempty()");
+  expect_same_semantics(kBlocks, prob);
 }
 
 TEST(PddlFeatures, IrosDomainSameSemanticsWithAndWithoutInvariants) {

@@ -20,5 +20,6 @@ struct Command {
 };
 
 // Command register_dfa(CLI::App& root);   (one declaration per subcommand, e.g.)
+Command register_solve(CLI::App& root);
 
 }  // namespace quasar::cli

@@ -1,0 +1,311 @@
+// `quasar solve` — solve a scenario (file and/or flags; flags override the file) and print
+// the value, sizes, times; optionally verify, write the strategy, print a rollout.
+// Exit: 0 winning strategy, 2 none, 1 error. All the work is in io::run_pipeline.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "common/error.hpp"
+#include "io/pipeline.hpp"
+#include "io/strategy_writer.hpp"
+#include "pddl/pddl.hpp"
+#include "play/rollout.hpp"
+
+namespace quasar::cli {
+namespace {
+
+/// Progress on stderr, only once the run has taken more than a second.
+class StderrProgress : public Progress {
+ public:
+  StderrProgress() : start_(std::chrono::steady_clock::now()) {}
+  void phase(std::string_view name) override {
+    phase_ = std::string(name);
+    if (elapsed() > 1.0) print("");
+  }
+  void step(std::uint64_t done, std::uint64_t total) override {
+    const double t = elapsed();
+    if (t < 1.0 || t - last_ < 1.0) return;
+    std::ostringstream os;
+    os << " " << done;
+    if (total) os << "/" << total;
+    print(os.str());
+  }
+
+ private:
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  void print(const std::string& extra) {
+    last_ = elapsed();
+    std::cerr << "[quasar " << std::fixed << std::setprecision(1) << last_ << "s] " << phase_
+              << extra << std::endl;
+  }
+  std::chrono::steady_clock::time_point start_;
+  std::string phase_;
+  double last_ = 0;
+};
+
+struct SolveArgs {
+  std::string scenario_file;
+  std::string domain, problem, task;
+  std::vector<std::string> aliases, sets, human_prefixes, facts;
+  bool alias_pij = false, unit_costs = false;
+  std::string objective, engine, tr, algorithm, turns, ltlf_backend, product;
+  double weight = 0;
+  std::uint32_t human_bound = 0;
+  std::string strategy_out, rollout;
+  std::uint64_t seed = 0;
+  bool json = false, verify = false, all_optimal = false;
+  double timeout = 0;
+  std::uint64_t node_limit = 0;
+  std::uint32_t max_steps = 1000;
+};
+
+int run_solve(const SolveArgs& a, CLI::App* app) {
+  auto given = [&](const char* name) { return app->count(name) > 0; };
+  io::Scenario sc;
+  if (!a.scenario_file.empty()) sc = io::load_scenario(a.scenario_file);
+  if (given("--domain")) sc.domain = a.domain;
+  if (given("--problem")) sc.problem = a.problem;
+  if (given("--task")) sc.task = a.task;
+  if (sc.domain.empty() || sc.problem.empty() || sc.task.empty())
+    throw Error(ErrorKind::usage,
+                "need a scenario file or --domain, --problem and --task (see quasar solve --help)");
+  for (const auto& s : a.aliases) {
+    auto [k, v] = game::parse_alias(s);
+    sc.aliases[k] = v;
+  }
+  if (a.alias_pij) sc.alias_pij = true;
+  for (const auto& s : a.sets) {
+    auto [k, v] = pddl::parse_numeric_assignment(s);
+    sc.set[k] = v;
+  }
+  if (given("--human-prefix")) sc.human_prefixes = a.human_prefixes;
+  for (const auto& f : a.facts) sc.facts.push_back(f);
+  if (a.unit_costs) sc.unit_costs = true;
+  if (given("--objective")) sc.objective = io::parse_objective(a.objective);
+  if (given("--engine")) sc.engine = io::parse_engine(a.engine);
+  if (given("--tr")) sc.tr = io::parse_tr(a.tr);
+  if (given("--algorithm")) sc.algorithm = io::parse_algorithm(a.algorithm);
+  if (given("--engine") && !given("--algorithm")) {
+    // An engine chosen on the command line starts from its own default algorithm.
+    if ((sc.engine == synth::Engine::symbolic && sc.algorithm == io::Algorithm::dijkstra) ||
+        (sc.engine == synth::Engine::explicit_state && sc.algorithm == io::Algorithm::cost_layered))
+      sc.algorithm = io::Algorithm::vi;
+  }
+  if (given("--turns")) sc.turns = a.turns;
+  if (given("--human-bound")) sc.human_bound = a.human_bound;
+  if (given("--weight")) sc.weight = a.weight;
+  if (given("--ltlf-backend")) sc.ltlf_backend = a.ltlf_backend;
+  if (given("--product")) {
+    if (a.product != "full" && a.product != "reachable")
+      throw Error(ErrorKind::usage, "--product must be full or reachable");
+    sc.product = a.product;
+  }
+  std::optional<play::HumanPolicy> policy;
+  if (!a.rollout.empty()) policy = play::parse_policy(a.rollout);
+  if (given("--timeout") && a.timeout <= 0)
+    throw Error(ErrorKind::usage, "--timeout must be positive");
+
+  io::RunOptions ro;
+  if (given("--timeout")) ro.deadline = Deadline::after_seconds(a.timeout);
+  ro.node_limit = a.node_limit;
+  ro.verify = a.verify;
+  ro.all_optimal = a.all_optimal;
+  ro.need_explicit_game = policy.has_value() || !a.strategy_out.empty();
+  StderrProgress progress;
+  ro.progress = &progress;
+  std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
+  const synth::Solution& sol = *r->solution;
+  const bool win = r->winning();
+  const auto stats = sol.stats();
+
+  // Strategy file (written atomically, after everything else has succeeded).
+  std::string strategy_text;
+  if (!a.strategy_out.empty()) {
+    const play::Outcome out = play::strategy_outcome(*r->game, r->dfa_view, sol, 0, ro.deadline);
+    const bool dot =
+        a.strategy_out.size() > 4 && a.strategy_out.substr(a.strategy_out.size() - 4) == ".dot";
+    strategy_text = dot ? io::strategy_dot(r->arena, *r->game, out)
+                        : io::strategy_json(r->arena, *r->game, out, sc.objective).dump(1) + "\n";
+  }
+  std::string rollout_text;
+  std::optional<play::Rollout> roll;
+  if (policy && win) {
+    roll = play::rollout(*r->game, r->dfa_view, sol, *policy, a.seed, a.max_steps);
+    rollout_text = play::format_rollout(r->arena, *r->game, *roll);
+  }
+  ro.deadline.check("output");
+  if (!a.strategy_out.empty()) io::write_file_atomic(a.strategy_out, strategy_text);
+
+  auto stat = [&](const char* k) -> std::optional<std::uint64_t> {
+    auto it = stats.find(k);
+    if (it == stats.end()) return std::nullopt;
+    return it->second;
+  };
+  std::uint64_t game_states = 0, game_edges = 0, prod_states = 0, prod_edges = 0;
+  bool have_game = false, have_prod = false;
+  if (r->game) {
+    game_states = r->game->graph.num_states();
+    game_edges = game::reference_edges(r->game->graph, r->arena.turns);
+    have_game = true;
+  } else if (auto s = stat("reachable_states")) {
+    game_states = *s;
+  }
+  if (r->product) {
+    prod_states = r->product->graph.num_states();
+    prod_edges = r->product->graph.num_edges();
+    have_prod = true;
+  } else if (auto s = stat("product_states")) {
+    prod_states = *s;
+  }
+
+  if (a.json) {
+    nlohmann::json j;
+    j["scenario"] = sc.name.empty() ? nlohmann::json(nullptr) : nlohmann::json(sc.name);
+    j["objective"] = io::to_string(sc.objective);
+    j["engine"] = io::to_string(sc.engine);
+    j["tr"] = sc.engine == synth::Engine::symbolic ? nlohmann::json(io::to_string(sc.tr))
+                                                   : nlohmann::json(nullptr);
+    j["algorithm"] = io::to_string(sc.algorithm);
+    j["value"] = win ? nlohmann::json(sol.initial_value()) : nlohmann::json(nullptr);
+    j["winning"] = win;
+    const bool iters_known =
+        !(sc.engine == synth::Engine::explicit_state && sc.algorithm == io::Algorithm::dijkstra);
+    j["iterations"] = iters_known ? nlohmann::json(sol.iterations()) : nlohmann::json(nullptr);
+    j["bool_vars"] = r->bool_vars;
+    j["dfa_states"] = r->dfa.num_states();
+    j["game"] = {{"states", game_states},
+                 {"edges", have_game ? nlohmann::json(game_edges) : nlohmann::json(nullptr)}};
+    j["product"] = {{"states", prod_states},
+                    {"edges", have_prod ? nlohmann::json(prod_edges) : nlohmann::json(nullptr)}};
+    nlohmann::json times = nlohmann::json::object();
+    for (const auto& [k, v] : r->times) times[k] = v;
+    times["total"] = r->total_seconds();
+    j["time_s"] = times;
+    j["verified"] = r->check ? nlohmann::json(r->check->ok) : nlohmann::json(nullptr);
+    if (r->check) j["verify_message"] = r->check->message;
+    nlohmann::json ks = nlohmann::json::object();
+    for (const auto& [k, v] : stats) ks[k] = v;
+    j["stats"] = ks;
+    if (roll) {
+      nlohmann::json steps = nlohmann::json::array();
+      for (const auto& s : roll->steps)
+        steps.push_back({{"state", play::format_state(r->arena, *r->game, s.before.game_state)},
+                         {"robot", play::format_op(r->arena, s.robot_op)},
+                         {"human", play::format_op(r->arena, s.human_op)},
+                         {"cost_so_far", s.cost_so_far}});
+      j["rollout"] = {
+          {"policy", play::to_string(*policy)}, {"steps", steps}, {"reached", roll->reached}};
+    }
+    std::cout << j.dump() << std::endl;
+  } else {
+    std::ostringstream os;
+    if (!sc.name.empty()) os << "scenario:    " << sc.name << "\n";
+    os << "objective:   " << io::to_string(sc.objective) << ", engine " << io::to_string(sc.engine);
+    if (sc.engine == synth::Engine::symbolic) os << " (" << io::to_string(sc.tr) << ")";
+    os << ", algorithm " << io::to_string(sc.algorithm) << "\n";
+    if (win) {
+      const char* what = sc.objective == synth::Objective::minmax ? " (min budget)"
+                         : sc.objective == synth::Objective::coop ? " (cooperative value)"
+                                                                  : " (winning)";
+      os << "value:       " << sol.initial_value() << what << "\n";
+    } else {
+      os << "value:       no winning strategy: the human can always prevent the task\n";
+    }
+    if (sc.engine == synth::Engine::explicit_state && sc.algorithm == io::Algorithm::dijkstra)
+      os << "iterations:  - (dijkstra)\n";
+    else
+      os << "iterations:  " << sol.iterations() << "\n";
+    os << "game:        " << game_states << " states";
+    if (have_game) os << ", " << game_edges << " edges";
+    os << "\nproduct:     " << prod_states << " states";
+    if (have_prod) os << ", " << prod_edges << " edges";
+    os << " (DFA: " << r->dfa.num_states() << " states)\n";
+    os << "bool vars:   " << r->bool_vars << "\n";
+    os << "time:        ";
+    for (const auto& [k, v] : r->times)
+      os << k << " " << std::fixed << std::setprecision(3) << v << "s, ";
+    os << "total " << std::fixed << std::setprecision(3) << r->total_seconds() << "s\n";
+    if (!stats.empty()) {
+      os << "stats:       ";
+      bool first = true;
+      for (const auto& [k, v] : stats) {
+        os << (first ? "" : ", ") << k << " " << v;
+        first = false;
+      }
+      os << "\n";
+    }
+    if (r->check)
+      os << "verified:    " << (r->check->ok ? "yes" : "NO") << " (" << r->check->message << ")\n";
+    if (!a.strategy_out.empty()) os << "strategy:    written to " << a.strategy_out << "\n";
+    if (policy && !win) os << "rollout:     none (no winning strategy)\n";
+    if (roll) os << "\nrollout (" << play::to_string(*policy) << " human):\n" << rollout_text;
+    std::cout << os.str();
+  }
+  if (r->check && !r->check->ok) {
+    std::cerr << "quasar: internal error: strategy verification failed: " << r->check->message
+              << "\n";
+    return 1;
+  }
+  return win ? 0 : 2;
+}
+
+}  // namespace
+
+Command register_solve(CLI::App& root) {
+  auto args = std::make_shared<SolveArgs>();
+  CLI::App* app = root.add_subcommand(
+      "solve", "Synthesize a strategy for a scenario (min-max, cooperative, qualitative)");
+  app->add_option("scenario", args->scenario_file,
+                  "Scenario file (JSON); flags override its settings");
+  app->add_option("--domain", args->domain, "PDDL domain file");
+  app->add_option("--problem", args->problem, "PDDL problem file");
+  app->add_option("--task", args->task, "LTLf task formula");
+  app->add_option("--alias", args->aliases,
+                  "Proposition alias NAME=ATOM, e.g. p01=on(b0,l1) (repeatable)");
+  app->add_flag("--alias-pij", args->alias_pij, "Define the reference's pij = on(bi,lj) aliases");
+  app->add_option("--objective", args->objective, "minmax | coop | qual (default minmax)");
+  app->add_option("--engine", args->engine, "explicit | symbolic (default explicit)");
+  app->add_option("--tr", args->tr, "Symbolic transition relation: monolithic | partitioned");
+  app->add_option("--algorithm", args->algorithm,
+                  "explicit: vi | dijkstra; symbolic: vi | cost-layered (default vi)");
+  app->add_option("--weight", args->weight,
+                  "Weighting factor f (sets the domain's weight function)");
+  app->add_option("--fact", args->facts,
+                  "Static atom added to the problem's :init, e.g. 'top(l2)' (repeatable)");
+  app->add_option("--set", args->sets, "Numeric PDDL function NAME=VALUE (repeatable)");
+  app->add_option("--turns", args->turns, "reactive | sequential | alternating");
+  app->add_option("--human-bound", args->human_bound, "Bound K on human interventions");
+  app->add_option("--human-prefix", args->human_prefixes,
+                  "Action-name prefix of human actions (repeatable)");
+  app->add_flag("--unit-costs", args->unit_costs, "Every robot action costs 1");
+  app->add_option("--ltlf-backend", args->ltlf_backend, "native | mona");
+  app->add_option("--product", args->product,
+                  "Explicit engine: full (every (s,z) pair, the reference's iteration counts; "
+                  "default for vi) | reachable");
+  app->add_option("--strategy-out", args->strategy_out,
+                  "Write the strategy (JSON, or DOT if FILE ends in .dot)");
+  app->add_option("--rollout", args->rollout,
+                  "Print a play: adversarial | cooperative | pass | random");
+  app->add_option("--seed", args->seed, "Seed for --rollout random");
+  app->add_option("--max-steps", args->max_steps, "Rollout length limit (default 1000)");
+  app->add_flag("--json", args->json, "One JSON object on stdout");
+  app->add_flag("--verify", args->verify, "Check the strategy with the independent checker");
+  app->add_flag("--all-optimal", args->all_optimal,
+                "Verify every optimal action, not only the chosen one");
+  app->add_option("--timeout", args->timeout, "Time limit in seconds");
+  app->add_option("--node-limit", args->node_limit,
+                  "Decision-diagram node limit (symbolic engine)");
+  return Command{app, [args, app] { return run_solve(*args, app); }};
+}
+
+}  // namespace quasar::cli

@@ -1,0 +1,154 @@
+// The scenario pipeline (see pipeline.hpp).
+#include "io/pipeline.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "game/load.hpp"
+#include "ltlf/translate.hpp"
+#include "synth/explicit.hpp"
+#include "synth/full_product.hpp"
+#include "synth/symbolic_engine.hpp"
+
+namespace quasar::io {
+namespace {
+
+class Timer {
+ public:
+  Timer(RunResult& r, std::string name, Progress* p) : r_(r), name_(std::move(name)) {
+    if (p) p->phase(name_);
+    start_ = std::chrono::steady_clock::now();
+  }
+  ~Timer() {
+    const std::chrono::duration<double> d = std::chrono::steady_clock::now() - start_;
+    r_.times.emplace_back(name_, d.count());
+  }
+
+ private:
+  RunResult& r_;
+  std::string name_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+std::uint64_t bits_for(std::uint64_t n) {
+  std::uint64_t b = 0;
+  while ((std::uint64_t(1) << b) < n) ++b;
+  return b;
+}
+
+}  // namespace
+
+bool RunResult::winning() const {
+  return solution && solution->initial_value() != dd::kInf;
+}
+
+double RunResult::total_seconds() const {
+  double t = 0;
+  for (const auto& [_, s] : times) t += s;
+  return t;
+}
+
+game::AliasTable scenario_aliases(const Scenario& sc, const pddl::Task& task) {
+  game::AliasTable al;
+  if (sc.alias_pij) al = game::reference_aliases(task);
+  for (const auto& [k, v] : sc.aliases) al[k] = v;
+  return al;
+}
+
+std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& opt) {
+  auto r = std::make_unique<RunResult>();
+  r->scenario = sc;
+  const bool symbolic = sc.engine == synth::Engine::symbolic;
+  if (sc.algorithm == Algorithm::cost_layered && !symbolic)
+    throw Error(ErrorKind::usage, "the cost-layered algorithm needs --engine symbolic");
+  if (sc.algorithm == Algorithm::dijkstra && symbolic)
+    throw Error(ErrorKind::usage, "the dijkstra algorithm is explicit only");
+  if (sc.algorithm == Algorithm::dijkstra && sc.objective == synth::Objective::qual)
+    throw Error(ErrorKind::usage, "the dijkstra algorithm solves minmax and coop games only");
+
+  {
+    Timer t(*r, "translate", opt.progress);
+    game::LoadOptions lo;
+    if (sc.weight) {
+      if (*sc.weight < 1 || std::floor(*sc.weight) != *sc.weight)
+        throw Error(ErrorKind::usage, "the weighting factor must be an integer >= 1");
+      lo.weight = *sc.weight;
+    }
+    lo.numeric = sc.set;
+    lo.facts = sc.facts;
+    lo.arena.human.prefixes = sc.human_prefixes;
+    lo.arena.human.names = sc.human_names;
+    lo.arena.turns = game::parse_turn_model(sc.turns);
+    lo.arena.human_bound = sc.human_bound;
+    lo.arena.unit_costs = sc.unit_costs;
+    r->arena = game::load_arena(sc.domain, sc.problem, lo);
+  }
+  opt.deadline.check("translation");
+  {
+    Timer t(*r, "dfa", opt.progress);
+    dd::Options mo;
+    mo.node_limit = opt.node_limit;
+    r->manager = std::make_unique<dd::Manager>(mo);
+    ltlf::TranslateOptions lo;
+    lo.backend = ltlf::parse_backend(sc.ltlf_backend);
+    lo.deadline = opt.deadline;
+    r->dfa = ltlf::translate(sc.task, *r->manager, lo);
+    r->dfa_view = game::dfa_view(r->dfa, r->arena.task, scenario_aliases(sc, r->arena.task));
+  }
+  const bool need_game = !symbolic || opt.verify || opt.need_explicit_game;
+  game::ExploreOptions eo;
+  eo.deadline = opt.deadline;
+  eo.progress = opt.progress;
+  if (need_game) {
+    Timer t(*r, "explore", opt.progress);
+    r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, eo));
+  }
+  if (!symbolic) {
+    {
+      Timer t(*r, "product", opt.progress);
+      const bool full =
+          sc.product.empty() ? sc.algorithm != Algorithm::dijkstra : sc.product == "full";
+      r->product = std::make_shared<game::ProductGame>(
+          full ? synth::full_product(*r->game, r->dfa_view, opt.deadline)
+               : game::build_product(*r->game, r->dfa_view, eo));
+    }
+    Timer t(*r, "solve", opt.progress);
+    synth::ExplicitOptions xo;
+    xo.algorithm = sc.algorithm == Algorithm::dijkstra ? synth::ExplicitAlgorithm::dijkstra
+                                                       : synth::ExplicitAlgorithm::value_iteration;
+    xo.deadline = opt.deadline;
+    xo.progress = opt.progress;
+    r->solution = synth::solve_explicit(r->game, r->product, sc.objective, xo);
+  } else {
+    Timer t(*r, "solve", opt.progress);
+    synth::SymbolicOptions so;
+    so.objective = sc.objective;
+    so.tr = sc.tr;
+    so.algorithm = sc.algorithm == Algorithm::cost_layered
+                       ? synth::SymbolicAlgorithm::cost_layered
+                       : synth::SymbolicAlgorithm::value_iteration;
+    so.deadline = opt.deadline;
+    so.node_limit = opt.node_limit;
+    so.progress = opt.progress;
+    r->solution = synth::solve_symbolic(r->arena, r->dfa, r->dfa_view.props, so);
+  }
+  const auto st = r->solution->stats();
+  if (auto it = st.find("bool_vars"); it != st.end()) {
+    r->bool_vars = it->second;
+  } else {
+    std::uint64_t b = bits_for(r->dfa.num_states());
+    for (std::uint32_t d : r->arena.state_domain_sizes()) b += bits_for(d);
+    r->bool_vars = b;
+  }
+  if (opt.verify) {
+    Timer t(*r, "verify", opt.progress);
+    synth::CheckOptions co;
+    co.all_optimal = opt.all_optimal;
+    co.deadline = opt.deadline;
+    r->check = synth::check_solution(synth::CheckGame{*r->game, r->dfa_view}, *r->solution, co);
+  }
+  return r;
+}
+
+}  // namespace quasar::io

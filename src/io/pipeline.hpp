@@ -1,0 +1,64 @@
+// quasar::io pipeline — scenario → translate (PDDL) → arena → DFA → explicit game →
+// product → solve (explicit or symbolic) → verify, with per-phase times, a Deadline and a
+// node limit. The CLI is a thin layer over run_pipeline; tests call it directly.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/limits.hpp"
+#include "dd/dd.hpp"
+#include "game/arena.hpp"
+#include "game/explicit_game.hpp"
+#include "io/scenario.hpp"
+#include "ltlf/dfa.hpp"
+#include "synth/checker.hpp"
+#include "synth/solution.hpp"
+
+namespace quasar::io {
+
+struct RunOptions {
+  Deadline deadline;
+  std::uint64_t node_limit = 0;  ///< decision-diagram nodes (symbolic engine); 0 = none
+  bool verify = true;            ///< run the independent checker
+  bool all_optimal = false;      ///< checker: follow every optimal action
+  /// Build the explicit game even for the symbolic engine (needed by verify, rollouts and
+  /// strategy output; the pipeline builds it whenever verify is set).
+  bool need_explicit_game = true;
+  Progress* progress = nullptr;
+};
+
+/// Everything a run produced. Not movable (the DFA view refers to the DFA); members are
+/// declared so that the manager outlives the DFA and the solution.
+struct RunResult {
+  Scenario scenario;
+  std::unique_ptr<dd::Manager> manager;
+  game::Arena arena;
+  ltlf::Dfa dfa;
+  game::DfaView dfa_view;
+  std::shared_ptr<game::ExplicitGame> game;    ///< null if not built
+  std::shared_ptr<game::ProductGame> product;  ///< explicit engine only
+  std::unique_ptr<synth::Solution> solution;
+  std::optional<synth::CheckResult> check;
+  std::vector<std::pair<std::string, double>> times;  ///< phase -> seconds, in order
+  std::uint64_t bool_vars = 0;  ///< bits of one product state (symbolic: its own count)
+
+  RunResult() = default;
+  RunResult(const RunResult&) = delete;
+  RunResult& operator=(const RunResult&) = delete;
+  bool winning() const;
+  double total_seconds() const;
+};
+
+/// Runs the whole pipeline. Throws quasar::Error (input/io for bad files or formulas,
+/// time_limit, node_limit, usage for unsupported combinations).
+std::unique_ptr<RunResult> run_pipeline(const Scenario& scenario, const RunOptions& options = {});
+
+/// The aliases a scenario defines (alias_pij first, explicit aliases override).
+game::AliasTable scenario_aliases(const Scenario& sc, const pddl::Task& task);
+
+}  // namespace quasar::io

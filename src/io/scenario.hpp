@@ -1,0 +1,83 @@
+// quasar::io scenarios — everything `quasar solve` needs, from a JSON file or flags.
+//
+// JSON keys (all optional except domain, problem, task; paths relative to the file):
+//   "name": "aria-lab"                       free text
+//   "domain": "domain.pddl", "problem": "problem.pddl"
+//   "task": "F(p01 & p22)"                    LTLf formula (Spot syntax)
+//   "aliases": {"p01": "on(b0,l1)"}           proposition aliases
+//   "alias_pij": true                         the reference's pij ≡ on(bi,lj) for every atom
+//   "human": {"prefixes": ["human"], "names": []}   which actions are the human's
+//   "turns": "reactive" | "sequential" | "alternating"
+//   "human_bound": 3                          human-intervention bound K
+//   "weight": 3                               weighting factor f (the domain's (weight);
+//                                             default: the problem's value, else 3)
+//   "facts": ["support(l0)", "top(l2)"]        static atoms added to the problem's :init
+//   "set": {"weight": 3}                      numeric overrides (as --set NAME=VALUE)
+//   "unit_costs": true                        every robot action costs 1 (§8.1 games)
+//   "objective": "minmax" | "coop" | "qual"
+//   "engine": "explicit" | "symbolic", "tr": "monolithic" | "partitioned"
+//   "algorithm": explicit "vi" | "dijkstra"; symbolic "vi" | "cost-layered"
+//   "ltlf_backend": "native" | "mona"
+//   "product": "full" | "reachable"           explicit engine: solve on every (s, z) pair as
+//                                             the reference does (exact iteration counts;
+//                                             default for vi) or on the reachable product
+//                                             (default for dijkstra); same values
+//   "expect": {"value": 12, "iterations": 16}  reference numbers (checked by the e2e tests)
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "synth/solution.hpp"
+
+namespace quasar::io {
+
+enum class Algorithm { vi, dijkstra, cost_layered };
+
+struct Scenario {
+  std::string name;
+  std::string source;  ///< the scenario file, if any
+  std::string domain;  ///< resolved path
+  std::string problem;
+  std::string task;
+  std::map<std::string, std::string> aliases;
+  bool alias_pij = false;
+  std::vector<std::string> human_prefixes{"human"};
+  std::vector<std::string> human_names;
+  std::string turns = "reactive";
+  std::optional<std::uint32_t> human_bound;
+  std::optional<double> weight;
+  std::vector<std::string> facts;
+  std::map<std::string, double> set;
+  bool unit_costs = false;
+  synth::Objective objective = synth::Objective::minmax;
+  synth::Engine engine = synth::Engine::explicit_state;
+  synth::TrMode tr = synth::TrMode::partitioned;
+  Algorithm algorithm = Algorithm::vi;
+  std::string ltlf_backend = "native";
+  std::string product;  ///< "full" | "reachable" | "" (the algorithm's default)
+  /// Reference numbers, if the file states them (not used by the solver).
+  std::optional<std::int64_t> expect_value;  ///< -1 = "no winning strategy"
+  std::optional<std::uint32_t> expect_iterations;
+};
+
+/// Reads a scenario file. Errors: Error(io) if unreadable, Error(input) with the file
+/// position for malformed JSON or bad values.
+Scenario load_scenario(const std::string& path);
+/// Parses scenario JSON text; relative paths are resolved against base_dir.
+Scenario parse_scenario(const std::string& text, const std::string& base_dir,
+                        const std::string& source_name);
+
+synth::Objective parse_objective(const std::string& s);
+synth::Engine parse_engine(const std::string& s);
+synth::TrMode parse_tr(const std::string& s);
+Algorithm parse_algorithm(const std::string& s);
+const char* to_string(synth::Objective o);
+const char* to_string(synth::Engine e);
+const char* to_string(synth::TrMode t);
+const char* to_string(Algorithm a);
+
+}  // namespace quasar::io

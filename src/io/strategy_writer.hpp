@@ -1,0 +1,29 @@
+// quasar::io strategy writers: JSON (every state of the deterministic strategy's outcome,
+// as variable assignments with names, its action with PDDL name and arguments, its value)
+// and DOT (for small strategies).
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "game/arena.hpp"
+#include "play/rollout.hpp"
+
+namespace quasar::io {
+
+/// {"objective", "initial_value", "states": [{"id", "vars": {name: value}, "k"?, "dfa",
+/// "accepting", "value", "action": {"name", "args", "op", "cost"}|null, "optimal": [names],
+/// "successors": [{"human": name|"pass", "to": id}]}], "truncated"}.
+nlohmann::json strategy_json(const game::Arena& arena, const game::ExplicitGame& game,
+                             const play::Outcome& outcome, synth::Objective objective);
+
+/// Graphviz digraph of the outcome; throws Error(usage) above max_nodes nodes.
+std::string strategy_dot(const game::Arena& arena, const game::ExplicitGame& game,
+                         const play::Outcome& outcome, std::size_t max_nodes = 400);
+
+/// Writes text to path atomically (temporary file in the same directory, then rename), so
+/// an interrupted run leaves no half-written file. Throws Error(io).
+void write_file_atomic(const std::string& path, const std::string& text);
+
+}  // namespace quasar::io

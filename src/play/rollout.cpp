@@ -1,0 +1,236 @@
+// Outcome graphs and rollouts of a strategy (see rollout.hpp).
+#include "play/rollout.hpp"
+
+#include <memory>
+#include <random>
+#include <sstream>
+#include <unordered_map>
+
+#include "common/error.hpp"
+
+namespace quasar::play {
+namespace {
+
+std::span<const std::uint32_t> values_of(const game::ExplicitGame& g, std::uint32_t s) {
+  return {g.state_values.data() + std::size_t(s) * g.num_vars, g.num_vars};
+}
+
+/// DFA successor when moving to game state s.
+class Stepper {
+ public:
+  Stepper(const game::ExplicitGame& g, const game::DfaView& d) : g_(g), d_(d) {
+    if (!d.step) throw Error(ErrorKind::usage, "play: incomplete DFA view");
+    label_ = std::make_unique<bool[]>(d.props.size() + 1);
+  }
+  std::uint32_t step(std::uint32_t z, std::uint32_t s) {
+    const auto vals = values_of(g_, s);
+    for (std::size_t i = 0; i < d_.props.size(); ++i)
+      label_[i] = vals[d_.props[i].var] == d_.props[i].value;
+    return d_.step(z, std::span<const bool>(label_.get(), d_.props.size()));
+  }
+  bool accepting(std::uint32_t z) const { return d_.accepting.at(z) != 0; }
+
+ private:
+  const game::ExplicitGame& g_;
+  const game::DfaView& d_;
+  std::unique_ptr<bool[]> label_;
+};
+
+std::int64_t find_choice(const game::GameGraph& gr, std::uint32_t s, std::uint32_t op) {
+  for (std::uint32_t c = gr.choice_begin[s]; c < gr.choice_begin[s + 1]; ++c)
+    if (gr.choice_op[c] == op) return c;
+  return -1;
+}
+
+}  // namespace
+
+Outcome strategy_outcome(const game::ExplicitGame& game, const game::DfaView& dfa,
+                         const synth::Solution& solution, std::uint64_t max_nodes,
+                         const Deadline& deadline) {
+  Outcome out;
+  const auto& gr = game.graph;
+  if (gr.num_states() == 0) return out;
+  Stepper st(game, dfa);
+  std::unordered_map<std::uint64_t, std::uint32_t> ids;
+  auto node = [&](std::uint32_t s, std::uint32_t z) -> std::int64_t {
+    const std::uint64_t k = (std::uint64_t(s) << 32) | z;
+    auto it = ids.find(k);
+    if (it != ids.end()) return it->second;
+    if (max_nodes && out.nodes.size() >= max_nodes) {
+      out.truncated = true;
+      return -1;
+    }
+    const auto id = std::uint32_t(out.nodes.size());
+    ids.emplace(k, id);
+    Outcome::Node n;
+    n.state = {s, z};
+    n.accepting = st.accepting(z);
+    n.value = solution.value(values_of(game, s), z);
+    out.nodes.push_back(std::move(n));
+    return id;
+  };
+  node(gr.initial, dfa.initial);
+  for (std::size_t i = 0; i < out.nodes.size(); ++i) {
+    if ((i & 0xfff) == 0) deadline.check("strategy outcome");
+    if (out.nodes[i].accepting) continue;
+    const PlayState ps = out.nodes[i].state;
+    std::vector<std::uint32_t> ops =
+        solution.optimal_ops(values_of(game, ps.game_state), ps.dfa_state);
+    out.nodes[i].optimal_ops = ops;
+    if (ops.empty()) continue;
+    const std::int64_t c = find_choice(gr, ps.game_state, ops.front());
+    if (c < 0) continue;
+    out.nodes[i].choice = c;
+    for (std::uint32_t r = gr.resp_begin[c]; r < gr.resp_begin[c + 1]; ++r) {
+      const std::uint32_t t = gr.resp_target[r];
+      const std::int64_t to = node(t, st.step(ps.dfa_state, t));
+      if (to >= 0) out.edges.push_back({std::uint32_t(i), std::uint32_t(to), gr.resp_op[r]});
+    }
+  }
+  return out;
+}
+
+HumanPolicy parse_policy(const std::string& s) {
+  if (s == "adversarial" || s == "adv" || s == "worst") return HumanPolicy::adversarial;
+  if (s == "cooperative" || s == "coop" || s == "best") return HumanPolicy::cooperative;
+  if (s == "pass" || s == "pass-always" || s == "none") return HumanPolicy::pass;
+  if (s == "random") return HumanPolicy::random;
+  throw Error(ErrorKind::usage,
+              "unknown human policy '" + s + "' (adversarial, cooperative, pass, random)");
+}
+
+const char* to_string(HumanPolicy p) {
+  switch (p) {
+    case HumanPolicy::adversarial:
+      return "adversarial";
+    case HumanPolicy::cooperative:
+      return "cooperative";
+    case HumanPolicy::pass:
+      return "pass";
+    case HumanPolicy::random:
+      return "random";
+  }
+  return "?";
+}
+
+Rollout rollout(const game::ExplicitGame& game, const game::DfaView& dfa,
+                const synth::Solution& solution, HumanPolicy policy, std::uint64_t seed,
+                std::uint32_t max_steps) {
+  Rollout ro;
+  const auto& gr = game.graph;
+  if (gr.num_states() == 0) {
+    ro.end = "empty game";
+    return ro;
+  }
+  Stepper st(game, dfa);
+  std::mt19937_64 rng(seed);
+  PlayState cur{gr.initial, dfa.initial};
+  ro.initial = cur;
+  ro.initial_value = solution.value(values_of(game, cur.game_state), cur.dfa_state);
+  std::int64_t total = 0;
+  while (true) {
+    if (st.accepting(cur.dfa_state)) {
+      ro.reached = true;
+      ro.end = "task completed";
+      break;
+    }
+    if (ro.steps.size() >= max_steps) {
+      ro.end = "stopped after " + std::to_string(max_steps) + " steps";
+      break;
+    }
+    const auto vals = values_of(game, cur.game_state);
+    const std::vector<std::uint32_t> ops = solution.optimal_ops(vals, cur.dfa_state);
+    if (ops.empty()) {
+      ro.end = "no winning action here: the human can prevent the task";
+      break;
+    }
+    const std::int64_t c = find_choice(gr, cur.game_state, ops.front());
+    if (c < 0 || gr.resp_begin[c] == gr.resp_begin[c + 1]) {
+      ro.end = "the strategy's action is not enabled (broken strategy)";
+      break;
+    }
+    // Candidate responses with their successors and values.
+    const std::uint32_t rb = gr.resp_begin[c], re = gr.resp_begin[c + 1];
+    std::uint32_t pick = rb;
+    if (policy == HumanPolicy::random) {
+      pick = rb + std::uint32_t(rng() % (re - rb));
+    } else if (policy == HumanPolicy::pass) {
+      for (std::uint32_t r = rb; r < re; ++r)
+        if (gr.resp_op[r] == game::kNoMove) {
+          pick = r;
+          break;
+        }
+    } else {
+      dd::Value best = 0;
+      bool first = true;
+      for (std::uint32_t r = rb; r < re; ++r) {
+        const std::uint32_t t = gr.resp_target[r];
+        const dd::Value v = solution.value(values_of(game, t), st.step(cur.dfa_state, t));
+        const bool better = policy == HumanPolicy::adversarial ? v > best : v < best;
+        if (first || better) {
+          best = v;
+          pick = r;
+          first = false;
+        }
+      }
+    }
+    RolloutStep step;
+    step.before = cur;
+    step.robot_op = ops.front();
+    step.human_op = gr.resp_op[pick];
+    step.value_before = solution.value(vals, cur.dfa_state);
+    const std::uint32_t t = gr.resp_target[pick];
+    step.after = {t, st.step(cur.dfa_state, t)};
+    step.cost = gr.choice_cost[c];
+    total += step.cost;
+    step.cost_so_far = total;
+    ro.steps.push_back(step);
+    cur = step.after;
+  }
+  return ro;
+}
+
+std::string format_op(const game::Arena& arena, std::uint32_t op) {
+  if (op == game::kNoMove) return "pass";
+  if (op >= arena.task.operators.size()) return "op#" + std::to_string(op);
+  return game::operator_name(arena.task.operators[op]);
+}
+
+std::string format_state(const game::Arena& arena, const game::ExplicitGame& game,
+                         std::uint32_t game_state) {
+  const auto vals = values_of(game, game_state);
+  std::string out = "[";
+  bool first = true;
+  for (std::uint32_t a : game::true_atoms(arena.task, vals)) {
+    if (!first) out += ' ';
+    first = false;
+    out += game::atom_name(arena.task.atoms[a]);
+  }
+  out += ']';
+  if (game.num_vars > arena.task.variables.size()) out += " k=" + std::to_string(vals.back());
+  return out;
+}
+
+std::string format_rollout(const game::Arena& arena, const game::ExplicitGame& game,
+                           const Rollout& r) {
+  std::ostringstream os;
+  os << "initial " << format_state(arena, game, r.initial.game_state) << " (dfa "
+     << r.initial.dfa_state << ", value "
+     << (r.initial_value == dd::kInf ? std::string("inf") : std::to_string(r.initial_value))
+     << ")\n";
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    const RolloutStep& s = r.steps[i];
+    os << "step " << (i + 1) << ": " << format_state(arena, game, s.before.game_state) << " dfa "
+       << s.before.dfa_state << " | robot: " << format_op(arena, s.robot_op)
+       << " | human: " << format_op(arena, s.human_op) << " | cost so far " << s.cost_so_far
+       << "\n";
+  }
+  const std::int64_t total = r.steps.empty() ? 0 : r.steps.back().cost_so_far;
+  os << (r.reached ? "reached " : "ended at ")
+     << format_state(arena, game,
+                     r.steps.empty() ? r.initial.game_state : r.steps.back().after.game_state)
+     << ": " << r.end << ", total cost " << total << "\n";
+  return os.str();
+}
+
+}  // namespace quasar::play

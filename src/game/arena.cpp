@@ -187,7 +187,8 @@ AliasTable reference_aliases(const pddl::Task& task) {
     int b = single_digit(a.args[0], 'b');
     int l = single_digit(a.args[1], 'l');
     if (b < 0 || l < 0) continue;
-    table["p" + std::to_string(b) + std::to_string(l)] = atom_name(a);
+    const char name[] = {'p', static_cast<char>('0' + b), static_cast<char>('0' + l), '\0'};
+    table[name] = atom_name(a);
   }
   return table;
 }

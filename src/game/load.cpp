@@ -145,7 +145,8 @@ std::string fact_to_pddl(const std::string& fact) {
   for (std::size_t i = 0; i < words.size(); ++i) {
     for (char c : words[i])
       if (c == '(' || c == ')' || c == ',' || c == ';') throw bad();
-    out += (i ? " " : "") + lower(words[i]);
+    if (i) out += ' ';
+    out += lower(words[i]);
   }
   return out + ")";
 }
@@ -178,8 +179,12 @@ pddl::Task load_task(const std::string& domain_path, const std::string& problem_
       throw Error(ErrorKind::input, SourceLoc{problem_path, 0, 0},
                   "no (:init ...) section to add the facts to");
     std::string add;
-    for (const auto& f : options.facts) add += " " + fact_to_pddl(f);
-    problem_text.insert(init->end, add + " ");
+    for (const auto& f : options.facts) {
+      add += ' ';
+      add += fact_to_pddl(f);
+    }
+    add += ' ';
+    problem_text.insert(init->end, add);
   }
   return pddl::translate_text(domain_text, problem_text, t, domain_path, problem_path);
 }

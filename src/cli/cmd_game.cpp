@@ -1,0 +1,251 @@
+// `quasar game` — build the robot-vs-human game of a domain + problem (and, with --task,
+// its product with the task's DFA) and report its size and the time of each phase. All the
+// work is in quasar::game; this file only parses flags and prints.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "common/error.hpp"
+#include "dd/dd.hpp"
+#include "game/explicit_game.hpp"
+#include "game/load.hpp"
+#include "ltlf/dfa.hpp"
+#include "ltlf/translate.hpp"
+#include "pddl/pddl.hpp"
+
+#ifndef QUASAR_DOMAINS_DIR
+#define QUASAR_DOMAINS_DIR "domains"
+#endif
+
+namespace quasar::cli {
+namespace {
+
+struct GameArgs {
+  std::string domain, problem, task, turns = "reactive";
+  std::vector<std::string> aliases, sets, facts, human_prefixes, human_actions;
+  bool alias_pij = false, unit_costs = false, json = false;
+  double weight = 0;
+  std::uint32_t human_bound = 0;
+  double timeout = 0;
+  std::uint64_t max_states = 0;
+};
+
+class Stopwatch {
+ public:
+  double lap() {
+    auto now = std::chrono::steady_clock::now();
+    double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+unsigned bits_for(std::uint32_t size) {
+  unsigned b = 0;
+  while ((std::uint64_t(1) << b) < size) ++b;
+  return b;
+}
+
+int run_game(const GameArgs& a, CLI::App* app) {
+  auto given = [&](const char* name) { return app->count(name) > 0; };
+  game::LoadOptions lo;
+  lo.arena.turns = game::parse_turn_model(a.turns);
+  if (given("--human-bound")) lo.arena.human_bound = a.human_bound;
+  if (given("--human-prefix") || given("--human-action")) {
+    lo.arena.human.prefixes = a.human_prefixes;
+    lo.arena.human.names = a.human_actions;
+  }
+  lo.arena.unit_costs = a.unit_costs;
+  if (given("--weight")) lo.weight = a.weight;
+  for (const auto& s : a.sets) lo.numeric.insert(pddl::parse_numeric_assignment(s));
+  lo.facts = a.facts;
+  game::ExploreOptions eo;
+  if (a.timeout > 0) eo.deadline = Deadline::after_seconds(a.timeout);
+  eo.max_states = a.max_states;
+
+  std::string domain = a.domain;
+  if (domain.empty())
+    domain = std::string(QUASAR_DOMAINS_DIR) + (lo.arena.turns == game::TurnModel::alternating
+                                                    ? "/franka-hri-alternating.pddl"
+                                                    : "/franka-hri.pddl");
+
+  std::map<std::string, double> times;
+  Stopwatch sw;
+  double total = 0;
+  auto phase = [&](const char* name) {
+    double t = sw.lap();
+    times[name] = t;
+    total += t;
+  };
+
+  game::Arena arena = game::load_arena(domain, a.problem, lo);
+  phase("translate");
+  game::ExplicitGame g = game::explore(arena, eo);
+  phase("explore");
+
+  std::optional<game::ProductGame> prod;
+  std::uint32_t dfa_states = 0;
+  if (!a.task.empty()) {
+    game::AliasTable aliases;
+    if (a.alias_pij) aliases = game::reference_aliases(arena.task);
+    for (const auto& s : a.aliases) {
+      auto [name, atom] = game::parse_alias(s);
+      aliases[name] = atom;
+    }
+    dd::Manager mgr;
+    ltlf::TranslateOptions to;
+    to.deadline = eo.deadline;
+    ltlf::Dfa dfa = ltlf::translate(a.task, mgr, to);
+    dfa_states = dfa.num_states();
+    game::DfaView view = game::dfa_view(dfa, arena.task, aliases);
+    phase("dfa");
+    prod = game::build_product(g, view, eo);
+    phase("product");
+  }
+
+  // Ground operators per action name.
+  std::map<std::string, std::uint64_t> robot_by_action, human_by_action;
+  for (auto op : arena.robot_ops) ++robot_by_action[arena.task.operators[op].name];
+  for (auto op : arena.human_ops) ++human_by_action[arena.task.operators[op].name];
+  const std::vector<std::uint32_t> sizes = arena.state_domain_sizes();
+  std::vector<std::string> var_names;
+  for (const auto& v : arena.task.variables) var_names.push_back(v.name);
+  if (arena.human_bound) var_names.push_back("human-bound-counter");
+  unsigned total_bits = 0;
+  for (auto s : sizes) total_bits += bits_for(s);
+  const std::uint64_t edges = game::reference_edges(g.graph, arena.turns);
+  const double explore_s = times["explore"];
+
+  if (a.json) {
+    nlohmann::json j;
+    j["domain"] = domain;
+    j["problem"] = a.problem;
+    j["turns"] = game::turn_model_name(arena.turns);
+    j["human_bound"] = arena.human_bound ? nlohmann::json(*arena.human_bound) : nlohmann::json();
+    j["robot_operators"] = arena.robot_ops.size();
+    j["human_operators"] = arena.human_ops.size();
+    j["robot_operators_by_action"] = robot_by_action;
+    j["human_operators_by_action"] = human_by_action;
+    nlohmann::json vars = nlohmann::json::array();
+    for (std::size_t i = 0; i < sizes.size(); ++i)
+      vars.push_back({{"name", var_names[i]}, {"size", sizes[i]}, {"bits", bits_for(sizes[i])}});
+    j["variables"] = vars;
+    j["state_bits"] = total_bits;
+    j["states"] = g.graph.num_states();
+    j["edges"] = edges;
+    j["choices"] = g.graph.num_choices();
+    j["responses"] = g.graph.num_edges();
+    if (prod) {
+      j["product"] = {{"states", prod->graph.num_states()},
+                      {"edges", game::reference_edges(prod->graph, arena.turns)},
+                      {"accepting", prod->num_accepting()},
+                      {"dfa_states", dfa_states}};
+    } else {
+      j["product"] = nullptr;
+    }
+    j["warnings"] = arena.task.warnings;
+    nlohmann::json t = times;
+    t["total"] = total;
+    j["time_s"] = t;
+    std::cout << j.dump(2) << '\n';
+    return 0;
+  }
+
+  auto list = [](const std::map<std::string, std::uint64_t>& m) {
+    std::string s;
+    for (const auto& [k, v] : m) s += (s.empty() ? "" : ", ") + k + " " + std::to_string(v);
+    return s;
+  };
+  for (const auto& w : arena.task.warnings) std::cerr << "quasar: warning: " << w << '\n';
+  std::cout << "domain            " << domain << '\n'
+            << "problem           " << a.problem << '\n'
+            << "turn model        " << game::turn_model_name(arena.turns);
+  if (arena.human_bound) std::cout << ", human bound " << *arena.human_bound;
+  std::cout << '\n'
+            << "robot operators   " << arena.robot_ops.size() << " (" << list(robot_by_action)
+            << ")\n"
+            << "human operators   " << arena.human_ops.size() << " (" << list(human_by_action)
+            << ")\n"
+            << "variables         " << sizes.size() << " (" << total_bits << " bits)\n";
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+    std::cout << "  " << var_names[i] << "  size " << sizes[i] << ", " << bits_for(sizes[i])
+              << " bits\n";
+  std::cout << "states            " << g.graph.num_states() << '\n'
+            << "edges             " << edges;
+  if (edges != g.graph.num_edges()) std::cout << " (" << g.graph.num_edges() << " responses)";
+  std::cout << '\n';
+  if (explore_s > 0) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%.3g states/s, %.3g edges/s", g.graph.num_states() / explore_s,
+                  g.graph.num_edges() / explore_s);
+    std::cout << "exploration       " << buf << '\n';
+  }
+  if (prod)
+    std::cout << "dfa states        " << dfa_states << '\n'
+              << "product states    " << prod->graph.num_states() << '\n'
+              << "product edges     " << game::reference_edges(prod->graph, arena.turns) << '\n'
+              << "product accepting " << prod->num_accepting() << '\n';
+  std::cout << "time (s)          ";
+  bool first = true;
+  for (const char* p : {"translate", "explore", "dfa", "product"}) {
+    auto it = times.find(p);
+    if (it == times.end()) continue;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s%s %.4f", first ? "" : ", ", p, it->second);
+    std::cout << buf;
+    first = false;
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, ", total %.4f\n", total);
+  std::cout << buf;
+  return 0;
+}
+
+}  // namespace
+
+Command register_game(CLI::App& root) {
+  auto args = std::make_shared<GameArgs>();
+  CLI::App* app = root.add_subcommand(
+      "game",
+      "Build the robot-vs-human game (and its product with a task's DFA); print sizes and times");
+  app->add_option("--domain", args->domain,
+                  "PDDL domain (default: the shipped domains/franka-hri.pddl, or "
+                  "franka-hri-alternating.pddl with --turns alternating)");
+  app->add_option("--problem", args->problem, "PDDL problem file")->required();
+  app->add_option("--task", args->task, "LTLf task formula; atoms as \"on(b0,l1)\" or aliases");
+  app->add_option("--alias", args->aliases,
+                  "Proposition alias NAME=ATOM, e.g. p01=on(b0,l1) (repeatable)");
+  app->add_flag("--alias-pij", args->alias_pij, "Define the reference's pij = on(bi,lj) aliases");
+  app->add_option("--turns", args->turns, "reactive (default) | sequential | alternating");
+  app->add_option("--human-bound", args->human_bound,
+                  "Bound K on human interventions (a counter in the state)");
+  app->add_option("--weight", args->weight,
+                  "Weighting factor f: the domain's (weight) function (default 3)");
+  app->add_option("--set", args->sets, "Static numeric function NAME=VALUE (repeatable)");
+  app->add_option(
+      "--fact", args->facts,
+      "Extra static fact for the problem's :init, e.g. top(l2) (repeatable; arch experiments)");
+  app->add_option("--human-prefix", args->human_prefixes,
+                  "Action-name prefix of human actions (repeatable; default \"human\")");
+  app->add_option("--human-action", args->human_actions,
+                  "Action name of a human action (repeatable)");
+  app->add_flag("--unit-costs", args->unit_costs, "Every robot action costs 1");
+  app->add_flag("--json", args->json, "One JSON object on stdout");
+  app->add_option("--timeout", args->timeout, "Time limit in seconds");
+  app->add_option("--max-states", args->max_states, "Stop beyond this many game/product states");
+  return Command{app, [args, app]() { return run_game(*args, app); }};
+}
+
+}  // namespace quasar::cli

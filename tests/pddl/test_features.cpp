@@ -314,6 +314,60 @@ TEST(PddlFeatures, DisjunctionsSplitIntoExclusiveOperators) {
   }
 }
 
+// Quantifiers and connectives under negation: the split operators of `act ?x` apply in
+// exactly the states where the formula holds (all 16 states over p(a), p(b), q(a), q(b)).
+TEST(PddlFeatures, NegatedQuantifiersMatchBruteForce) {
+  struct Case {
+    const char* pre;
+    bool (*eval)(bool pa, bool pb, bool qa, bool qb, bool x_is_a);
+  };
+  const Case cases[] = {
+      {"(not (imply (p ?x) (exists (?y - obj) (and (q ?y) (not (= ?x ?y))))))",
+       [](bool pa, bool pb, bool qa, bool qb, bool xa) {
+         bool px = xa ? pa : pb, q_other = xa ? qb : qa;
+         return px && !q_other;
+       }},
+      {"(not (forall (?y - obj) (or (p ?y) (q ?y))))",
+       [](bool pa, bool pb, bool qa, bool qb, bool) { return !((pa || qa) && (pb || qb)); }},
+      {"(or (and (p ?x) (not (q ?x))) (exists (?y - obj) (and (q ?y) (p ?y))))",
+       [](bool pa, bool pb, bool qa, bool qb, bool xa) {
+         bool px = xa ? pa : pb, qx = xa ? qa : qb;
+         return (px && !qx) || (qa && pa) || (qb && pb);
+       }},
+      {"(imply (exists (?y - obj) (p ?y)) (forall (?y - obj) (imply (p ?y) (q ?y))))",
+       [](bool pa, bool pb, bool qa, bool qb, bool) {
+         return !(pa || pb) || ((!pa || qa) && (!pb || qb));
+       }},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.pre);
+    std::string dom = std::string(R"((define (domain nq) (:requirements :adl) (:types obj)
+      (:predicates (p ?x - obj) (q ?x - obj) (done ?x - obj))
+      (:action flip-p :parameters (?x - obj) :precondition (p ?x) :effect (not (p ?x)))
+      (:action flip-q :parameters (?x - obj) :precondition (q ?x) :effect (not (q ?x)))
+      (:action act :parameters (?x - obj) :precondition )") +
+                      c.pre + R"( :effect (done ?x))))";
+    TranslateOptions o;
+    o.reachability_pruning = false;
+    o.invariant_synthesis = false;
+    Task t = tr(dom, "(define (problem x) (:domain nq) (:objects a b - obj) (:init))", o);
+    for (unsigned m = 0; m < 16; ++m) {
+      bool pa = m & 1, pb = m & 2, qa = m & 4, qb = m & 8;
+      std::map<std::string, bool> val{{"p(a)", pa}, {"p(b)", pb}, {"q(a)", qa}, {"q(b)", qb}};
+      State s(t.variables.size(), 0);
+      for (std::size_t i = 0; i < t.atoms.size(); ++i)
+        s[t.atom_var[i]] = val[t.atoms[i].str()] ? t.atom_value[i] : 1 - t.atom_value[i];
+      for (bool xa : {true, false}) {
+        int n = 0;
+        for (const auto& op : t.operators)
+          if (op.name == "act" && op.args[0] == (xa ? "a" : "b")) n += applicable(op, s);
+        EXPECT_EQ(n, c.eval(pa, pb, qa, qb, xa) ? 1 : 0)
+            << "state " << m << " x=" << (xa ? "a" : "b");
+      }
+    }
+  }
+}
+
 const char* kReach = R"(
 (define (domain rr) (:requirements :typing :negative-preconditions)
  (:types node)

@@ -589,7 +589,7 @@ GroundTask Grounder::run() {
     action_ = nullptr;
     slot_cache_.clear();
     binding_.assign(p_.goal_slots.size(), -1);
-    (void)dnf(p_.goal, true);
+    gt.goal = dnf(p_.goal, true);
   }
 
   std::vector<GOperator> kept;
@@ -673,6 +673,21 @@ GroundTask Grounder::run() {
     }
     std::sort(op.effects.begin(), op.effects.end());
   }
+  Dnf goal;
+  for (auto& c : gt.goal) {  // over kept atoms: a never-true atom is false
+    Clause k;
+    bool dead = false;
+    for (int l : c) {
+      if (remap[lit_atom(l)] >= 0)
+        k.push_back(l);
+      else if (!lit_negated(l))
+        dead = true;
+    }
+    if (dead) continue;
+    remap_clause(k);
+    goal.push_back(std::move(k));
+  }
+  gt.goal = std::move(goal);
   for (int a : init_ids) gt.init.push_back(remap[a]);
   std::sort(gt.init.begin(), gt.init.end());
   gt.init.erase(std::unique(gt.init.begin(), gt.init.end()), gt.init.end());

@@ -55,6 +55,8 @@ struct GroundTask {
   /// Atoms of static predicates true in :init (compiled away; listed for information).
   std::vector<std::pair<int, std::vector<int>>> static_true;
   bool has_goal = false;
+  /// The goal in DNF over the atoms above ({} = unsatisfiable, {{}} = true).
+  std::vector<std::vector<int>> goal;
 };
 
 GroundTask ground(const Domain& d, const Problem& p, const TranslateOptions& options);

@@ -73,6 +73,11 @@ struct Task {
   /// Where each atom lives: atom_var[i], atom_value[i] (the atom holds iff var == value).
   std::vector<std::uint32_t> atom_var;
   std::vector<std::uint32_t> atom_value;
+  /// The problem's :goal, if it has one, in disjunctive normal form over the variables
+  /// (not used by the game, whose task is an LTLf formula). Empty = unsatisfiable; one empty
+  /// conjunction = trivially true.
+  bool has_goal = false;
+  std::vector<std::vector<Literal>> goal;
   /// Domain constants (declaration order), then problem objects (declaration order).
   std::vector<Object> objects;
   /// True atoms of static predicates (never in an effect); compiled away, not in `atoms`.

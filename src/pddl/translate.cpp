@@ -81,6 +81,12 @@ class Encoder {
     for (const auto& [pred, args] : gt_.static_true) t.static_atoms.push_back(atom(pred, args));
     choose_variables(t);
     encode_operators(t);
+    t.has_goal = gt_.has_goal;
+    for (const auto& c : gt_.goal) {
+      std::vector<Literal> g;
+      for (int l : c) g.push_back(literal(l));
+      if (simplify(g)) t.goal.push_back(std::move(g));
+    }
     return t;
   }
 

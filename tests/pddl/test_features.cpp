@@ -479,6 +479,13 @@ TEST(PddlFeatures, TypePredicatesEitherConstantsAndGoal) {
   EXPECT_EQ(t.objects[0].name, "home");
   EXPECT_EQ(t.objects[0].types, (std::vector<std::string>{"object", "hall", "place"}));
   EXPECT_EQ(t.objects[2].name, "k");
+  // The goal, in DNF over the variables: (clean home).
+  EXPECT_TRUE(t.has_goal);
+  ASSERT_EQ(t.goal.size(), 1u);
+  ASSERT_EQ(t.goal[0].size(), 1u);
+  const auto& g = t.goal[0][0];
+  EXPECT_EQ(t.variables[g.var].values[g.value], "clean(home)");
+  EXPECT_TRUE(g.positive);
 }
 
 const char* kBlocks = R"(

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
 
   std::vector<quasar::cli::Command> commands;
   // Subcommands register here (one line each): commands.push_back(quasar::cli::register_x(app));
+  commands.push_back(quasar::cli::register_dfa(app));
   commands.push_back(quasar::cli::register_solve(app));
   commands.push_back(quasar::cli::register_game(app));
 

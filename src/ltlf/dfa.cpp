@@ -217,6 +217,62 @@ Dfa minimize(const Dfa& dfa) {
   return rebuild_bfs(dfa, cls, num);
 }
 
+Dfa product(const Dfa& a, const Dfa& b, BoolOp op, const Deadline& deadline) {
+  if (&a.manager() != &b.manager())
+    throw Error(ErrorKind::usage, "ltlf::product: DFAs of different managers");
+  // The union of both alphabets, a's propositions first.
+  std::vector<std::string> props = a.propositions();
+  std::vector<dd::Var> vars = a.prop_vars();
+  for (std::size_t i = 0; i < b.propositions().size(); ++i) {
+    auto it = std::find(props.begin(), props.end(), b.propositions()[i]);
+    if (it == props.end()) {
+      props.push_back(b.propositions()[i]);
+      vars.push_back(b.prop_vars()[i]);
+    } else if (vars[static_cast<std::size_t>(it - props.begin())] != b.prop_vars()[i]) {
+      throw Error(ErrorKind::usage, "ltlf::product: one proposition on two variables");
+    }
+  }
+  auto accept = [op](bool x, bool y) {
+    switch (op) {
+      case BoolOp::and_:
+        return x && y;
+      case BoolOp::or_:
+        return x || y;
+      case BoolOp::xor_:
+        return x != y;
+      case BoolOp::equiv:
+        return x == y;
+    }
+    return false;
+  };
+  Dfa out(a.manager(), std::move(props), std::move(vars));
+  const std::uint64_t nb = b.num_states();
+  std::unordered_map<std::uint64_t, std::uint32_t> index;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  auto state_of = [&](std::uint32_t s, std::uint32_t t) {
+    auto [it, fresh] =
+        index.emplace(std::uint64_t{s} * nb + t, static_cast<std::uint32_t>(pairs.size()));
+    if (fresh) {
+      pairs.emplace_back(s, t);
+      out.add_state(accept(a.accepting(s), b.accepting(t)));
+    }
+    return it->second;
+  };
+  out.set_initial(state_of(a.initial(), b.initial()));
+  for (std::uint32_t i = 0; i < pairs.size(); ++i) {
+    if ((i & 63) == 0) deadline.check("DFA product");
+    const auto [s, t] = pairs[i];
+    for (const auto& ea : a.edges(s))
+      for (const auto& eb : b.edges(t)) {
+        dd::Bdd g = ea.guard & eb.guard;
+        if (g.is_false()) continue;
+        const std::uint32_t target = state_of(ea.target, eb.target);
+        out.add_edge(i, target, g);
+      }
+  }
+  return out;
+}
+
 Dfa complement(const Dfa& dfa) {
   Dfa out(dfa.manager(), dfa.propositions(), dfa.prop_vars());
   for (std::uint32_t s = 0; s < dfa.num_states(); ++s) out.add_state(!dfa.accepting(s));

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/limits.hpp"
 #include "dd/dd.hpp"
 
 namespace quasar::ltlf {
@@ -77,6 +78,13 @@ Dfa minimize(const Dfa& dfa);
 
 /// The complement (same states, acceptance flipped; the DFA is complete).
 Dfa complement(const Dfa& dfa);
+
+/// Boolean combination of two languages.
+enum class BoolOp { and_, or_, xor_, equiv };
+
+/// The reachable synchronous product of a and b (same manager, same proposition variables
+/// or subsets of one alphabet), accepting by `op` on the two acceptances. Not minimized.
+Dfa product(const Dfa& a, const Dfa& b, BoolOp op, const Deadline& deadline = {});
 
 /// Copy of dfa into another manager; vars[i] is the new kernel variable of
 /// propositions()[i].

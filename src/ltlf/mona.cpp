@@ -300,7 +300,7 @@ std::string run_mona(const std::string& program, const MonaOptions& options) {
       throw Error(ErrorKind::time_limit, "time limit reached while MONA was running");
     }
     std::this_thread::sleep_for(sleep_for);
-    if (sleep_for < std::chrono::milliseconds(20)) sleep_for *= 2;
+    if (sleep_for < std::chrono::milliseconds(2)) sleep_for *= 2;
   }
   std::string out = read_file(out_path);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 ||

@@ -177,17 +177,18 @@ class NativeTranslator {
     } else {
       const dd::Var v = f.top_var();
       const dd::Bdd pv = w_.var(v), nv = w_.nvar(v);
-      auto add = [&out](const dd::Bdd& q, const dd::Bdd& g) {
-        for (auto& [q2, g2] : out)
-          if (q2 == q) {
-            g2 |= g;
-            return;
-          }
-        out.emplace_back(q, g);
-      };
       // Copies: the recursive calls may rehash cut_memo_.
       const Succ hi = cut(f.high());
       const Succ lo = cut(f.low());
+      std::unordered_map<std::uint64_t, std::size_t> at;
+      at.reserve(hi.size() + lo.size());
+      auto add = [&](const dd::Bdd& q, const dd::Bdd& g) {
+        auto [it, fresh] = at.emplace(q.id(), out.size());
+        if (fresh)
+          out.emplace_back(q, g);
+        else
+          out[it->second].second |= g;
+      };
       for (const auto& [q, g] : hi) add(q, pv & g);
       for (const auto& [q, g] : lo) add(q, nv & g);
     }
@@ -204,6 +205,71 @@ class NativeTranslator {
   std::unordered_map<std::uint32_t, dd::Bdd> prog_memo_;
   std::unordered_map<std::uint64_t, Succ> cut_memo_;
 };
+
+// One formula, translated as a whole, then minimized.
+Dfa translate_direct(const FormulaStore& store, Formula f, dd::Manager& work,
+                     const std::vector<dd::Var>& ap_var, const std::vector<std::string>& props,
+                     const std::vector<dd::Var>& work_vars, const Deadline& deadline) {
+  NativeTranslator nt(store, work, ap_var, props.size(), deadline);
+  Dfa raw = nt.run(f, props, work_vars);
+  return minimize(raw);
+}
+
+// The same language without the empty word (LTLf traces are non-empty): when the initial
+// state accepts (after a complement or an equivalence), give the automaton a fresh,
+// rejecting initial state with the old initial state's edges.
+Dfa without_empty_word(const Dfa& d) {
+  if (!d.accepting(d.initial())) return d.num_states() ? minimize(d) : d;
+  Dfa out(d.manager(), d.propositions(), d.prop_vars());
+  for (std::uint32_t s = 0; s < d.num_states(); ++s) out.add_state(d.accepting(s));
+  const std::uint32_t init = out.add_state(false);
+  for (std::uint32_t s = 0; s < d.num_states(); ++s)
+    for (const auto& e : d.edges(s)) out.add_edge(s, e.target, e.guard);
+  for (const auto& e : d.edges(d.initial())) out.add_edge(init, e.target, e.guard);
+  out.set_initial(init);
+  return minimize(out);
+}
+
+// Boolean structure at the top is handled on minimal DFAs (complement, products minimized
+// after every step, smallest operands first); temporal subformulas are translated directly.
+// Conjunctions of many small temporal constraints (most benchmark formulas) stay small this
+// way, where one direct translation may explore many states that minimize to few.
+Dfa translate_compositional(const FormulaStore& store, Formula f, dd::Manager& work,
+                            const std::vector<dd::Var>& ap_var,
+                            const std::vector<std::string>& props,
+                            const std::vector<dd::Var>& work_vars, const Deadline& deadline) {
+  auto rec = [&](Formula g) {
+    return translate_compositional(store, g, work, ap_var, props, work_vars, deadline);
+  };
+  const auto& k = store.children(f);
+  switch (store.kind(f)) {
+    case Kind::not_:
+      return without_empty_word(complement(rec(k[0])));
+    case Kind::xor_:
+      return minimize(product(rec(k[0]), rec(k[1]), BoolOp::xor_, deadline));
+    case Kind::equiv:
+      return without_empty_word(product(rec(k[0]), rec(k[1]), BoolOp::equiv, deadline));
+    case Kind::and_:
+    case Kind::or_: {
+      const BoolOp op = store.kind(f) == Kind::and_ ? BoolOp::and_ : BoolOp::or_;
+      std::vector<Dfa> parts;
+      for (Formula c : k) parts.push_back(rec(c));
+      // Always combine the two smallest.
+      auto bigger = [](const Dfa& x, const Dfa& y) { return x.num_states() > y.num_states(); };
+      while (parts.size() > 1) {
+        std::sort(parts.begin(), parts.end(), bigger);
+        Dfa x = std::move(parts.back());
+        parts.pop_back();
+        Dfa y = std::move(parts.back());
+        parts.pop_back();
+        parts.push_back(minimize(product(x, y, op, deadline)));
+      }
+      return std::move(parts[0]);
+    }
+    default:
+      return translate_direct(store, f, work, ap_var, props, work_vars, deadline);
+  }
+}
 
 }  // namespace
 
@@ -252,7 +318,12 @@ Dfa translate(const FormulaStore& store, Formula f, dd::Manager& mgr,
   }
 
   // Native: propositions are the top variables of a private manager, atoms below them.
-  dd::Manager work;
+  // Small initial tables: most task formulas need a few hundred nodes, and allocating the
+  // default tables costs more than the translation (the store and cache grow on demand).
+  dd::Options wo;
+  wo.initial_nodes = std::size_t{1} << 12;
+  wo.cache_entries = std::size_t{1} << 14;
+  dd::Manager work(wo);
   work.set_deadline(options.deadline);
   std::vector<dd::Var> work_vars = work.new_vars(props.size());
   std::vector<dd::Var> ap_var(store.props().size(), kNoVar);
@@ -260,9 +331,10 @@ Dfa translate(const FormulaStore& store, Formula f, dd::Manager& mgr,
     auto it = pos.find(store.props()[a]);
     if (it != pos.end()) ap_var[a] = work_vars[it->second];
   }
-  NativeTranslator nt(store, work, std::move(ap_var), props.size(), options.deadline);
-  Dfa raw = nt.run(f, props, work_vars);
-  Dfa min = minimize(raw);
+  Dfa min =
+      options.compositional
+          ? translate_compositional(store, f, work, ap_var, props, work_vars, options.deadline)
+          : translate_direct(store, f, work, ap_var, props, work_vars, options.deadline);
   return transfer(min, mgr, target_vars);
 }
 

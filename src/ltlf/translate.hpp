@@ -18,7 +18,8 @@
 // levels. Boolean-equivalent states are the same BDD and merge for free; a state is
 // accepting iff it holds with every S atom false and every W atom true. The explicit DFA
 // (complete; false is the rejecting sink) is then minimized by symbolic partition
-// refinement and copied into the caller's manager.
+// refinement and copied into the caller's manager. By default the top-level Boolean
+// structure is handled compositionally (TranslateOptions::compositional).
 #pragma once
 
 #include <string>
@@ -48,6 +49,10 @@ struct TranslateOptions {
   /// variables are created in the caller's manager, in proposition order.
   std::vector<dd::Var> prop_vars;
   Deadline deadline;
+  /// Native backend: translate the top-level Boolean structure (!, &, |, ^, <->) on
+  /// minimal DFAs (products, minimized after each step) and only temporal subformulas by
+  /// progression. false = one progression over the whole formula. Same result either way.
+  bool compositional = true;
   /// MONA backend only.
   std::string mona_path = "mona";
   bool mona_plain_ltlf2dfa = false;

@@ -89,45 +89,278 @@ TEST(LtlfMona, ParsesMonaOutput) {
                Error);
 }
 
-TEST(LtlfProbe, Print) {
-  const char* fs[] = {
-      "F(p00 & p11)",
-      "F(p01 & XF(p17))",
-      "F(p11 & p06 & F(p07 & F(p06)))",
-      "F(p01 | p11)",
-      "F(p00 & p12 & p21) & G(~(p00 & p21) -> ~(p12))",
-      "F(p01 & p16 & F(p17 & F(p16)))",
-      "(F((((p00 & p21) | (p01 & p20)) & p12)) & G((!(((p00 & p21) | (p01 & p20))) -> !(p12))))",
-      "F(p01) | F(p17)",
-      "F(p01)",
-      "F(p01 & p22)",
-      "F(p01 & p22 & p43)",
-      "F(p00)",
-      "F((p42 & p21 & p10) | (p03 & p18 & p27 & p36 & p42))",
-      "F(p00 & p11 & free)",
-      "G p",
-      "!p",
-      "true",
-      "false",
-      "X true",
-      "p U q",
-      "G(p -> X q)"};
-  for (const char* f : fs) {
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kRandomFormulas = 150;  // MONA runs dominate; keep the sanitizer run short
+#else
+constexpr int kRandomFormulas = 500;
+#endif
+
+struct RefCase {
+  const char* formula;
+  std::uint32_t states;
+  std::uint32_t accepting;
+};
+
+// REFERENCE-SEMANTICS §4.1 and §8 (state counts exclude MONA's dummy state 0; they match
+// the asserted DFA-variable counts: 2 states = 1 variable, 3-4 states = 2 variables).
+const RefCase kReference[] = {
+    {"F(p01)", 2, 1},
+    {"F(p01 & p22)", 2, 1},
+    {"F(p01 & p22 & p43)", 2, 1},
+    {"F(p01) | F(p17)", 2, 1},
+    {"F(p00)", 2, 1},
+    {"F(p00 & p11)", 2, 1},
+    {"F(p01 | p11)", 2, 1},
+    {"F(p01 & XF(p17))", 3, 1},
+    {"F(p11 & p06 & F(p07 & F(p06)))", 4, 1},
+    {"F(p01 & p16 & F(p17 & F(p16)))", 4, 1},
+    {"F(p00 & p12 & p21) & G(~(p00 & p21) -> ~(p12))", 3, 1},
+    {"(F((((p00 & p21) | (p01 & p20)) & p12)) & G((!(((p00 & p21) | (p01 & p20))) -> !(p12))))", 3,
+     1},
+    {"F(p00 & p11 & free)", 2, 1},
+    {"F((p42 & p21 & p10) | (p03 & p18 & p27 & p36 & p42))", 2, 1},
+};
+
+TEST(LtlfTranslate, ReferenceFormulas) {
+  for (const auto& c : kReference) {
     dd::Manager mgr;
     FormulaStore s;
-    Formula g = parse(s, f);
-    Pair p = both(mgr, s, g);
-    TranslateOptions o;
-    o.backend = Backend::mona;
-    o.mona_plain_ltlf2dfa = true;
-    o.prop_vars = p.native.prop_vars();
-    Dfa plain = translate(s, g, mgr, o);
-    std::printf("%s | native %u acc %u | mona %u acc %u | plain %u acc %u init_acc %d\n", f,
-                p.native.num_states(), p.native.num_accepting(), p.mona.num_states(),
-                p.mona.num_accepting(), plain.num_states(), plain.num_accepting(),
-                (int)plain.accepting(plain.initial()));
-    expect_same_language(p.native, p.mona, f);
+    Formula f = parse(s, c.formula);
+    Pair p = both(mgr, s, f);
+    TranslateOptions direct;
+    direct.compositional = false;
+    direct.prop_vars = p.native.prop_vars();
+    Dfa d = translate(s, f, mgr, direct);
+    TranslateOptions plain;
+    plain.backend = Backend::mona;
+    plain.mona_plain_ltlf2dfa = true;
+    plain.prop_vars = p.native.prop_vars();
+    Dfa l2d = translate(s, f, mgr, plain);
+    for (const Dfa* x : {&p.native, &p.mona, &d, &l2d}) {
+      check_dfa(*x);
+      EXPECT_EQ(x->num_states(), c.states) << c.formula;
+      EXPECT_EQ(x->num_accepting(), c.accepting) << c.formula;
+      EXPECT_FALSE(x->accepting(x->initial())) << c.formula;
+      EXPECT_EQ(x->initial(), 0u);
+    }
+    expect_same_language(p.native, p.mona, c.formula);
+    expect_same_language(p.native, d, c.formula);
+    expect_same_language(p.native, l2d, c.formula);
   }
+}
+
+TEST(LtlfTranslate, ReferenceDfaShape) {
+  // F(p01 & XF(p17)): wait for p01, then for p17 strictly later; accepting sink.
+  dd::Manager mgr;
+  Dfa d = translate("F(p01 & XF(p17))", mgr);
+  ASSERT_EQ(d.propositions(), (std::vector<std::string>{"p01", "p17"}));
+  const bool none[2] = {false, false}, a[2] = {true, false}, b[2] = {false, true},
+             ab[2] = {true, true};
+  auto L = [](const bool* x) { return std::span<const bool>(x, 2); };
+  const std::uint32_t s0 = d.initial();
+  EXPECT_EQ(d.successor(s0, L(none)), s0);
+  EXPECT_EQ(d.successor(s0, L(b)), s0);
+  const std::uint32_t s1 = d.successor(s0, L(a));
+  EXPECT_NE(s1, s0);
+  EXPECT_EQ(d.successor(s0, L(ab)), s1);  // p17 at the same position does not count
+  EXPECT_FALSE(d.accepting(s1));
+  const std::uint32_t s2 = d.successor(s1, L(b));
+  EXPECT_TRUE(d.accepting(s2));
+  for (const bool* x : {none, a, b, ab}) EXPECT_EQ(d.successor(s2, L(x)), s2);
+}
+
+TEST(LtlfTranslate, EmptyTraceConvention) {
+  // quasar rejects the empty trace for every formula; MONA's plain LTLf2DFA encoding
+  // accepts it for some (true, !p), where its minimal DFA can then be smaller.
+  for (const char* text : {"true", "!p", "G !p", "N false", "p W q", "!F p"}) {
+    dd::Manager mgr;
+    FormulaStore s;
+    Formula f = parse(s, text);
+    Pair p = both(mgr, s, f);
+    EXPECT_FALSE(p.native.accepting(p.native.initial())) << text;
+    EXPECT_EQ(p.native.num_states(), p.mona.num_states()) << text;
+    expect_same_language(p.native, p.mona, text);
+  }
+  dd::Manager mgr;
+  TranslateOptions plain;
+  plain.backend = Backend::mona;
+  plain.mona_plain_ltlf2dfa = true;
+  Dfa t = translate("true", mgr, plain);
+  EXPECT_EQ(t.num_states(), 1u);  // MONA: state 1 accepts the empty string and loops
+  EXPECT_TRUE(t.accepting(t.initial()));
+  EXPECT_EQ(translate("true", mgr).num_states(), 2u);
+  EXPECT_EQ(translate("false", mgr).num_states(), 1u);
+}
+
+TEST(LtlfTranslate, RandomFormulasAgreeWithMona) {
+  std::mt19937 rng(20260613);
+  int checked = 0;
+  for (int i = 0; i < kRandomFormulas; ++i) {
+    const int props = 1 + static_cast<int>(rng() % 5);
+    const int depth = 1 + static_cast<int>(rng() % 6);
+    dd::Manager mgr;
+    FormulaStore s;
+    Formula f = testing::random_formula(s, rng, props, depth);
+    const std::string text = s.to_string(f);
+    Pair p = both(mgr, s, f);
+    TranslateOptions direct;
+    direct.compositional = false;
+    direct.prop_vars = p.native.prop_vars();
+    Dfa d = translate(s, f, mgr, direct);
+    check_dfa(p.native);
+    check_dfa(p.mona);
+    check_dfa(d);
+    EXPECT_EQ(p.native.num_states(), p.mona.num_states()) << text;
+    EXPECT_EQ(d.num_states(), p.mona.num_states()) << text;
+    expect_same_language(p.native, p.mona, text);
+    expect_same_language(d, p.mona, text);
+    ++checked;
+  }
+  EXPECT_EQ(checked, kRandomFormulas);
+}
+
+TEST(LtlfTranslate, TracesAgreeWithDirectSemantics) {
+  std::mt19937 rng(99);
+  for (int i = 0; i < 400; ++i) {
+    const int props = 1 + static_cast<int>(rng() % 4);
+    dd::Manager mgr;
+    FormulaStore s;
+    Formula f = testing::random_formula(s, rng, props, 1 + static_cast<int>(rng() % 6));
+    TranslateOptions o;
+    o.compositional = (i % 2) == 0;
+    // Full alphabet p0..p{props-1}, so letters can be built by store index.
+    for (int a = 0; a < props; ++a) {
+      std::string name = "p";
+      name += std::to_string(a);
+      o.propositions.push_back(name);
+    }
+    std::sort(o.propositions.begin(), o.propositions.end());
+    for (const auto& name : o.propositions) s.ap(name);
+    Dfa d = translate(s, f, mgr, o);
+    EXPECT_FALSE(d.accepts(std::vector<std::vector<bool>>{}));
+    for (int t = 0; t < 25; ++t) {
+      const int len = 1 + static_cast<int>(rng() % 7);
+      Trace trace(len, std::vector<bool>(s.props().size(), false));
+      std::vector<std::vector<bool>> word(len, std::vector<bool>(d.propositions().size()));
+      for (int j = 0; j < len; ++j)
+        for (std::size_t a = 0; a < d.propositions().size(); ++a) {
+          const bool v = rng() % 2;
+          word[j][a] = v;
+          for (std::size_t k = 0; k < s.props().size(); ++k)
+            if (s.props()[k] == d.propositions()[a]) trace[j][k] = v;
+        }
+      EXPECT_EQ(d.accepts(word), evaluate(s, f, trace)) << s.to_string(f) << " length " << len;
+    }
+  }
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(LtlfTranslate, SyntcompSampleAgreesWithMona) {
+  const std::filesystem::path root =
+      std::filesystem::path(QUASAR_SHARED_DIR) / "reference" / "ltlf-synthesis";
+  const char* files[] = {
+      "Patterns/GFand/gfand03.ltlf",
+      "Patterns/GFand/gfand05.ltlf",
+      "Patterns/Uright/uright03.ltlf",
+      "Patterns/Uright/uright06.ltlf",
+      "Random/Syft/syft_1/002.ltlf",
+      "Random/Syft/syft_1/004.ltlf",
+      "Random/Lydia/case_03_50/01.ltlf",
+      "Random/Lydia/case_03_50/06.ltlf",
+      "Random/Syft/syft_2/003.ltlf",
+      "Random/Lydia/case_03_50/05.ltlf",
+      "Random/Lydia/case_04_50/01.ltlf",
+      "Random/Lydia/case_08_50/01.ltlf",
+      "Two-player-Game/Single-Counter/System-first/counter_02.ltlf",
+      "Two-player-Game/Single-Counter/System-first/counter_03.ltlf",
+      "Two-player-Game/Double-Counter/System-first/counters_02.ltlf",
+  };
+  int done = 0;
+  for (const char* name : files) {
+    const auto path = root / name;
+    ASSERT_TRUE(std::filesystem::exists(path)) << path;
+    FormulaStore s;
+    ParseOptions po;
+    po.source_name = name;
+    Formula f = parse(s, slurp(path), po);
+    dd::Manager mgr;
+    Pair p = both(mgr, s, f);
+    check_dfa(p.native);
+    EXPECT_EQ(p.native.num_states(), p.mona.num_states()) << name;
+    EXPECT_EQ(p.native.num_accepting(), p.mona.num_accepting()) << name;
+    expect_same_language(p.native, p.mona, name);
+    ++done;
+  }
+  EXPECT_EQ(done, 15);
+}
+
+TEST(LtlfTranslate, AlphabetAndVariables) {
+  dd::Manager mgr;
+  std::vector<dd::Var> mine = mgr.new_vars(3);
+  TranslateOptions o;
+  o.propositions = {"c", "a", "b"};
+  o.prop_vars = {mine[2], mine[0], mine[1]};
+  Dfa d = translate("F(a & X b)", mgr, o);
+  EXPECT_EQ(d.propositions(), o.propositions);
+  EXPECT_EQ(d.prop_vars(), o.prop_vars);
+  EXPECT_EQ(mgr.num_vars(), 3u);  // no variable created
+  check_dfa(d);
+  o.propositions = {"a"};
+  o.prop_vars = {mine[0]};
+  EXPECT_THROW(translate("F(a & X b)", mgr, o), Error);  // b missing from the alphabet
+  o.prop_vars = {};
+  o.propositions = {"a", "a", "b"};
+  EXPECT_THROW(translate("F(a & X b)", mgr, o), Error);
+  EXPECT_THROW(parse_backend("spot"), Error);
+  EXPECT_EQ(parse_backend("mona"), Backend::mona);
+}
+
+TEST(LtlfDfa, MinimizeMergesEquivalentStates) {
+  dd::Manager mgr;
+  auto v = mgr.new_vars(1);
+  Dfa d(mgr, {"p"}, v);
+  // Two copies of "wait for p" that alternate, plus an unreachable state.
+  for (int i = 0; i < 4; ++i) d.add_state(i == 2);
+  d.add_edge(0, 1, mgr.nvar(v[0]));
+  d.add_edge(0, 2, mgr.var(v[0]));
+  d.add_edge(1, 0, mgr.nvar(v[0]));
+  d.add_edge(1, 2, mgr.var(v[0]));
+  d.add_edge(2, 2, mgr.bdd_true());
+  d.add_edge(3, 0, mgr.bdd_true());
+  d.set_initial(0);
+  check_dfa(d);
+  Dfa m = minimize(d);
+  check_dfa(m);
+  EXPECT_EQ(m.num_states(), 2u);
+  expect_same_language(d, m, "minimize");
+  TranslateOptions o;
+  o.propositions = {"p"};
+  o.prop_vars = v;
+  Dfa f = translate("F p", mgr, o);
+  expect_same_language(m, f, "F p");
+}
+
+TEST(LtlfWriters, HoaAndDot) {
+  dd::Manager mgr;
+  Dfa d = translate("F(a & X b)", mgr);
+  const std::string hoa = to_hoa(d, "F(a & X b)");
+  EXPECT_EQ(
+      hoa,
+      "HOA: v1\nname: \"F(a & X b)\"\nStates: 3\nStart: 0\nAP: 2 \"a\" \"b\"\nacc-name: Buchi\n"
+      "Acceptance: 1 Inf(0)\nproperties: trans-labels explicit-labels state-acc deterministic "
+      "complete\n"
+      "--BODY--\nState: 0\n[!0] 0\n[0] 1\nState: 1\n[!0&!1] 0\n[0&!1] 1\n[1] 2\nState: 2 {0}\n[t] "
+      "2\n--END--\n");
+  const std::string dot = to_dot(d);
+  EXPECT_NE(dot.find("2 [label=\"2\", shape=doublecircle];"), std::string::npos) << dot;
+  EXPECT_NE(dot.find("init -> 0;"), std::string::npos);
+  EXPECT_NE(dot.find("1 -> 2 [label=\"b\"];"), std::string::npos) << dot;
 }
 
 }  // namespace

@@ -176,19 +176,18 @@ std::uint32_t Manager::Impl::add_abstract_rec(AddOp op, std::uint32_t f, std::ui
   return r;
 }
 
-std::uint32_t Manager::Impl::threshold_rec(std::uint32_t f, Cmp cmp, Value k) {
+std::uint32_t Manager::Impl::threshold_rec(std::uint32_t f, Cmp cmp, Value k,
+                                           std::uint32_t k_node) {
   if (is_aterm(f)) return compare(aval(f), cmp, k) ? kTrue : kFalse;
   const std::uint32_t tag = op_threshold + std::uint32_t(cmp);
-  const std::uint32_t klo = std::uint32_t(std::uint64_t(k)),
-                      khi = std::uint32_t(std::uint64_t(k) >> 32);
   std::uint32_t r;
-  if (cache_get(tag, f, klo, khi, r)) return r;
+  if (cache_get(tag, f, k_node, 0, r)) return r;
   const std::uint32_t v = alevel(f);
   const std::uint32_t f0 = nodes[f].lo, f1 = nodes[f].hi;
-  const std::uint32_t lo = threshold_rec(f0, cmp, k);
-  const std::uint32_t hi = threshold_rec(f1, cmp, k);
+  const std::uint32_t lo = threshold_rec(f0, cmp, k, k_node);
+  const std::uint32_t hi = threshold_rec(f1, cmp, k, k_node);
   r = make_bdd(v, lo, hi);
-  cache_put(tag, f, klo, khi, r);
+  cache_put(tag, f, k_node, 0, r);
   return r;
 }
 

@@ -22,6 +22,8 @@ std::uint32_t Manager::Impl::and_rec(std::uint32_t f, std::uint32_t g) {
   std::uint32_t f0, f1, g0, g1;
   cof(f, v, f0, f1);
   cof(g, v, g0, g1);
+  // The high call's cache line loads while the low subtree is computed.
+  if (f1 > 1u && g1 > 1u) cache_prefetch(op_and, std::min(f1, g1), std::max(f1, g1), 0);
   const std::uint32_t lo = and_rec(f0, g0);
   const std::uint32_t hi = and_rec(f1, g1);
   r = make_bdd(v, lo, hi);
@@ -143,6 +145,10 @@ std::uint32_t Manager::Impl::and_exists_rec(std::uint32_t f, std::uint32_t g, st
   std::uint32_t f0, f1, g0, g1;
   cof(f, v, f0, f1);
   cof(g, v, g0, g1);
+  if (f1 > 1u && g1 > 1u) {
+    const std::uint32_t next = level(cube) == v ? nodes[cube >> 1].hi : cube;
+    cache_prefetch(op_and_exists, std::min(f1, g1), std::max(f1, g1), next);
+  }
   if (level(cube) == v) {
     const std::uint32_t rest = nodes[cube >> 1].hi;
     const std::uint32_t lo = and_exists_rec(f0, g0, rest);

@@ -38,6 +38,7 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <type_traits>
 #include <vector>
 
 #include "dd/dd.hpp"
@@ -50,12 +51,15 @@ constexpr std::uint32_t kMarkFlag = 1u << 30;
 constexpr std::uint32_t kLevelMask = kMarkFlag - 1;
 constexpr std::uint32_t kTermLevel = kLevelMask;      // terminals sit below every variable
 constexpr std::uint32_t kFreeLevel = kLevelMask - 1;  // slot on the free list
-constexpr std::uint32_t kMaxVars = kFreeLevel - 1;
+constexpr std::uint32_t kMaxVars = (1u << 28) - 2;    // cache keys keep 4 spare bits
 constexpr std::uint32_t kAddTermVar = kAddFlag | kTermLevel;
 constexpr std::uint32_t kTrue = 0;
 constexpr std::uint32_t kFalse = 1;
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;  // "identity" in substitution maps
-constexpr std::uint64_t kMaxNodes = (std::uint64_t{1} << 31) - 1;  // edges must fit u32
+// Edges (index << 1 | c) stay below 2^28 so that cache keys have 4 spare bits each in
+// their first two words for the operation tag.
+constexpr std::uint64_t kMaxNodes = (std::uint64_t{1} << 27) - 1;
+constexpr std::uint32_t kKeyMask = (1u << 28) - 1;
 
 struct Node {
   std::uint32_t lo;
@@ -65,9 +69,13 @@ struct Node {
 };
 static_assert(sizeof(Node) == 16);
 
+/// 16 bytes, four to a cache line: a and b carry the op tag in their top 4 bits each.
 struct CacheEntry {
-  std::uint32_t a, b, c, op, res;
+  std::uint32_t a, b, c, res;
 };
+inline std::uint32_t entry_op(const CacheEntry& e) {
+  return (e.a >> 28) | (e.b >> 28) << 4;
+}
 
 // Operation tags. Ranges follow the enum order of AddOp / Cmp.
 enum Op : std::uint32_t {
@@ -84,7 +92,7 @@ enum Op : std::uint32_t {
   op_add_apply,                        // + AddOp
   op_add_ite = op_add_apply + 5,       // a = BDD cond, b/c = ADD
   op_add_abstract,                     // + AddOp; a = ADD, b = cube
-  op_threshold = op_add_abstract + 5,  // + Cmp; a = ADD, b/c = raw value
+  op_threshold = op_add_abstract + 5,  // + Cmp; a = ADD, b = ADD terminal of k
   op_add_restrict = op_threshold + 6,  // a = ADD, b = var (raw), c = value (raw)
   op_add_vcompose,                     // a = ADD, b = id (raw)
   op_add_permute,                      // a = ADD, b = id (raw)
@@ -119,6 +127,74 @@ inline std::uint64_t hash4(std::uint32_t op, std::uint32_t a, std::uint32_t b, s
   return mix64(x);
 }
 
+/// A zero-initialized array of trivially copyable T in anonymous memory, 2 MiB aligned and
+/// advised to use transparent huge pages: the unique table and the cache are accessed at
+/// random, and with 4 KiB pages nearly every probe would also miss the TLB. Fresh pages
+/// come zeroed from the kernel, so no initialization pass is needed.
+template <class T>
+class HugeArray {
+ public:
+  HugeArray() = default;
+  explicit HugeArray(std::size_t n) { allocate(n); }
+  ~HugeArray() { release(); }
+  HugeArray(const HugeArray&) = delete;
+  HugeArray& operator=(const HugeArray&) = delete;
+  HugeArray(HugeArray&& o) noexcept { swap(o); }
+  HugeArray& operator=(HugeArray&& o) noexcept {
+    swap(o);
+    return *this;
+  }
+  void swap(HugeArray& o) noexcept {
+    std::swap(p_, o.p_);
+    std::swap(n_, o.n_);
+    std::swap(map_, o.map_);
+    std::swap(map_bytes_, o.map_bytes_);
+  }
+  T& operator[](std::size_t i) { return p_[i]; }
+  const T& operator[](std::size_t i) const { return p_[i]; }
+  std::size_t size() const { return n_; }
+  T* begin() { return p_; }
+  T* end() { return p_ + n_; }
+  const T* begin() const { return p_; }
+  const T* end() const { return p_ + n_; }
+  /// Reallocates to n elements: the first min(n, size()) are kept, the rest are zero.
+  void resize(std::size_t n) {
+    HugeArray fresh(n);
+    if (n_ != 0) std::memcpy(fresh.p_, p_, std::min(n, n_) * sizeof(T));
+    swap(fresh);
+  }
+  void zero() {
+    if (n_ != 0) std::memset(static_cast<void*>(p_), 0, n_ * sizeof(T));
+  }
+
+ private:
+  void allocate(std::size_t n);
+  void release();
+  T* p_ = nullptr;
+  std::size_t n_ = 0;
+  void* map_ = nullptr;
+  std::size_t map_bytes_ = 0;
+};
+
+void* huge_map(std::size_t bytes, void** map, std::size_t* map_bytes);  // throws bad_alloc
+void huge_unmap(void* map, std::size_t map_bytes);
+
+template <class T>
+void HugeArray<T>::allocate(std::size_t n) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  if (n == 0) return;
+  p_ = static_cast<T*>(huge_map(n * sizeof(T), &map_, &map_bytes_));
+  n_ = n;
+}
+template <class T>
+void HugeArray<T>::release() {
+  if (map_ != nullptr) huge_unmap(map_, map_bytes_);
+  p_ = nullptr;
+  n_ = 0;
+  map_ = nullptr;
+  map_bytes_ = 0;
+}
+
 struct SubstRec {
   std::vector<std::uint32_t> map;  // var -> BDD edge, kNone = identity
   std::uint32_t max_var = 0;       // largest var with a non-identity entry (+1; 0 = none)
@@ -138,18 +214,18 @@ struct Manager::Impl {
   Options options;
 
   // --- node store
-  std::vector<Node> nodes;        // capacity = nodes.size()
+  detail::HugeArray<Node> nodes;  // capacity = nodes.size(); slots >= next_unused are zero
   std::uint32_t next_unused = 1;  // bump pointer
   std::uint32_t free_head = 0;    // free list through Node::lo
   std::uint64_t allocated = 1;    // slots in use (incl. node 0)
   std::uint64_t node_limit = 0;   // 0 = none
 
   // --- unique table
-  std::vector<std::uint64_t> table;
+  detail::HugeArray<std::uint64_t> table;
   std::uint64_t table_mask = 0;
 
   // --- operation cache
-  std::vector<CacheEntry> cache;
+  detail::HugeArray<CacheEntry> cache;
   std::uint64_t cache_mask = 0;
 
   std::uint32_t num_vars = 0;
@@ -250,7 +326,7 @@ struct Manager::Impl {
                  std::uint32_t& res) {
     ++cache_lookups;
     const CacheEntry& e = cache[detail::hash4(op, a, b, c) & cache_mask];
-    if (e.op == op && e.a == a && e.b == b && e.c == c) {
+    if (e.a == (a | op << 28) && e.b == (b | (op >> 4) << 28) && e.c == c) {
       ++cache_hits;
       res = e.res;
       return true;
@@ -259,7 +335,12 @@ struct Manager::Impl {
   }
   void cache_put(std::uint32_t op, std::uint32_t a, std::uint32_t b, std::uint32_t c,
                  std::uint32_t res) {
-    cache[detail::hash4(op, a, b, c) & cache_mask] = CacheEntry{a, b, c, op, res};
+    cache[detail::hash4(op, a, b, c) & cache_mask] =
+        CacheEntry{a | op << 28, b | (op >> 4) << 28, c, res};
+  }
+  /// Starts loading the cache line of a lookup that comes later (hides a memory miss).
+  void cache_prefetch(std::uint32_t op, std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    __builtin_prefetch(&cache[detail::hash4(op, a, b, c) & cache_mask]);
   }
 
   // ---------------------------------------------------------------- memory
@@ -312,7 +393,7 @@ struct Manager::Impl {
   std::uint32_t add_apply_rec(AddOp op, std::uint32_t f, std::uint32_t g);
   std::uint32_t add_ite_rec(std::uint32_t c, std::uint32_t t, std::uint32_t e);
   std::uint32_t add_abstract_rec(AddOp op, std::uint32_t f, std::uint32_t cube);
-  std::uint32_t threshold_rec(std::uint32_t f, Cmp cmp, Value k);
+  std::uint32_t threshold_rec(std::uint32_t f, Cmp cmp, Value k, std::uint32_t k_node);
   std::uint32_t add_restrict_rec(std::uint32_t f, std::uint32_t v, std::uint32_t val);
   std::uint32_t add_vcompose_rec(std::uint32_t f, std::uint32_t sid);
   std::uint32_t add_permute_rec(std::uint32_t f, std::uint32_t pid);

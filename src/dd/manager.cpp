@@ -386,6 +386,7 @@ Substitution Manager::substitution(std::span<const std::pair<Var, Bdd>> map) {
     id = it->second;
   } else {
     id = std::uint32_t(m.substs.size());
+    if (id >= kKeyMask) usage("too many distinct substitutions");
     SubstRec rec;
     rec.map = key;
     rec.max_var = std::uint32_t(key.size());
@@ -443,6 +444,7 @@ Permutation Manager::permutation(std::span<const std::pair<Var, Var>> map) {
     id = it->second;
   } else {
     id = std::uint32_t(m.perms.size());
+    if (id >= kKeyMask) usage("too many distinct permutations");
     PermRec rec;
     rec.map = key;
     rec.max_var = std::uint32_t(key.size());
@@ -710,7 +712,7 @@ Add Manager::abstract(AddOp op, const Add& f, const VarSet& vs) {
 Bdd Manager::threshold(const Add& f, Cmp cmp, Value k) {
   Impl& m = *impl_;
   const std::uint32_t a = m.add_arg(f);
-  return Bdd(this, m.run([&] { return m.threshold_rec(a, cmp, k); }));
+  return Bdd(this, m.run([&] { return m.threshold_rec(a, cmp, k, m.aconst(k)); }));
 }
 
 Add Manager::restrict(const Add& f, Var v, bool value) {

@@ -1,4 +1,6 @@
 // Node store, unique table, cache sizing and garbage collection (layout: internal.hpp).
+#include <sys/mman.h>
+
 #include <chrono>
 #include <new>
 
@@ -21,7 +23,7 @@ FieldKinds field_kinds(std::uint32_t op) {
   if (op >= op_add_apply && op < op_add_apply + 5) return {{2, 2, 0, 2}};
   if (op == op_add_ite) return {{1, 2, 2, 2}};
   if (op >= op_add_abstract && op < op_add_abstract + 5) return {{2, 1, 0, 2}};
-  if (op >= op_threshold && op < op_threshold + 6) return {{2, 0, 0, 1}};
+  if (op >= op_threshold && op < op_threshold + 6) return {{2, 2, 0, 1}};
   if (op == op_add_restrict || op == op_add_vcompose || op == op_add_permute) return {{2, 0, 0, 2}};
   switch (op) {
     case op_and:
@@ -44,15 +46,42 @@ FieldKinds field_kinds(std::uint32_t op) {
 
 }  // namespace
 
+namespace detail {
+
+void* huge_map(std::size_t bytes, void** map, std::size_t* map_bytes) {
+  constexpr std::size_t kHuge = std::size_t{2} << 20;
+  // Small arrays: plain pages. Large: over-map by 2 MiB to align the start.
+  const bool huge = bytes >= kHuge;
+  const std::size_t total = huge ? bytes + kHuge : bytes;
+  void* p = mmap(nullptr, total, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  *map = p;
+  *map_bytes = total;
+  if (!huge) return p;
+  const std::uintptr_t a = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  void* aligned = reinterpret_cast<void*>(a);
+  madvise(aligned, bytes, MADV_HUGEPAGE);  // advisory: ignore failure
+  // Fault the pages in now (they are zero anyway) rather than one by one inside the
+  // first operations.
+  std::memset(aligned, 0, bytes);
+  return aligned;
+}
+
+void huge_unmap(void* map, std::size_t map_bytes) {
+  munmap(map, map_bytes);
+}
+
+}  // namespace detail
+
 Manager::Impl::Impl(Manager* m, Options o) : owner(m), options(o), node_limit(o.node_limit) {
   std::uint64_t cap = std::max<std::uint64_t>(o.initial_nodes, 1024);
   if (node_limit != 0) cap = std::min<std::uint64_t>(cap, std::max<std::uint64_t>(node_limit, 2));
   cap = std::min(cap, kMaxNodes);
-  nodes.assign(cap, Node{0, 0, kFreeLevel, 0});
+  nodes = HugeArray<Node>(cap);
   nodes[0] = Node{0, 0, kTermLevel, 0};  // the BDD terminal (edge 0 = true, 1 = false)
-  table.assign(pow2_at_least(2 * cap), 0);
+  table = HugeArray<std::uint64_t>(pow2_at_least(2 * cap));
   table_mask = table.size() - 1;
-  cache.assign(pow2_at_least(std::max<std::uint64_t>(o.cache_entries, 1024)), CacheEntry{});
+  cache = HugeArray<CacheEntry>(pow2_at_least(std::max<std::uint64_t>(o.cache_entries, 1024)));
   cache_mask = cache.size() - 1;
   substs.emplace_back();
   perms.emplace_back();
@@ -91,7 +120,7 @@ std::uint32_t Manager::Impl::add_node(std::uint32_t var, std::uint32_t lo, std::
 }
 
 void Manager::Impl::rebuild_table() {
-  std::fill(table.begin(), table.end(), 0);
+  table.zero();
   for (std::uint32_t i = 1; i < next_unused; ++i) {
     const Node& n = nodes[i];
     if (n.var == kFreeLevel) continue;
@@ -100,15 +129,17 @@ void Manager::Impl::rebuild_table() {
 }
 
 void Manager::Impl::resize_cache(std::uint64_t entries) {
-  std::vector<CacheEntry> fresh;
+  HugeArray<CacheEntry> fresh;
   try {
-    fresh.assign(entries, CacheEntry{});
+    fresh = HugeArray<CacheEntry>(entries);
   } catch (const std::bad_alloc&) {
     return;  // keep the smaller cache: it is only a cache
   }
   const std::uint64_t mask = entries - 1;
-  for (const CacheEntry& e : cache)
-    if (e.op != op_none) fresh[hash4(e.op, e.a, e.b, e.c) & mask] = e;
+  for (const CacheEntry& e : cache) {
+    const std::uint32_t op = entry_op(e);
+    if (op != op_none) fresh[hash4(op, e.a & kKeyMask, e.b & kKeyMask, e.c) & mask] = e;
+  }
   cache.swap(fresh);
   cache_mask = mask;
 }
@@ -119,8 +150,8 @@ void Manager::Impl::grow() {
   if (node_limit != 0) want = std::min(want, node_limit);
   if (want <= cap) throw NeedGc{};
   try {
-    std::vector<std::uint64_t> new_table(pow2_at_least(2 * want), 0);
-    nodes.resize(want, Node{0, 0, kFreeLevel, 0});
+    HugeArray<std::uint64_t> new_table(pow2_at_least(2 * want));
+    nodes.resize(want);
     table.swap(new_table);
   } catch (const std::bad_alloc&) {
     throw Error(ErrorKind::memory_limit, "out of memory growing the decision-diagram store");
@@ -186,9 +217,10 @@ void Manager::Impl::gc() {
   rebuild_table();
   // Drop cache entries that mention a freed node.
   for (CacheEntry& e : cache) {
-    if (e.op == op_none) continue;
-    const FieldKinds fk = field_kinds(e.op);
-    const std::uint32_t vals[4] = {e.a, e.b, e.c, e.res};
+    const std::uint32_t op = entry_op(e);
+    if (op == op_none) continue;
+    const FieldKinds fk = field_kinds(op);
+    const std::uint32_t vals[4] = {e.a & kKeyMask, e.b & kKeyMask, e.c, e.res};
     bool dead = false;
     for (int k = 0; k < 4 && !dead; ++k) {
       if (fk.k[k] == 1)

@@ -7,3 +7,7 @@ if(_dd_bench_srcs)
 endif()
 add_executable(ltlf_bench "${CMAKE_CURRENT_SOURCE_DIR}/ltlf/ltlf_bench.cpp")
 target_link_libraries(ltlf_bench PRIVATE quasar_ltlf)
+add_executable(iros_sweep "${CMAKE_CURRENT_SOURCE_DIR}/synth/iros_sweep.cpp")
+target_link_libraries(iros_sweep PRIVATE quasar_synth)
+target_compile_definitions(iros_sweep PRIVATE QUASAR_SHARED_DIR_BENCH="${QUASAR_SHARED_DIR}"
+                           QUASAR_DOMAINS_DIR_BENCH="${CMAKE_SOURCE_DIR}/domains")

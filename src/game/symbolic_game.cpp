@@ -277,22 +277,31 @@ void SymbolicGame::build_reachable(const Deadline& deadline) {
     reachable_ |= frontier;
     if (!frontier.is_false()) ++reach_layers_;
   }
+}
 
+const dd::Bdd& SymbolicGame::game_reachable(const Deadline& deadline) {
+  if (game_reachable_.valid()) return game_reachable_;
   // The game alone: every state expanded, no DFA.
   const dd::Bdd s0 = mgr_->exists(initial_, z_set_);
-  game_reachable_ = s0;
-  frontier = s0;
+  dd::Bdd reach = s0, frontier = s0;
   while (!frontier.is_false()) {
     deadline.check("symbolic reachability");
     const dd::Bdd step = frontier & robot_any_;
     dd::Bdd next = mgr_->permute(mgr_->exists(step, x_set_), swap_xt_);
-    next |= mgr_->permute(mgr_->and_exists(step, human_, xt), swap_xy_);
-    frontier = next & !game_reachable_;
-    game_reachable_ |= frontier;
+    next |= mgr_->permute(mgr_->and_exists(step, human_, xt_set_), swap_xy_);
+    frontier = next & !reach;
+    reach |= frontier;
   }
+  game_reachable_ = reach;
+  return game_reachable_;
+}
+
+const dd::Bdd& SymbolicGame::reference_domain(const Deadline& deadline) {
+  if (reference_domain_.valid()) return reference_domain_;
   dd::Bdd valid_z = mgr_->bdd_false();
   for (std::uint32_t q = 0; q < dfa_->num_states(); ++q) valid_z |= dfa_code(z_, q);
-  reference_domain_ = game_reachable_ & valid_z;
+  reference_domain_ = game_reachable(deadline) & valid_z;
+  return reference_domain_;
 }
 
 Assignment SymbolicGame::assignment(std::span<const std::uint32_t> state, std::uint32_t dfa_state,

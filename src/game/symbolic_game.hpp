@@ -131,10 +131,11 @@ class SymbolicGame {
   /// Reachable product states (over x, z), accepting ones included (but not expanded).
   const dd::Bdd& reachable() const { return reachable_; }
   /// Game states reachable from s0 in the game alone (over x; every state expanded).
-  const dd::Bdd& game_reachable() const { return game_reachable_; }
+  /// Computed on first use.
+  const dd::Bdd& game_reachable(const Deadline& deadline = {});
   /// The reference's product domain P = reachable game states × every DFA state
-  /// (REFERENCE-SEMANTICS.md §5.1), over x, z.
-  const dd::Bdd& reference_domain() const { return reference_domain_; }
+  /// (REFERENCE-SEMANTICS.md §5.1), over x, z. Computed on first use.
+  const dd::Bdd& reference_domain(const Deadline& deadline = {});
   /// Robot successor t = eff_a(s) if a is enabled at s, by the relation (not by re-running
   /// the task semantics), else nullopt.
   std::optional<std::vector<std::uint32_t>> robot_successor(std::span<const std::uint32_t> state,

@@ -1,0 +1,227 @@
+// iros_sweep — min-max min budgets of every IROS'23 instance (varying_boxes, varying_locs;
+// REFERENCE-SEMANTICS.md §8.3: f = 3, formulas from the reference's config) with every engine,
+// each run in its own child process so that its peak memory (ru_maxrss) is its own. Times
+// are CPU seconds of the child process and include the whole pipeline from the PDDL files:
+// translation, game construction (explicit exploration + product, or the symbolic encoding +
+// reachability) and solving.
+//
+// Usage: iros_sweep [--shared DIR] [--domains DIR] [--timeout S] [--only SUBSTRING]
+// Prints a Markdown table (docs/benchmarks.md) to stdout.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+#include "game/explicit_game.hpp"
+#include "game/load.hpp"
+#include "ltlf/translate.hpp"
+#include "synth/explicit.hpp"
+#include "synth/symbolic_engine.hpp"
+
+namespace {
+
+using namespace quasar;
+
+struct Instance {
+  std::string name;  // e.g. varying_boxes/p00
+  std::string formula;
+};
+
+struct Engine {
+  std::string name;
+  bool symbolic;
+  synth::TrMode tr;
+  synth::SymbolicAlgorithm algo;
+  synth::ExplicitAlgorithm ealgo;
+};
+
+struct Result {  // written by the child through a pipe
+  double seconds = 0;
+  long long value = -1;  // -1 = inf
+  unsigned iterations = 0;
+  unsigned long long states = 0;
+  unsigned long long bool_vars = 0;
+  unsigned long long peak_nodes = 0;
+  int status = 0;  // 0 ok, 1 timeout, 2 error
+};
+
+Result run(const std::string& shared, const std::string& domains, const Instance& inst,
+           const Engine& e, double timeout) {
+  using Clock = std::chrono::steady_clock;
+  Result r;
+  const auto t0 = Clock::now();
+  const Deadline deadline = Deadline::after_seconds(timeout);
+  try {
+    game::LoadOptions lo;
+    lo.weight = 3;
+    const game::Arena arena = game::load_arena(
+        domains + "/franka-hri.pddl", shared + "/reference/pddl/iros23/" + inst.name + ".pddl", lo);
+    dd::Manager mgr;
+    const ltlf::Dfa dfa = ltlf::translate(inst.formula, mgr);
+    const game::DfaView view = game::dfa_view(dfa, arena.task, game::reference_aliases(arena.task));
+    if (e.symbolic) {
+      synth::SymbolicOptions o;
+      o.objective = synth::Objective::minmax;
+      o.tr = e.tr;
+      o.algorithm = e.algo;
+      o.deadline = deadline;
+      auto sol = synth::solve_symbolic(arena, dfa, view.props, o);
+      r.value = sol->initial_value() == dd::kInf ? -1 : sol->initial_value();
+      r.iterations = sol->iterations();
+      const auto st = sol->stats();
+      r.states = st.at("product_states");
+      r.bool_vars = st.at("bool_vars");
+      r.peak_nodes = st.at("peak_nodes");
+      if (std::getenv("IROS_SWEEP_VERBOSE")) {
+        std::fprintf(stderr, "  [%s %s]", inst.name.c_str(), e.name.c_str());
+        for (const auto& [k, v] : st)
+          std::fprintf(stderr, " %s=%llu", k.c_str(), (unsigned long long)v);
+        std::fprintf(stderr, "\n");
+      }
+    } else {
+      game::ExploreOptions xo;
+      xo.deadline = deadline;
+      auto g = std::make_shared<game::ExplicitGame>(game::explore(arena, xo));
+      auto p = std::make_shared<game::ProductGame>(game::build_product(*g, view, xo));
+      synth::ExplicitOptions eo;
+      eo.algorithm = e.ealgo;
+      eo.deadline = deadline;
+      auto sol = synth::solve_explicit(g, p, synth::Objective::minmax, eo);
+      r.value = sol->initial_value() == dd::kInf ? -1 : sol->initial_value();
+      r.iterations = sol->iterations();
+      r.states = p->graph.num_states();
+    }
+  } catch (const Error& err) {
+    r.status = err.kind() == ErrorKind::time_limit ? 1 : 2;
+    if (r.status == 2)
+      std::fprintf(stderr, "%s %s: %s\n", inst.name.c_str(), e.name.c_str(), err.what());
+  }
+  r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return r;
+}
+
+/// Runs in a child; returns the result and the child's peak RSS in MiB.
+std::pair<Result, double> run_isolated(const std::string& shared, const std::string& domains,
+                                       const Instance& inst, const Engine& e, double timeout) {
+  int fd[2];
+  if (pipe(fd) != 0) return {Result{0, -1, 0, 0, 0, 0, 2}, 0};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    const Result r = run(shared, domains, inst, e, timeout);
+    const ssize_t w = write(fd[1], &r, sizeof r);
+    _exit(w == ssize_t(sizeof r) ? 0 : 1);
+  }
+  close(fd[1]);
+  Result r;
+  r.status = 2;
+  if (read(fd[0], &r, sizeof r) != ssize_t(sizeof r)) r.status = 2;
+  close(fd[0]);
+  int wstatus = 0;
+  struct rusage ru {};
+  wait4(pid, &wstatus, 0, &ru);
+  // CPU time (user + system) of the child: wall time is meaningless on a shared machine.
+  r.seconds = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+              1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  return {r, double(ru.ru_maxrss) / 1024.0};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string shared = QUASAR_SHARED_DIR_BENCH;
+  std::string domains = QUASAR_DOMAINS_DIR_BENCH;
+  std::string only;
+  double timeout = 60;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--shared")
+      shared = argv[i + 1];
+    else if (a == "--domains")
+      domains = argv[i + 1];
+    else if (a == "--timeout")
+      timeout = std::stod(argv[i + 1]);
+    else if (a == "--only")
+      only = argv[i + 1];
+  }
+  std::vector<Instance> instances = {
+      {"varying_boxes/p00", "F(p01)"},
+      {"varying_boxes/p01", "F(p01 & p22)"},
+      {"varying_boxes/p02", "F(p01 & p22)"},
+      {"varying_boxes/p03", "F(p01 & p22 & p43)"},
+      {"varying_boxes/p04", "F(p01 & p22 & p43)"},
+  };
+  for (int i = 0; i <= 9; ++i)
+    instances.push_back({"varying_locs/p0" + std::to_string(i), "F(p01 & p22)"});
+  const std::vector<Engine> engines = {
+      {"explicit VI", false, synth::TrMode::monolithic, synth::SymbolicAlgorithm::value_iteration,
+       synth::ExplicitAlgorithm::value_iteration},
+      {"explicit Dijkstra", false, synth::TrMode::monolithic,
+       synth::SymbolicAlgorithm::value_iteration, synth::ExplicitAlgorithm::dijkstra},
+      {"sym mono VI", true, synth::TrMode::monolithic, synth::SymbolicAlgorithm::value_iteration,
+       synth::ExplicitAlgorithm::value_iteration},
+      {"sym part VI", true, synth::TrMode::partitioned, synth::SymbolicAlgorithm::value_iteration,
+       synth::ExplicitAlgorithm::value_iteration},
+      {"sym mono layered", true, synth::TrMode::monolithic, synth::SymbolicAlgorithm::cost_layered,
+       synth::ExplicitAlgorithm::value_iteration},
+      {"sym part layered", true, synth::TrMode::partitioned, synth::SymbolicAlgorithm::cost_layered,
+       synth::ExplicitAlgorithm::value_iteration},
+  };
+  std::cout << "| instance | product states | min budget | VI iterations | bool vars |";
+  for (const auto& e : engines) std::cout << " " << e.name << " s / MiB |";
+  std::cout << "\n|---|---|---|---|---|";
+  for (std::size_t i = 0; i < engines.size(); ++i) std::cout << "---|";
+  std::cout << "\n";
+  for (const auto& inst : instances) {
+    if (!only.empty() && inst.name.find(only) == std::string::npos) continue;
+    std::vector<std::pair<Result, double>> rs;
+    for (const auto& e : engines) {
+      rs.push_back(run_isolated(shared, domains, inst, e, timeout));
+      std::cerr << inst.name << " " << e.name << ": " << rs.back().first.seconds << " s\n";
+    }
+    // Sizes and the value from the first engine that finished; VI count from explicit VI.
+    const Result* ok = nullptr;
+    for (const auto& [r, m] : rs)
+      if (r.status == 0 && !ok) ok = &r;
+    unsigned long long bool_vars = 0;
+    long long value = -2;
+    bool agree = true;
+    for (std::size_t i = 0; i < rs.size(); ++i) {
+      const Result& r = rs[i].first;
+      if (r.status != 0) continue;
+      if (engines[i].symbolic) bool_vars = r.bool_vars;
+      if (value == -2)
+        value = r.value;
+      else if (value != r.value)
+        agree = false;
+    }
+    std::cout << "| " << inst.name << " | " << (ok ? std::to_string(ok->states) : "?") << " | "
+              << (value == -2   ? "?"
+                  : value == -1 ? "∞"
+                                : std::to_string(value))
+              << (agree ? "" : " (DISAGREE)") << " | "
+              << (rs[0].first.status == 0 ? std::to_string(rs[0].first.iterations) : "?") << " | "
+              << bool_vars << " |";
+    for (const auto& [r, mib] : rs) {
+      char buf[64];
+      if (r.status == 1)
+        std::snprintf(buf, sizeof buf, " >%.0f s |", timeout);
+      else if (r.status == 2)
+        std::snprintf(buf, sizeof buf, " error |");
+      else
+        std::snprintf(buf, sizeof buf, " %.3f / %.0f |", r.seconds, mib);
+      std::cout << buf;
+    }
+    std::cout << "\n" << std::flush;
+  }
+  return 0;
+}

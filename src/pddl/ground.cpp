@@ -492,7 +492,13 @@ void Grounder::instantiate(const ActionDef& a, std::vector<GOperator>& ops) {
     }
     binding_[i] = -1;
   };
-  rec(0);
+  try {
+    rec(0);
+  } catch (const Error& e) {
+    if (e.location() || e.kind() != ErrorKind::input) throw;
+    // Size limits have no position of their own: point at the action being grounded.
+    fail_at(d_.file, a.line, a.column, "action '" + a.name + "': " + e.message());
+  }
   action_ = nullptr;
 }
 

@@ -194,6 +194,20 @@ TEST(PddlErrors, TypesAreNotEffects) {
   expect_error(d, kProblem, "d.pddl", pos_of(d, "box ?b)"), "type 'box' cannot be used here");
 }
 
+TEST(PddlErrors, SizeLimitsNameTheAction) {
+  quasar::pddl::TranslateOptions o;
+  o.max_operators = 1;
+  try {
+    quasar::pddl::translate_text(kDomain, kProblem, o, "d.pddl", "p.pddl");
+    FAIL();
+  } catch (const quasar::Error& e) {
+    EXPECT_NE(e.message().find("action 'move': more than 1 ground operators"), std::string::npos)
+        << e.what();
+    ASSERT_TRUE(e.location());
+    EXPECT_EQ(e.location()->line, pos_of(kDomain, "(:action move").line);
+  }
+}
+
 TEST(PddlErrors, MissingFileIsAnIoError) {
   try {
     quasar::pddl::translate("/nonexistent/d.pddl", "/nonexistent/p.pddl");

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstring>
 
 #include "common/error.hpp"
 
@@ -12,8 +11,45 @@ namespace {
 constexpr std::uint32_t kLeaf = 0xffffffffu;
 }
 
+// --- Layout ----------------------------------------------------------------------------
+
+Layout::Layout(std::span<const std::uint32_t> domain) {
+  std::uint32_t w = 0, used = 0;
+  for (std::uint32_t size : domain) {
+    std::uint32_t b = size <= 1 ? 0 : static_cast<std::uint32_t>(std::bit_width(size - 1));
+    if (used + b > 64) {
+      ++w;
+      used = 0;
+    }
+    word.push_back(w);
+    shift.push_back(used);
+    mask.push_back(b == 0 ? 0 : (b == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << b) - 1));
+    used += b;
+    bits += b;
+  }
+  words = w + 1;
+}
+
+void Layout::pack(std::span<const std::uint32_t> values, std::uint64_t* key) const {
+  for (std::uint32_t i = 0; i < words; ++i) key[i] = 0;
+  for (std::size_t v = 0; v < values.size(); ++v)
+    key[word[v]] |= std::uint64_t(values[v]) << shift[v];
+}
+
+void Layout::unpack(const std::uint64_t* key, std::uint32_t* values) const {
+  for (std::size_t v = 0; v < word.size(); ++v) values[v] = get(key, static_cast<std::uint32_t>(v));
+}
+
+// --- CompiledOps -------------------------------------------------------------------------
+
+CompiledOps::PLit CompiledOps::packed(const Lit& l) const {
+  return PLit{layout_.mask[l.var] << layout_.shift[l.var],
+              std::uint64_t(l.value) << layout_.shift[l.var], layout_.word[l.var], l.positive};
+}
+
 CompiledOps::CompiledOps(const pddl::Task& task, std::span<const std::uint32_t> ops,
-                         std::span<const std::uint32_t> domain) {
+                         std::span<const std::uint32_t> domain, const Layout& layout)
+    : layout_(layout), words_(layout.words) {
   local_of_.assign(task.operators.size(), kNone);
   auto check_lit = [&](const pddl::Literal& l, const pddl::Operator& op) {
     if (l.var >= domain.size() || l.value >= domain[l.var])
@@ -30,6 +66,7 @@ CompiledOps::CompiledOps(const pddl::Task& task, std::span<const std::uint32_t> 
     for (const auto& l : o.precondition) {
       check_lit(l, o);
       pre_.push_back({l.var, l.value, l.positive});
+      ppre_.push_back(packed(pre_.back()));
       if (l.positive) pos.emplace_back(l.var, l.value);
     }
     std::sort(pos.begin(), pos.end());
@@ -44,9 +81,13 @@ CompiledOps::CompiledOps(const pddl::Task& task, std::span<const std::uint32_t> 
       for (const auto& c : e.condition) {
         check_lit(c, o);
         cond_.push_back({c.var, c.value, c.positive});
+        pcond_.push_back(packed(cond_.back()));
       }
       f.cond_end = static_cast<std::uint32_t>(cond_.size());
       eff_.push_back(f);
+      peff_.push_back(PEff{layout_.mask[e.var] << layout_.shift[e.var],
+                           std::uint64_t(e.value) << layout_.shift[e.var], layout_.word[e.var],
+                           f.cond_begin, f.cond_end});
     }
   }
   pre_begin_.push_back(static_cast<std::uint32_t>(pre_.size()));
@@ -110,15 +151,16 @@ bool CompiledOps::holds_local(std::uint32_t local, std::span<const std::uint32_t
   return true;
 }
 
-void CompiledOps::visit(std::uint32_t node, std::span<const std::uint32_t> state,
+template <class Get, class Holds>
+void CompiledOps::visit(std::uint32_t node, const Get& get, const Holds& holds,
                         std::vector<std::uint32_t>& out) const {
   while (node != kNone) {
     const Node& n = nodes_[node];
     for (std::uint32_t i = n.imm_begin; i < n.imm_end; ++i)
-      if (holds_local(node_ops_[i], state)) out.push_back(task_index_[node_ops_[i]]);
+      if (holds(node_ops_[i])) out.push_back(task_index_[node_ops_[i]]);
     if (n.var == kLeaf) return;
-    std::uint32_t c = children_[n.child_begin + state[n.var]];
-    if (c != kNone) visit(c, state, out);
+    std::uint32_t c = children_[n.child_begin + get(n.var)];
+    if (c != kNone) visit(c, get, holds, out);
     node = n.dontcare;  // tail position: loop instead of recursing
   }
 }
@@ -126,7 +168,21 @@ void CompiledOps::visit(std::uint32_t node, std::span<const std::uint32_t> state
 void CompiledOps::applicable(std::span<const std::uint32_t> state,
                              std::vector<std::uint32_t>& out) const {
   std::size_t first = out.size();
-  visit(root_, state, out);
+  visit(
+      root_, [&](std::uint32_t v) { return state[v]; },
+      [&](std::uint32_t local) { return holds_local(local, state); }, out);
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+}
+
+void CompiledOps::applicable_packed(const std::uint64_t* key,
+                                    std::vector<std::uint32_t>& out) const {
+  std::size_t first = out.size();
+  visit(
+      root_, [&](std::uint32_t v) { return layout_.get(key, v); },
+      [&](std::uint32_t local) {
+        return lits_hold(&ppre_[pre_begin_[local]], &ppre_[pre_begin_[local + 1]], key);
+      },
+      out);
   std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
 }
 
@@ -149,33 +205,17 @@ void CompiledOps::apply(std::uint32_t op, std::span<const std::uint32_t> state,
 
 // --- StateStore ----------------------------------------------------------------------
 
-StateStore::StateStore(std::span<const std::uint32_t> domain) {
-  std::uint32_t word = 0, used = 0;
-  for (std::uint32_t size : domain) {
-    std::uint32_t b = size <= 1 ? 0 : static_cast<std::uint32_t>(std::bit_width(size - 1));
-    if (used + b > 64) {
-      ++word;
-      used = 0;
-    }
-    word_of_.push_back(word);
-    shift_.push_back(used);
-    used += b;
-    bits_ += b;
-  }
-  words_ = word + 1;
+StateStore::StateStore(const Layout& layout) : layout_(layout), words_(layout.words) {
   scratch_.resize(words_);
   slots_.assign(1024, 0);
 }
 
 std::uint64_t StateStore::hash(const std::uint64_t* w) const {
-  std::uint64_t h = 0x9e3779b97f4a7c15ull;
-  for (std::uint32_t i = 0; i < words_; ++i) {
-    h ^= w[i] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    h *= 0xff51afd7ed558ccdull;
-  }
-  h ^= h >> 33;
-  h *= 0xc4ceb9fe1a85ec53ull;
-  h ^= h >> 33;
+  std::uint64_t h = w[0] * 0x9e3779b97f4a7c15ull;
+  for (std::uint32_t i = 1; i < words_; ++i) h = (h ^ (h >> 29) ^ w[i]) * 0xbf58476d1ce4e5b9ull;
+  h ^= h >> 32;
+  h *= 0xd6e8feb86659fd93ull;
+  h ^= h >> 32;
   return h;
 }
 
@@ -190,17 +230,16 @@ void StateStore::grow() {
   slots_.swap(bigger);
 }
 
-std::uint32_t StateStore::intern(std::span<const std::uint32_t> values, bool& inserted) {
-  std::fill(scratch_.begin(), scratch_.end(), 0);
-  for (std::size_t v = 0; v < values.size(); ++v)
-    scratch_[word_of_[v]] |= std::uint64_t(values[v]) << shift_[v];
+std::uint32_t StateStore::intern(const std::uint64_t* key, bool& inserted) {
   std::size_t mask = slots_.size() - 1;
-  std::size_t p = hash(scratch_.data()) & mask;
+  std::size_t p = hash(key) & mask;
   while (true) {
     std::uint32_t s = slots_[p];
     if (s == 0) break;
     const std::uint64_t* w = &packed_[std::size_t(s - 1) * words_];
-    if (std::memcmp(w, scratch_.data(), words_ * sizeof(std::uint64_t)) == 0) {
+    bool same = true;
+    for (std::uint32_t i = 0; i < words_ && same; ++i) same = w[i] == key[i];
+    if (same) {
       inserted = false;
       return s - 1;
     }
@@ -208,11 +247,16 @@ std::uint32_t StateStore::intern(std::span<const std::uint32_t> values, bool& in
   }
   if (count_ == 0xfffffffeu) throw Error(ErrorKind::memory_limit, "more than 2^32-2 game states");
   std::uint32_t id = count_++;
-  packed_.insert(packed_.end(), scratch_.begin(), scratch_.end());
+  packed_.insert(packed_.end(), key, key + words_);
   slots_[p] = id + 1;
   if (std::size_t(count_) * 2 > slots_.size()) grow();
   inserted = true;
   return id;
+}
+
+std::uint32_t StateStore::intern_values(std::span<const std::uint32_t> values, bool& inserted) {
+  layout_.pack(values, scratch_.data());
+  return intern(scratch_.data(), inserted);
 }
 
 }  // namespace quasar::game::detail

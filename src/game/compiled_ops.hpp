@@ -1,6 +1,12 @@
 // Internal to the game module: ground operators compiled for fast explicit search — a
 // Fast-Downward-style successor generator (decision tree over positive precondition
 // literals) plus flat precondition/effect arrays — and a packed, hashed state store.
+//
+// Two state representations share the compiled operators:
+//  * value vectors (one uint32 per variable) — the generic path;
+//  * packed keys: every variable a bit field of ceil(log2 |dom|) bits in 64-bit words, no
+//    field straddling a word. Literal tests and effects then become mask/compare on one
+//    word, and a successor's key is computed without unpacking — the fast path.
 #pragma once
 
 #include <cstdint>
@@ -11,14 +17,29 @@
 
 namespace quasar::game::detail {
 
+/// Where each variable's bit field lives in a packed key.
+struct Layout {
+  explicit Layout(std::span<const std::uint32_t> domain);
+  std::vector<std::uint32_t> word, shift;
+  std::vector<std::uint64_t> mask;  ///< field mask, unshifted
+  std::uint32_t words = 1, bits = 0;
+
+  std::uint32_t get(const std::uint64_t* key, std::uint32_t var) const {
+    return static_cast<std::uint32_t>((key[word[var]] >> shift[var]) & mask[var]);
+  }
+  void pack(std::span<const std::uint32_t> values, std::uint64_t* key) const;
+  void unpack(const std::uint64_t* key, std::uint32_t* values) const;
+};
+
 /// Flat form of a set of operators: applicability tests and successor computation.
 class CompiledOps {
  public:
   /// `ops` are indices into task.operators; `domain` the number of values per variable
   /// (at least the task's variables; extra trailing variables are never referenced).
   CompiledOps(const pddl::Task& task, std::span<const std::uint32_t> ops,
-              std::span<const std::uint32_t> domain);
+              std::span<const std::uint32_t> domain, const Layout& layout);
 
+  // Value-vector interface.
   /// Appends to `out` (in ascending operator index) every operator applicable in `state`.
   void applicable(std::span<const std::uint32_t> state, std::vector<std::uint32_t>& out) const;
   /// Does the full precondition of operator `op` (a task index) hold in `state`?
@@ -28,14 +49,40 @@ class CompiledOps {
   void apply(std::uint32_t op, std::span<const std::uint32_t> state,
              std::span<std::uint32_t> out) const;
 
+  // Packed-key interface (keys of layout.words words).
+  void applicable_packed(const std::uint64_t* key, std::vector<std::uint32_t>& out) const;
+  bool holds_packed(std::uint32_t op, const std::uint64_t* key) const {
+    const std::uint32_t l = local_of_[op];
+    return lits_hold(&ppre_[pre_begin_[l]], &ppre_[pre_begin_[l + 1]], key);
+  }
+  /// out := op applied to key (out must not alias key).
+  void apply_packed(std::uint32_t op, const std::uint64_t* key, std::uint64_t* out) const {
+    for (std::uint32_t w = 0; w < words_; ++w) out[w] = key[w];
+    const std::uint32_t l = local_of_[op];
+    for (std::uint32_t i = eff_begin_[l], e = eff_begin_[l + 1]; i < e; ++i) {
+      const PEff& f = peff_[i];
+      if (f.cond_begin == f.cond_end || lits_hold(&pcond_[f.cond_begin], &pcond_[f.cond_end], key))
+        out[f.word] = (out[f.word] & ~f.clear) | f.set;
+    }
+  }
+
  private:
   struct Lit {
     std::uint32_t var, value;
     bool positive;
   };
+  struct PLit {  // holds iff ((key[word] & mask) == val) == positive
+    std::uint64_t mask, val;
+    std::uint32_t word;
+    bool positive;
+  };
   struct Eff {
-    std::uint32_t cond_begin, cond_end;  // into cond_
+    std::uint32_t cond_begin, cond_end;  // into cond_ / pcond_
     std::uint32_t var, value;
+  };
+  struct PEff {
+    std::uint64_t clear, set;
+    std::uint32_t word, cond_begin, cond_end;
   };
   struct Node {
     std::uint32_t var;        // switch variable, or kLeaf
@@ -46,19 +93,31 @@ class CompiledOps {
   };
   static constexpr std::uint32_t kNone = 0xffffffffu;
 
+  static bool lits_hold(const PLit* b, const PLit* e, const std::uint64_t* key) {
+    for (; b != e; ++b)
+      if (((key[b->word] & b->mask) == b->val) != b->positive) return false;
+    return true;
+  }
   std::uint32_t build(std::vector<std::uint32_t> local_ops, std::uint32_t var_from,
                       std::span<const std::uint32_t> domain);
-  void visit(std::uint32_t node, std::span<const std::uint32_t> state,
+  template <class Get, class Holds>
+  void visit(std::uint32_t node, const Get& get, const Holds& holds,
              std::vector<std::uint32_t>& out) const;
   bool holds_local(std::uint32_t local, std::span<const std::uint32_t> state) const;
+  PLit packed(const Lit& l) const;
 
+  const Layout& layout_;
+  std::uint32_t words_;
   std::vector<std::uint32_t> task_index_;  // local -> task operator index
   std::vector<std::uint32_t> local_of_;    // task operator index -> local (kNone if absent)
-  std::vector<std::uint32_t> pre_begin_;   // local -> into pre_
+  std::vector<std::uint32_t> pre_begin_;   // local -> into pre_ / ppre_
   std::vector<Lit> pre_;
+  std::vector<PLit> ppre_;
   std::vector<std::uint32_t> eff_begin_;
   std::vector<Eff> eff_;
+  std::vector<PEff> peff_;
   std::vector<Lit> cond_;
+  std::vector<PLit> pcond_;
   // Positive precondition literals per local op, sorted by var (for building the tree).
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> pos_;
   std::vector<Node> nodes_;
@@ -67,16 +126,15 @@ class CompiledOps {
   std::uint32_t root_ = kNone;
 };
 
-/// Packed states (bit fields, no field straddles a 64-bit word) with an open-addressing
-/// hash index. Ids are dense, in insertion order.
+/// Packed states with an open-addressing hash index. Ids are dense, in insertion order.
 class StateStore {
  public:
-  explicit StateStore(std::span<const std::uint32_t> domain);
-  /// Returns the id of `values`, inserting it if new (`inserted` tells which).
-  std::uint32_t intern(std::span<const std::uint32_t> values, bool& inserted);
+  explicit StateStore(const Layout& layout);
+  /// Returns the id of `key` (layout.words words), inserting it if new.
+  std::uint32_t intern(const std::uint64_t* key, bool& inserted);
+  std::uint32_t intern_values(std::span<const std::uint32_t> values, bool& inserted);
   std::uint32_t size() const { return count_; }
-  std::uint32_t words_per_state() const { return words_; }
-  std::uint32_t bits_per_state() const { return bits_; }
+  const std::uint64_t* key(std::uint32_t id) const { return &packed_[std::size_t(id) * words_]; }
   std::size_t memory_bytes() const {
     return packed_.capacity() * sizeof(std::uint64_t) + slots_.capacity() * sizeof(std::uint32_t);
   }
@@ -85,8 +143,8 @@ class StateStore {
   std::uint64_t hash(const std::uint64_t* w) const;
   void grow();
 
-  std::vector<std::uint32_t> word_of_, shift_;
-  std::uint32_t words_ = 1, bits_ = 0;
+  const Layout& layout_;
+  std::uint32_t words_;
   std::vector<std::uint64_t> packed_;
   std::vector<std::uint32_t> slots_;  // id + 1, 0 = empty
   std::uint32_t count_ = 0;

@@ -11,3 +11,6 @@ add_executable(iros_sweep "${CMAKE_CURRENT_SOURCE_DIR}/synth/iros_sweep.cpp")
 target_link_libraries(iros_sweep PRIVATE quasar_synth)
 target_compile_definitions(iros_sweep PRIVATE QUASAR_SHARED_DIR_BENCH="${QUASAR_SHARED_DIR}"
                            QUASAR_DOMAINS_DIR_BENCH="${CMAKE_SOURCE_DIR}/domains")
+add_executable(game_bench "${CMAKE_CURRENT_SOURCE_DIR}/game/game_bench.cpp")
+target_link_libraries(game_bench PRIVATE quasar_game)
+target_compile_definitions(game_bench PRIVATE QUASAR_DOMAINS_DIR_BENCH="${CMAKE_SOURCE_DIR}/domains")

@@ -8,12 +8,7 @@ namespace quasar::dd {
 
 using namespace detail;
 
-std::uint32_t Manager::Impl::and_rec(std::uint32_t f, std::uint32_t g) {
-  if (f == g) return f;
-  if (f == (g ^ 1u)) return kFalse;
-  if (f == kTrue) return g;
-  if (g == kTrue) return f;
-  if (f == kFalse || g == kFalse) return kFalse;
+std::uint32_t Manager::Impl::and_inner(std::uint32_t f, std::uint32_t g) {
   if (f > g) std::swap(f, g);
   std::uint32_t r;
   if (cache_get(op_and, f, g, 0, r)) return r;

@@ -19,8 +19,8 @@
 //
 // Unique table: one power-of-two open-addressing (linear probing) array of u64 slots shared
 // by BDD and ADD nodes: slot = hash_tag << 32 | node index (0 = empty; node 0 is never
-// hashed). Its size is ≥ 2 × the node capacity, so the load stays ≤ 1/2. It is rebuilt on
-// GC and on growth, so there are no tombstones.
+// hashed). It doubles when more than half full (sized by the nodes in use, not by the
+// store's capacity). It is rebuilt on GC and on growth, so there are no tombstones.
 //
 // Operation cache: direct mapped, lossy, 20-byte entries {a, b, c, op, result}; the op tag
 // says which fields are BDD edges / ADD nodes / raw data (so GC can drop entries that
@@ -108,9 +108,9 @@ struct FieldKinds {
 /// public entry point, which collects and retries once.
 struct NeedGc {};
 
+// One multiply-xorshift round after the multiplicative combine: table positions use the
+// low bits, so the high product bits are folded down.
 inline std::uint64_t mix64(std::uint64_t x) {
-  x ^= x >> 32;
-  x *= 0xD6E8FEB86659FD93ull;
   x ^= x >> 32;
   x *= 0xD6E8FEB86659FD93ull;
   x ^= x >> 32;
@@ -228,9 +228,13 @@ struct Manager::Impl {
   detail::HugeArray<CacheEntry> cache;
   std::uint64_t cache_mask = 0;
 
+  /// Allocations that may skip add_node's checks: min(deadline stride, free capacity,
+  /// room under the node limit, room under the table's load bound). 0 forces the checks.
+  std::uint64_t fast_budget = 0;
+  void refresh_budget();
+
   std::uint32_t num_vars = 0;
   Deadline deadline;
-  std::uint32_t deadline_countdown = kDeadlineStride;
   static constexpr std::uint32_t kDeadlineStride = 4096;
 
   // --- statistics
@@ -287,7 +291,8 @@ struct Manager::Impl {
   std::uint32_t find_or_add(std::uint32_t var, std::uint32_t lo, std::uint32_t hi) {
     const std::uint64_t h = detail::hash3(var, lo, hi);
     const std::uint32_t tag = std::uint32_t(h >> 32);
-    for (std::uint64_t pos = h & table_mask;; pos = (pos + 1) & table_mask) {
+    std::uint64_t pos = h & table_mask;
+    for (;; pos = (pos + 1) & table_mask) {
       const std::uint64_t s = table[pos];
       if (s == 0) break;
       if (std::uint32_t(s >> 32) == tag) {
@@ -296,9 +301,26 @@ struct Manager::Impl {
         if (n.lo == lo && n.hi == hi && n.var == var) return i;
       }
     }
-    return add_node(var, lo, hi, h);
+    if (fast_budget != 0) {  // common case: no limit, growth or deadline check due
+      --fast_budget;
+      std::uint32_t i;
+      if (free_head != 0) {
+        i = free_head;
+        free_head = nodes[i].lo;
+      } else {
+        i = next_unused++;
+      }
+      nodes[i] = Node{lo, hi, var, 0};
+      table[pos] = (h >> 32) << 32 | i;
+      ++allocated;
+      ++nodes_created;
+      return i;
+    }
+    return add_node(var, lo, hi, h, pos);
   }
-  std::uint32_t add_node(std::uint32_t var, std::uint32_t lo, std::uint32_t hi, std::uint64_t h);
+  /// Stores a new node; `pos` is the empty slot the lookup ended on.
+  std::uint32_t add_node(std::uint32_t var, std::uint32_t lo, std::uint32_t hi, std::uint64_t h,
+                         std::uint64_t pos);
   void table_insert(std::uint32_t i, std::uint64_t h) {
     std::uint64_t pos = h & table_mask;
     while (table[pos] != 0) pos = (pos + 1) & table_mask;
@@ -345,6 +367,7 @@ struct Manager::Impl {
 
   // ---------------------------------------------------------------- memory
   void grow();
+  void grow_table();
   void resize_cache(std::uint64_t entries);
   void rebuild_table();
   void gc();
@@ -373,7 +396,16 @@ struct Manager::Impl {
   }
 
   // ---------------------------------------------------------------- BDD recursion
-  std::uint32_t and_rec(std::uint32_t f, std::uint32_t g);
+  /// Terminal cases inline (no call, no register spills for them); the rest in and_inner.
+  std::uint32_t and_rec(std::uint32_t f, std::uint32_t g) {
+    if (f == g) return f;
+    if (f == (g ^ 1u)) return detail::kFalse;
+    if (f == detail::kTrue) return g;
+    if (g == detail::kTrue) return f;
+    if (f == detail::kFalse || g == detail::kFalse) return detail::kFalse;
+    return and_inner(f, g);
+  }
+  std::uint32_t and_inner(std::uint32_t f, std::uint32_t g);
   std::uint32_t or_rec(std::uint32_t f, std::uint32_t g) { return and_rec(f ^ 1, g ^ 1) ^ 1; }
   std::uint32_t xor_rec(std::uint32_t f, std::uint32_t g);
   std::uint32_t ite_rec(std::uint32_t f, std::uint32_t g, std::uint32_t h);

@@ -777,11 +777,12 @@ void Manager::gc() {
 
 void Manager::set_node_limit(std::uint64_t limit) {
   impl_->node_limit = limit;
+  impl_->fast_budget = 0;  // recomputed under the new limit
 }
 
 void Manager::set_deadline(Deadline d) {
   impl_->deadline = d;
-  impl_->deadline_countdown = Impl::kDeadlineStride;
+  impl_->fast_budget = 0;
 }
 
 Stats Manager::stats() const {
@@ -789,7 +790,7 @@ Stats Manager::stats() const {
   Stats s;
   s.nodes_created = m.nodes_created;
   s.live_nodes = m.allocated;
-  s.peak_live_nodes = m.peak_allocated;
+  s.peak_live_nodes = std::max(m.peak_allocated, m.allocated);
   s.allocated_nodes = m.allocated;
   s.gc_count = m.gc_count;
   s.gc_seconds = m.gc_seconds;

@@ -79,7 +79,9 @@ Manager::Impl::Impl(Manager* m, Options o) : owner(m), options(o), node_limit(o.
   cap = std::min(cap, kMaxNodes);
   nodes = HugeArray<Node>(cap);
   nodes[0] = Node{0, 0, kTermLevel, 0};  // the BDD terminal (edge 0 = true, 1 = false)
-  table = HugeArray<std::uint64_t>(pow2_at_least(2 * cap));
+  // The unique table follows the nodes in use, not the store's capacity: a compact table
+  // keeps more of its (random) probes in the last-level cache.
+  table = HugeArray<std::uint64_t>(pow2_at_least(std::min<std::uint64_t>(2 * cap, 1 << 18)));
   table_mask = table.size() - 1;
   cache = HugeArray<CacheEntry>(pow2_at_least(std::max<std::uint64_t>(o.cache_entries, 1024)));
   cache_mask = cache.size() - 1;
@@ -94,11 +96,9 @@ bool Manager::Impl::can_grow() const {
 }
 
 std::uint32_t Manager::Impl::add_node(std::uint32_t var, std::uint32_t lo, std::uint32_t hi,
-                                      std::uint64_t h) {
-  if (--deadline_countdown == 0) {
-    deadline_countdown = kDeadlineStride;
-    deadline.check("a decision-diagram operation");
-  }
+                                      std::uint64_t h, std::uint64_t pos) {
+  // Reached at least every kDeadlineStride allocations (the budget never exceeds it).
+  deadline.check("a decision-diagram operation");
   if (node_limit != 0 && allocated >= node_limit) throw NeedGc{};
   std::uint32_t i;
   if (free_head != 0) {
@@ -107,16 +107,30 @@ std::uint32_t Manager::Impl::add_node(std::uint32_t var, std::uint32_t lo, std::
   } else {
     if (next_unused >= capacity()) {
       if (!can_grow()) throw NeedGc{};
-      grow();  // rebuilds the table; h stays valid, positions do not
+      grow();  // the unique table is untouched: pos stays valid
     }
     i = next_unused++;
   }
   nodes[i] = Node{lo, hi, var, 0};
-  table_insert(i, h);
+  if (2 * (allocated + 1) > table.size()) {  // keep the load at most 1/2
+    grow_table();
+    table_insert(i, h);
+  } else {
+    table[pos] = (h >> 32) << 32 | i;
+  }
   ++allocated;
   ++nodes_created;
-  if (allocated > peak_allocated) peak_allocated = allocated;
+  refresh_budget();
   return i;
+}
+
+void Manager::Impl::refresh_budget() {
+  std::uint64_t b = kDeadlineStride;
+  b = std::min<std::uint64_t>(b, capacity() - next_unused);
+  if (node_limit != 0) b = node_limit > allocated ? std::min(b, node_limit - allocated) : 0;
+  const std::uint64_t table_room =
+      table.size() / 2 > allocated + 1 ? table.size() / 2 - allocated - 1 : 0;
+  fast_budget = std::min(b, table_room);
 }
 
 void Manager::Impl::rebuild_table() {
@@ -126,6 +140,17 @@ void Manager::Impl::rebuild_table() {
     if (n.var == kFreeLevel) continue;
     table_insert(i, hash3(n.var, n.lo, n.hi));
   }
+}
+
+void Manager::Impl::grow_table() {
+  try {
+    HugeArray<std::uint64_t> fresh(table.size() * 2);
+    table.swap(fresh);
+  } catch (const std::bad_alloc&) {
+    throw Error(ErrorKind::memory_limit, "out of memory growing the unique table");
+  }
+  table_mask = table.size() - 1;
+  rebuild_table();
 }
 
 void Manager::Impl::resize_cache(std::uint64_t entries) {
@@ -150,14 +175,10 @@ void Manager::Impl::grow() {
   if (node_limit != 0) want = std::min(want, node_limit);
   if (want <= cap) throw NeedGc{};
   try {
-    HugeArray<std::uint64_t> new_table(pow2_at_least(2 * want));
     nodes.resize(want);
-    table.swap(new_table);
   } catch (const std::bad_alloc&) {
     throw Error(ErrorKind::memory_limit, "out of memory growing the decision-diagram store");
   }
-  table_mask = table.size() - 1;
-  rebuild_table();
   // Keep the cache about as large as the node store (results stay reusable longer).
   const std::uint64_t want_cache = pow2_at_least(want);
   if (want_cache > cache.size()) resize_cache(want_cache);
@@ -199,6 +220,7 @@ void Manager::Impl::gc() {
       }
     }
   }
+  peak_allocated = std::max(peak_allocated, allocated);
   // Sweep: unmarked slots go to the free list (lowest index first, for locality).
   free_head = 0;
   std::uint64_t live = 1;
@@ -230,6 +252,7 @@ void Manager::Impl::gc() {
     }
     if (dead) e = CacheEntry{};
   }
+  fast_budget = 0;
   ++gc_count;
   gc_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

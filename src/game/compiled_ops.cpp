@@ -22,7 +22,7 @@ Layout::Layout(std::span<const std::uint32_t> domain) {
       used = 0;
     }
     word.push_back(w);
-    shift.push_back(used);
+    shift.push_back(b == 0 ? 0 : used);  // a 0-bit field may sit at bit 64: keep shifts < 64
     mask.push_back(b == 0 ? 0 : (b == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << b) - 1));
     used += b;
     bits += b;
@@ -143,14 +143,6 @@ std::uint32_t CompiledOps::build(std::vector<std::uint32_t> local_ops, std::uint
   return id;
 }
 
-bool CompiledOps::holds_local(std::uint32_t local, std::span<const std::uint32_t> state) const {
-  for (std::uint32_t i = pre_begin_[local], e = pre_begin_[local + 1]; i < e; ++i) {
-    const Lit& l = pre_[i];
-    if ((state[l.var] == l.value) != l.positive) return false;
-  }
-  return true;
-}
-
 template <class Get, class Holds>
 void CompiledOps::visit(std::uint32_t node, const Get& get, const Holds& holds,
                         std::vector<std::uint32_t>& out) const {
@@ -165,42 +157,17 @@ void CompiledOps::visit(std::uint32_t node, const Get& get, const Holds& holds,
   }
 }
 
-void CompiledOps::applicable(std::span<const std::uint32_t> state,
-                             std::vector<std::uint32_t>& out) const {
-  std::size_t first = out.size();
-  visit(
-      root_, [&](std::uint32_t v) { return state[v]; },
-      [&](std::uint32_t local) { return holds_local(local, state); }, out);
-  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
-}
-
 void CompiledOps::applicable_packed(const std::uint64_t* key,
                                     std::vector<std::uint32_t>& out) const {
   std::size_t first = out.size();
   visit(
       root_, [&](std::uint32_t v) { return layout_.get(key, v); },
       [&](std::uint32_t local) {
-        return lits_hold(&ppre_[pre_begin_[local]], &ppre_[pre_begin_[local + 1]], key);
+        return lits_hold(ppre_.data() + pre_begin_[local], ppre_.data() + pre_begin_[local + 1],
+                         key);
       },
       out);
   std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
-}
-
-bool CompiledOps::holds(std::uint32_t op, std::span<const std::uint32_t> state) const {
-  return holds_local(local_of_[op], state);
-}
-
-void CompiledOps::apply(std::uint32_t op, std::span<const std::uint32_t> state,
-                        std::span<std::uint32_t> out) const {
-  std::copy(state.begin(), state.end(), out.begin());
-  std::uint32_t local = local_of_[op];
-  for (std::uint32_t i = eff_begin_[local], e = eff_begin_[local + 1]; i < e; ++i) {
-    const Eff& f = eff_[i];
-    bool fire = true;
-    for (std::uint32_t c = f.cond_begin; c < f.cond_end && fire; ++c)
-      fire = (state[cond_[c].var] == cond_[c].value) == cond_[c].positive;
-    if (fire) out[f.var] = f.value;
-  }
 }
 
 // --- StateStore ----------------------------------------------------------------------

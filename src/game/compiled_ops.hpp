@@ -2,11 +2,9 @@
 // Fast-Downward-style successor generator (decision tree over positive precondition
 // literals) plus flat precondition/effect arrays — and a packed, hashed state store.
 //
-// Two state representations share the compiled operators:
-//  * value vectors (one uint32 per variable) — the generic path;
-//  * packed keys: every variable a bit field of ceil(log2 |dom|) bits in 64-bit words, no
-//    field straddling a word. Literal tests and effects then become mask/compare on one
-//    word, and a successor's key is computed without unpacking — the fast path.
+// States are packed keys: every variable a bit field of ceil(log2 |dom|) bits in 64-bit
+// words, no field straddling a word. Literal tests and effects are then mask/compare on
+// one word, and a successor's key is computed without unpacking.
 #pragma once
 
 #include <cstdint>
@@ -39,21 +37,11 @@ class CompiledOps {
   CompiledOps(const pddl::Task& task, std::span<const std::uint32_t> ops,
               std::span<const std::uint32_t> domain, const Layout& layout);
 
-  // Value-vector interface.
-  /// Appends to `out` (in ascending operator index) every operator applicable in `state`.
-  void applicable(std::span<const std::uint32_t> state, std::vector<std::uint32_t>& out) const;
-  /// Does the full precondition of operator `op` (a task index) hold in `state`?
-  bool holds(std::uint32_t op, std::span<const std::uint32_t> state) const;
-  /// out := result of applying `op` to `state` (conditions read `state`); out.size() must
-  /// equal state.size() and must not alias it.
-  void apply(std::uint32_t op, std::span<const std::uint32_t> state,
-             std::span<std::uint32_t> out) const;
-
   // Packed-key interface (keys of layout.words words).
   void applicable_packed(const std::uint64_t* key, std::vector<std::uint32_t>& out) const;
   bool holds_packed(std::uint32_t op, const std::uint64_t* key) const {
     const std::uint32_t l = local_of_[op];
-    return lits_hold(&ppre_[pre_begin_[l]], &ppre_[pre_begin_[l + 1]], key);
+    return lits_hold(ppre_.data() + pre_begin_[l], ppre_.data() + pre_begin_[l + 1], key);
   }
   /// out := op applied to key (out must not alias key).
   void apply_packed(std::uint32_t op, const std::uint64_t* key, std::uint64_t* out) const {
@@ -61,7 +49,8 @@ class CompiledOps {
     const std::uint32_t l = local_of_[op];
     for (std::uint32_t i = eff_begin_[l], e = eff_begin_[l + 1]; i < e; ++i) {
       const PEff& f = peff_[i];
-      if (f.cond_begin == f.cond_end || lits_hold(&pcond_[f.cond_begin], &pcond_[f.cond_end], key))
+      if (f.cond_begin == f.cond_end ||
+          lits_hold(pcond_.data() + f.cond_begin, pcond_.data() + f.cond_end, key))
         out[f.word] = (out[f.word] & ~f.clear) | f.set;
     }
   }
@@ -103,7 +92,6 @@ class CompiledOps {
   template <class Get, class Holds>
   void visit(std::uint32_t node, const Get& get, const Holds& holds,
              std::vector<std::uint32_t>& out) const;
-  bool holds_local(std::uint32_t local, std::span<const std::uint32_t> state) const;
   PLit packed(const Lit& l) const;
 
   const Layout& layout_;

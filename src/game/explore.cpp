@@ -23,7 +23,8 @@ ExplicitGame explore(const Arena& arena, const ExploreOptions& options) {
   detail::StateStore store(layout);
   // Decrementing k is subtracting one at its field (only done while k > 0).
   const std::uint32_t k_word = bounded ? layout.word[kvar] : 0;
-  const std::uint64_t k_one = bounded ? std::uint64_t(1) << layout.shift[kvar] : 0;
+  const std::uint64_t k_one =
+      bounded && layout.mask[kvar] ? std::uint64_t(1) << layout.shift[kvar] : 0;
 
   ExplicitGame game;
   game.num_vars = nv;

@@ -173,7 +173,7 @@ struct Stats {
   std::uint64_t peak_live_nodes = 0;
   std::uint64_t allocated_nodes = 0;  ///< slots in use in the node store, dead or alive
   std::uint64_t gc_count = 0;
-  double gc_seconds = 0.0;
+  double gc_seconds = 0.0;  ///< CPU seconds spent collecting
   std::uint64_t cache_lookups = 0;
   std::uint64_t cache_hits = 0;
   double cache_hit_rate() const {

@@ -28,10 +28,10 @@
 //
 // Memory management: mark-and-sweep from the nodes with ref > 0. GC never runs inside an
 // operation, so intermediate results need no protection: a public operation first
-// collects if the store is ≥ kGcFill full; when the store fills up mid-operation it grows
-// (doubling); only when growth would pass the node limit does the operation unwind
-// (NeedGc), the manager collects and retries once, and then reports node_limit. Dead nodes
-// stay in the unique table until the next GC and are resurrected when found again.
+// collects if the store is ≥ 7/8 full (and grows if that freed less than a quarter); when the store
+// fills up mid-operation it grows (doubling); only when growth would pass the node limit does the
+// operation unwind (NeedGc), the manager collects and retries once, and then reports node_limit.
+// Dead nodes stay in the unique table until the next GC and are resurrected when found again.
 #pragma once
 
 #include <algorithm>

@@ -2,6 +2,7 @@
 #include <sys/mman.h>
 
 #include <chrono>
+#include <ctime>
 #include <new>
 
 #include "dd/internal.hpp"
@@ -11,6 +12,13 @@ namespace quasar::dd {
 using namespace detail;
 
 namespace {
+
+// Process CPU time: GC time is reported as CPU time, not wall time.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 std::uint64_t pow2_at_least(std::uint64_t x) {
   std::uint64_t p = 1;
@@ -190,12 +198,12 @@ void Manager::Impl::maybe_gc() {
   const std::uint64_t cap = capacity();
   if (free_head == 0 && next_unused >= cap - cap / 8) {
     gc();
-    if (allocated > cap / 2 && can_grow()) grow();
+    if (allocated > cap - cap / 4 && can_grow()) grow();  // freed < 1/4: grow (BuDDy: 20 %)
   }
 }
 
 void Manager::Impl::gc() {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = cpu_seconds();
   // Mark from externally referenced nodes.
   std::vector<std::uint32_t>& stack = scratch;
   stack.clear();
@@ -254,7 +262,7 @@ void Manager::Impl::gc() {
   }
   fast_budget = 0;
   ++gc_count;
-  gc_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  gc_seconds += cpu_seconds() - t0;
 }
 
 }  // namespace quasar::dd

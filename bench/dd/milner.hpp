@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "bench.hpp"
+
 namespace quasar::bench {
 
 struct MilnerVars {
@@ -64,10 +66,13 @@ MilnerModel<Adapter> milner_model(Adapter& a, int n) {
   return mdl;
 }
 
-/// Forward reachability: R := R | rename(exists current. R & T). Returns (R, iterations).
+/// Forward reachability: R := R | rename(exists current. R & T). Also reports the number
+/// of image steps and the CPU time spent building the model.
 template <class Adapter>
-auto milner_reach(Adapter& a, int n, int* iterations) {
+auto milner_reach(Adapter& a, int n, int* iterations, double* model_seconds) {
+  const double t0 = cpu_seconds();
   auto mdl = milner_model(a, n);
+  *model_seconds = cpu_seconds() - t0;
   std::vector<int> current;
   std::vector<std::pair<int, int>> next_to_current;
   for (int i = 0; i < n; ++i)

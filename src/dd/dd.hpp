@@ -169,8 +169,8 @@ class Permutation {
 
 struct Stats {
   std::uint64_t nodes_created = 0;  ///< nodes ever made (BDD + ADD)
-  std::uint64_t live_nodes = 0;     ///< nodes referenced now (after the last GC: allocated)
-  std::uint64_t peak_live_nodes = 0;
+  std::uint64_t live_nodes = 0;     ///< = allocated_nodes (exactly the live ones right after gc())
+  std::uint64_t peak_live_nodes = 0;  ///< peak of allocated_nodes
   std::uint64_t allocated_nodes = 0;  ///< slots in use in the node store, dead or alive
   std::uint64_t gc_count = 0;
   double gc_seconds = 0.0;  ///< CPU seconds spent collecting
@@ -189,6 +189,9 @@ struct Options {
   std::uint64_t node_limit = 0;                      ///< 0 = unlimited
 };
 
+/// Owns every node. All handles (Bdd, Add, VarSet, Substitution, Permutation) must be
+/// destroyed before their Manager. Not thread-safe: one thread per manager.
+/// Interned substitutions keep their BDDs alive for the manager's lifetime.
 class Manager {
  public:
   explicit Manager(Options options = {});
@@ -226,11 +229,16 @@ class Manager {
   Bdd compose(const Bdd& f, Var v, const Bdd& g);
   Substitution substitution(std::span<const std::pair<Var, Bdd>> map);
   Bdd vector_compose(const Bdd& f, const Substitution& s);
+  /// Variables not in `map` stay themselves; sources and targets must each be distinct.
+  /// permute is the simultaneous substitution v -> var(map[v]) (so it is well defined even
+  /// if a target also occurs unmapped in f; for a true renaming keep targets out of f).
   Permutation permutation(std::span<const std::pair<Var, Var>> map);
   Bdd permute(const Bdd& f, const Permutation& p);
 
   // --- inspection
   std::vector<Var> support(const Bdd& f);
+  /// Internal BDD nodes (the constant terminal is not counted, as in BuDDy's
+  /// bdd_nodecount; with complement edges f and !f have the same count).
   std::size_t node_count(const Bdd& f);
   std::size_t node_count(std::span<const Bdd> roots);  ///< shared nodes counted once
   /// Number of satisfying assignments over `nvars` variables (f's support must be among
@@ -275,10 +283,13 @@ class Manager {
   std::vector<Value> leaves(const Add& f);
   Value eval(const Add& f, std::span<const bool> assignment);
   Value eval(const Add& f, const std::vector<bool>& assignment);
+  /// ADD nodes including the leaves (a constant ADD has node_count 1).
   std::size_t node_count(const Add& f);
 
   // --- memory, limits, statistics
-  /// Collect now (normally automatic when the store is full).
+  /// Collect now (normally automatic: at the start of an operation when the store is 7/8
+  /// full, and on reaching the node limit, after which the operation is retried once).
+  /// Nodes never move, so ids stay valid while a handle holds them.
   void gc();
   void set_node_limit(std::uint64_t limit);  ///< 0 = unlimited
   void set_deadline(Deadline d);

@@ -101,14 +101,14 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   eo.deadline = opt.deadline;
   eo.progress = opt.progress;
   if (need_game) {
-    Timer t(*r, "explore", opt.progress);
+    Timer t(*r, "explore", nullptr);  // game::explore reports its own phase
     r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, eo));
   }
   if (!symbolic) {
     {
-      Timer t(*r, "product", opt.progress);
       const bool full =
           sc.product.empty() ? sc.algorithm != Algorithm::dijkstra : sc.product == "full";
+      Timer t(*r, "product", full ? opt.progress : nullptr);  // build_product reports its own
       r->product = std::make_shared<game::ProductGame>(
           full ? synth::full_product(*r->game, r->dfa_view, opt.deadline)
                : game::build_product(*r->game, r->dfa_view, eo));

@@ -6,6 +6,7 @@
 // reachability) and solving.
 //
 // Usage: iros_sweep [--shared DIR] [--domains DIR] [--timeout S] [--only SUBSTRING]
+//                   [--engine SUBSTRING]
 // Prints a Markdown table (docs/benchmarks.md) to stdout.
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -140,7 +141,7 @@ std::pair<Result, double> run_isolated(const std::string& shared, const std::str
 int main(int argc, char** argv) {
   std::string shared = QUASAR_SHARED_DIR_BENCH;
   std::string domains = QUASAR_DOMAINS_DIR_BENCH;
-  std::string only;
+  std::string only, engine_filter;
   double timeout = 60;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
@@ -185,6 +186,10 @@ int main(int argc, char** argv) {
     if (!only.empty() && inst.name.find(only) == std::string::npos) continue;
     std::vector<std::pair<Result, double>> rs;
     for (const auto& e : engines) {
+      if (!engine_filter.empty() && e.name.find(engine_filter) == std::string::npos) {
+        rs.push_back({Result{0, -1, 0, 0, 0, 0, 3}, 0});
+        continue;
+      }
       rs.push_back(run_isolated(shared, domains, inst, e, timeout));
       std::cerr << inst.name << " " << e.name << ": " << rs.back().first.seconds << " s\n";
     }

@@ -87,9 +87,11 @@ Manager::Impl::Impl(Manager* m, Options o) : owner(m), options(o), node_limit(o.
   cap = std::min(cap, kMaxNodes);
   nodes = HugeArray<Node>(cap);
   nodes[0] = Node{0, 0, kTermLevel, 0};  // the BDD terminal (edge 0 = true, 1 = false)
-  // The unique table follows the nodes in use, not the store's capacity: a compact table
-  // keeps more of its (random) probes in the last-level cache.
-  table = HugeArray<std::uint64_t>(pow2_at_least(std::min<std::uint64_t>(2 * cap, 1 << 18)));
+  // The unique table starts at one slot per initial node (load 1/2 when half the store is
+  // used: a caller who asks for a big store expects that many nodes, and rehashing millions
+  // of nodes mid-operation is costly) and then follows the nodes in use (it doubles past
+  // load 1/2), not the store's capacity.
+  table = HugeArray<std::uint64_t>(pow2_at_least(cap));
   table_mask = table.size() - 1;
   cache = HugeArray<CacheEntry>(pow2_at_least(std::max<std::uint64_t>(o.cache_entries, 1024)));
   cache_mask = cache.size() - 1;

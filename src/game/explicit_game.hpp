@@ -77,6 +77,9 @@ struct ExploreOptions {
   /// Stop with Error(memory_limit) beyond this many states (0 = no limit).
   std::uint64_t max_states = 0;
   Progress* progress = nullptr;
+  /// build_product indexes (game state, DFA state) pairs in a dense table while
+  /// |S|·|Z| <= this many (4 bytes each), in a hash index beyond.
+  std::uint64_t dense_product_limit = std::uint64_t(1) << 24;
 };
 
 /// Forward BFS of the arena's game from its initial state (state 0). States are numbered

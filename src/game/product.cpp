@@ -1,6 +1,7 @@
 // Product of an explicit game with a DFA (REFERENCE-SEMANTICS.md §4.2).
 #include <memory>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 
 #include "common/error.hpp"
@@ -109,10 +110,25 @@ ProductGame build_product(const ExplicitGame& game, const DfaView& dfa,
 
   ProductGame prod;
   GameGraph& pg = prod.graph;
+  // (s, z) -> product id: a dense table when |S|·|Z| is moderate, else a hash index.
+  const std::uint64_t pairs = std::uint64_t(g.num_states()) * nz;
+  const bool dense = pairs <= options.dense_product_limit;
+  std::vector<std::uint32_t> dense_index(dense ? pairs : 0, kUnknown);
   KeyIndex index;
   auto intern = [&](std::uint32_t s, std::uint32_t z) {
-    auto [id, fresh] =
-        index.intern(std::uint64_t(s) * nz + z, static_cast<std::uint32_t>(prod.game_state.size()));
+    const std::uint64_t key = std::uint64_t(s) * nz + z;
+    const std::uint32_t next = static_cast<std::uint32_t>(prod.game_state.size());
+    std::uint32_t id = next;
+    bool fresh = true;
+    if (dense) {
+      std::uint32_t& slot = dense_index[key];
+      if (slot == kUnknown)
+        slot = next;
+      else
+        id = slot, fresh = false;
+    } else {
+      std::tie(id, fresh) = index.intern(key, next);
+    }
     if (fresh) {
       prod.game_state.push_back(s);
       prod.dfa_state.push_back(z);

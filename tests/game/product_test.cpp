@@ -131,6 +131,12 @@ TEST(Product, LtlfFormulasOnReferenceProblems) {
     ProductGame prod = build_product(g, view);
     EXPECT_LE(prod.graph.num_states(), std::uint64_t(g.graph.num_states()) * dfa.num_states());
     check_product(g, view, prod);
+    ExploreOptions hashed;  // the hash-indexed path gives the same product
+    hashed.dense_product_limit = 0;
+    ProductGame prod2 = build_product(g, view, hashed);
+    EXPECT_EQ(prod2.graph.resp_target, prod.graph.resp_target);
+    EXPECT_EQ(prod2.game_state, prod.game_state);
+    EXPECT_EQ(prod2.dfa_state, prod.dfa_state);
   }
 }
 

@@ -23,7 +23,10 @@ enum class TurnModel {
   /// As reactive, but the human precondition is checked in t only.
   sequential,
   /// Robot acts alone, or (while k > 0) the human acts alone instead and k decrements.
-  /// The reference's bounded qualitative games.
+  /// The reference's bounded qualitative games (REFERENCE-SEMANTICS.md §2.6). The human's
+  /// precondition is checked in s and its effects apply to s; in the explicit graph every
+  /// robot choice lists the pass and all interventions (none where the robot has no
+  /// action), see reference_edges() in explicit_game.hpp for the reference's edge count.
   alternating,
 };
 

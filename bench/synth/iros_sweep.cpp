@@ -153,6 +153,8 @@ int main(int argc, char** argv) {
       timeout = std::stod(argv[i + 1]);
     else if (a == "--only")
       only = argv[i + 1];
+    else if (a == "--engine")
+      engine_filter = argv[i + 1];
   }
   std::vector<Instance> instances = {
       {"varying_boxes/p00", "F(p01)"},
@@ -222,6 +224,8 @@ int main(int argc, char** argv) {
         std::snprintf(buf, sizeof buf, " >%.0f s |", timeout);
       else if (r.status == 2)
         std::snprintf(buf, sizeof buf, " error |");
+      else if (r.status == 3)
+        std::snprintf(buf, sizeof buf, " – |");
       else
         std::snprintf(buf, sizeof buf, " %.3f / %.0f |", r.seconds, mib);
       std::cout << buf;

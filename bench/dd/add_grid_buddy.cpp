@@ -59,7 +59,7 @@ SideResult add_grid_buddy(int n, const Sizes& sizes) {
   }
   r.seconds = cpu_seconds() - t0;
   BuddySession::add_stats(r);
-  r.extra.emplace_back("layers", double(layer.size()));
+  r.extra.emplace_back("buddy_layers", double(layer.size()));
 
   // Distances: the first layer containing the cell (layers grow monotonically).
   r.detail.assign(std::size_t(n) * std::size_t(n), -1);

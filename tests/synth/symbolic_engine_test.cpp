@@ -15,6 +15,16 @@ using game::TurnModel;
 
 const dd::Value none = dd::kInf;
 
+// The arch games are the heaviest cases: under the sanitizers only the partitioned relation
+// and no cost-layered run (the release build covers both relations and all algorithms).
+#if defined(__SANITIZE_ADDRESS__)
+const std::vector<TrMode> kArchTrs = {TrMode::partitioned};
+constexpr bool kArchLayered = false;
+#else
+const std::vector<TrMode> kArchTrs = {TrMode::monolithic, TrMode::partitioned};
+constexpr bool kArchLayered = true;
+#endif
+
 // The four formulas of the quantitative tests on problem.pddl; `qualitative` swaps in the
 // qualitative test's third formula F(p01 & p16 & F(p17 & F(p16))).
 std::unique_ptr<ltlf::Dfa> quant_formula(dd::Manager& m, int i, bool qualitative = false) {
@@ -104,10 +114,10 @@ TEST(SymbolicEngine, ArchAdversarialAndCooperative) {
     s.arena = franka_arena(problems[i], 1, true);
     s.dfa = arch_formula(*s.mgr, 0);
     s.finish();
-    const Outcome a = compare_engines(s, Objective::minmax);
+    const Outcome a = compare_engines(s, Objective::minmax, kArchTrs, kArchLayered);
     EXPECT_EQ(a.value, budget[i]);
     EXPECT_EQ(a.ref_iterations, adv_layers[i]);
-    const Outcome c = compare_engines(s, Objective::coop);
+    const Outcome c = compare_engines(s, Objective::coop, kArchTrs, kArchLayered);
     EXPECT_EQ(c.value, coop[i]);
     EXPECT_EQ(c.ref_iterations, coop_layers[i]);
   }
@@ -120,7 +130,7 @@ TEST(SymbolicEngine, ArchQualitative) {
     s.arena = franka_arena(gt::arch1_problem(), 1, true);
     s.dfa = arch_formula(*s.mgr, v);
     s.finish();
-    const Outcome o = compare_engines(s, Objective::qual);
+    const Outcome o = compare_engines(s, Objective::qual, kArchTrs, false);
     EXPECT_EQ(o.value, 0);
     EXPECT_EQ(o.ref_iterations, 12u);
   }
@@ -149,8 +159,7 @@ TEST(SymbolicEngine, BoundedArchQualitative) {
     s.arena = franka_arena(gt::bounded_arch_problem(), 1, true, TurnModel::alternating, 3u);
     s.dfa = arch_formula(*s.mgr, v);
     s.finish();
-    const Outcome o =
-        compare_engines(s, Objective::qual, {TrMode::monolithic, TrMode::partitioned}, false);
+    const Outcome o = compare_engines(s, Objective::qual, kArchTrs, false);
     EXPECT_EQ(o.value, 0);
     EXPECT_EQ(o.ref_iterations, 42u);
   }

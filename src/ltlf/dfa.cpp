@@ -191,6 +191,9 @@ Dfa minimize(const Dfa& dfa) {
   for (;;) {
     std::map<std::vector<std::uint64_t>, std::uint32_t> sig_ids;
     std::vector<std::uint32_t> next(n);
+    // BDD ids identify functions only while a handle keeps the node alive: hold every
+    // signature's guards until the round is over.
+    std::vector<dd::Bdd> keep_alive;
     for (std::uint32_t s = 0; s < n; ++s) {
       std::map<std::uint32_t, dd::Bdd> by_class;
       for (const auto& e : dfa.edges(s)) {
@@ -204,6 +207,7 @@ Dfa minimize(const Dfa& dfa) {
       for (auto& [c, g] : by_class) {
         sig.push_back(c);
         sig.push_back(g.id());
+        keep_alive.push_back(g);
       }
       auto [it, inserted] =
           sig_ids.emplace(std::move(sig), static_cast<std::uint32_t>(sig_ids.size()));

@@ -290,8 +290,9 @@ Command register_solve(CLI::App& root) {
   app->add_flag("--unit-costs", args->unit_costs, "Every robot action costs 1");
   app->add_option("--ltlf-backend", args->ltlf_backend, "native | mona");
   app->add_option("--product", args->product,
-                  "Explicit engine: full (every (s,z) pair, the reference's iteration counts; "
-                  "default for vi) | reachable");
+                  "Product states iterated over: full (every reachable game state x every DFA "
+                  "state, the reference's iteration counts; default for vi) | reachable "
+                  "(default for dijkstra and cost-layered)");
   app->add_option("--strategy-out", args->strategy_out,
                   "Write the strategy (JSON, or DOT if FILE ends in .dot)");
   app->add_option("--rollout", args->rollout,

@@ -20,8 +20,8 @@ struct Command {
 };
 
 // Command register_dfa(CLI::App& root);   (one declaration per subcommand, e.g.)
-Command register_dfa(CLI::App& root);
 Command register_solve(CLI::App& root);
+Command register_dfa(CLI::App& root);
 Command register_game(CLI::App& root);
 
 }  // namespace quasar::cli

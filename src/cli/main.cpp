@@ -33,8 +33,8 @@ int main(int argc, char** argv) {
 
   std::vector<quasar::cli::Command> commands;
   // Subcommands register here (one line each): commands.push_back(quasar::cli::register_x(app));
-  commands.push_back(quasar::cli::register_dfa(app));
   commands.push_back(quasar::cli::register_solve(app));
+  commands.push_back(quasar::cli::register_dfa(app));
   commands.push_back(quasar::cli::register_game(app));
 
   try {

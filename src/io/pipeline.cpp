@@ -104,10 +104,12 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     Timer t(*r, "explore", nullptr);  // game::explore reports its own phase
     r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, eo));
   }
+  // Which product states the engines iterate over: every (reachable game state, DFA state)
+  // pair (the reference's §5.1 set, whose iteration counts the tests assert) by default for
+  // value iteration; the reachable product for Dijkstra / cost-layered or when asked.
+  const bool full = sc.product.empty() ? sc.algorithm == Algorithm::vi : sc.product == "full";
   if (!symbolic) {
     {
-      const bool full =
-          sc.product.empty() ? sc.algorithm != Algorithm::dijkstra : sc.product == "full";
       Timer t(*r, "product", full ? opt.progress : nullptr);  // build_product reports its own
       r->product = std::make_shared<game::ProductGame>(
           full ? synth::full_product(*r->game, r->dfa_view, opt.deadline)
@@ -128,6 +130,7 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     so.algorithm = sc.algorithm == Algorithm::cost_layered
                        ? synth::SymbolicAlgorithm::cost_layered
                        : synth::SymbolicAlgorithm::value_iteration;
+    so.domain = full ? synth::ProductDomain::reference : synth::ProductDomain::reachable;
     so.deadline = opt.deadline;
     so.node_limit = opt.node_limit;
     so.progress = opt.progress;

@@ -114,15 +114,12 @@ void run_differential(Options opt, std::uint64_t seed, std::uint64_t ops) {
   };
 
   std::uint64_t checked = 0, limit_hits = 0;
-  const int skip_op =
-      std::getenv("QUASAR_DD_DIFF_SKIP") ? std::atoi(std::getenv("QUASAR_DD_DIFF_SKIP")) : -1;
   for (std::uint64_t step = 0; step < ops; ++step) {
     Slot& a = pool[rnd(kPool)];
     Slot& b = pool[rnd(kPool)];
     Slot& c = pool[rnd(kPool)];
     Slot r;
-    int op = int(rnd(16));
-    if (skip_op >= 0 && op == skip_op) op = 0;
+    const int op = int(rnd(16));
     try {
       switch (op) {
         case 0:

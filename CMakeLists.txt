@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # -O2 rather than CMake's default -O3: GCC 12 emits false -Warray-bounds/-Wstringop positives
-# from inlined std::vector code at -O3 (kernel speed at -O2 vs -O3: see docs/benchmarks.md).
+# from inlined std::vector code at -O3. (Some numbers in docs/benchmarks.md were measured at -O3.)
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
 
 option(QUASAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/text.hpp"
 
 namespace quasar::pddl::detail {
 
@@ -24,8 +25,7 @@ struct SExpr {
 /// Reads one file's text as a sequence of top-level s-expressions.
 std::vector<SExpr> read_sexprs(const std::string& text, const std::string& file);
 
-/// Levenshtein distance, for "did you mean" suggestions.
-std::size_t edit_distance(const std::string& a, const std::string& b);
+using quasar::edit_distance;  // common/text.hpp
 /// " (did you mean 'x'?)" for the closest candidate if close enough, else "".
 std::string suggestion(const std::string& name, const std::vector<std::string>& candidates);
 

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 
+#include "graph_builder.hpp"
 #include "synth/explicit.hpp"
 
 namespace {
@@ -18,11 +19,7 @@ using quasar::game::ProductGame;
 using quasar::synth::CheckGame;
 using quasar::synth::Objective;
 
-struct ChoiceSpec {
-  std::uint32_t op;
-  std::int64_t cost;
-  std::vector<std::uint32_t> targets;
-};
+using quasar::synth::testing::ChoiceSpec;
 
 // Game state i has the single variable value i; the task holds at state `goal`.
 struct Fixture {
@@ -32,20 +29,7 @@ struct Fixture {
 
   Fixture(const std::vector<std::vector<ChoiceSpec>>& states, std::uint32_t goal) {
     auto& g = game->graph;
-    g.choice_begin.push_back(0);
-    g.resp_begin.push_back(0);
-    for (const auto& cs : states) {
-      for (const auto& c : cs) {
-        g.choice_op.push_back(c.op);
-        g.choice_cost.push_back(c.cost);
-        for (auto t : c.targets) {
-          g.resp_target.push_back(t);
-          g.resp_op.push_back(quasar::game::kNoMove);
-        }
-        g.resp_begin.push_back(std::uint32_t(g.resp_target.size()));
-      }
-      g.choice_begin.push_back(std::uint32_t(g.choice_op.size()));
-    }
+    quasar::synth::testing::build_graph(states, g);
     game->num_vars = 1;
     for (std::uint32_t i = 0; i < states.size(); ++i) game->state_values.push_back(i);
     dfa.num_states = 2;

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "graph_builder.hpp"
 #include "synth/explicit.hpp"
 
 namespace {
@@ -15,31 +16,14 @@ using quasar::synth::ExplicitOptions;
 using quasar::synth::Objective;
 using quasar::synth::solve_product;
 
-struct ChoiceSpec {
-  std::uint32_t op;
-  std::int64_t cost;
-  std::vector<std::uint32_t> targets;
-};
+using quasar::synth::testing::ChoiceSpec;
 
 ProductGame make_game(const std::vector<std::vector<ChoiceSpec>>& states,
                       const std::vector<std::uint32_t>& accepting, std::uint32_t initial = 0) {
   ProductGame pg;
   auto& g = pg.graph;
   g.initial = initial;
-  g.choice_begin.push_back(0);
-  g.resp_begin.push_back(0);
-  for (const auto& cs : states) {
-    for (const auto& c : cs) {
-      g.choice_op.push_back(c.op);
-      g.choice_cost.push_back(c.cost);
-      for (auto t : c.targets) {
-        g.resp_target.push_back(t);
-        g.resp_op.push_back(quasar::game::kNoMove);
-      }
-      g.resp_begin.push_back(std::uint32_t(g.resp_target.size()));
-    }
-    g.choice_begin.push_back(std::uint32_t(g.choice_op.size()));
-  }
+  quasar::synth::testing::build_graph(states, g);
   const auto n = std::uint32_t(states.size());
   pg.accepting.assign(n, 0);
   for (auto a : accepting) pg.accepting[a] = 1;

@@ -51,6 +51,9 @@ ENGINES = {
 ORIGINAL_STYLE = ("#000000", "x")
 ORIGINAL_LABEL = "original (Python + CUDD), same machine type"
 ORACLE = "explicit vi"
+# The CPU limit per formula and backend of the LTLf sweep whose CSV the cactus plot draws
+# (`ltlf_bench --limit 10`, docs/benchmarks.md).
+LTLF_LIMIT_S = 10
 
 MINMAX_ENGINES = ["explicit vi", "explicit compact", "explicit dijkstra", "symbolic monolithic",
                   "symbolic partitioned", "symbolic cost-layered"]
@@ -380,16 +383,17 @@ def ltlf_cactus(out_dir, csv_path):
 
     # ltlf_bench --csv: one row per formula and backend (file, backend, status, cpu_s, ...);
     # status ok / timeout / memory / failed. Only ok runs are points; the others are counted.
-    rows = list(csv.DictReader(open(csv_path)))
+    with open(csv_path, newline="") as f:
+        rows = list(csv.DictReader(f))
     files = {r["file"] for r in rows}
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    summary = {}
+    counts = {}
     for backend, colour in (("native", "#2ca02c"), ("mona", "#8c564b")):
         mine = [r for r in rows if r["backend"] == backend]
         times = sorted(float(r["cpu_s"]) for r in mine if r["status"] == "ok")
-        summary[backend] = {s: sum(1 for r in mine if r["status"] == s)
-                            for s in sorted({r["status"] for r in mine})}
-        others = ", ".join(f"{k} {v}" for k, v in summary[backend].items() if k != "ok")
+        counts[backend] = {s: sum(1 for r in mine if r["status"] == s)
+                           for s in sorted({r["status"] for r in mine})}
+        others = ", ".join(f"{k} {v}" for k, v in counts[backend].items() if k != "ok")
         ax.plot(range(1, len(times) + 1), times, color=colour,
                 label=f"{backend}: {len(times)} ok" + (f"; {others}" if others else ""))
     ax.set_yscale("log")
@@ -402,38 +406,92 @@ def ltlf_cactus(out_dir, csv_path):
     for ext in ("svg", "png"):
         fig.savefig(out_dir / f"ltlf_cactus.{ext}", dpi=110)
     plt.close(fig)
-    return summary
+    ok = {b: {r["file"]: r["states"] for r in rows if r["backend"] == b and r["status"] == "ok"}
+          for b in ("native", "mona")}
+    both = ok["native"].keys() & ok["mona"].keys()
+    return {"counts": counts, "files": len(files), "both": len(both),
+            "native_only": len(ok["native"].keys() - both),
+            "mona_only": len(ok["mona"].keys() - both),
+            "states_differ": sum(1 for f in both if ok["native"][f] != ok["mona"][f]),
+            "cpu_s": sum(float(r["cpu_s"]) for r in rows)}
+
+
+def fastest_by_x(points, engine_filter):
+    """x -> the least CPU time among the finished points of the engines engine_filter keeps."""
+    by_x = {}
+    for p in points:
+        if p.status in ("ok", "lost") and engine_filter(p.engine):
+            x = float(p.x)
+            by_x[x] = min(by_x.get(x, 1e18), float(p.cpu_s))
+    return by_x
+
+
+def claims(points):
+    """The paper's two claims on these points: (symbolic wins, shared points, ratios) and
+    (monolithic wins, shared points, median partitioned / monolithic CPU ratio)."""
+    sym_wins = shared = 0
+    mono_wins = both = 0
+    ratios = []
+    for sweep in sorted({p.sweep for p in points}):
+        pts = [p for p in points if p.sweep == sweep]
+        names = sorted({p.name for p in pts})
+        for n in names:
+            here = [p for p in pts if p.name == n]
+            sym = fastest_by_x(here, lambda e: e.startswith("symbolic"))
+            exp = fastest_by_x(here, lambda e: e.startswith("explicit") or e == "regret fast")
+            for x in sym:
+                if x in exp:
+                    shared += 1
+                    sym_wins += sym[x] < exp[x]
+            mono = fastest_by_x(here, lambda e: e == "symbolic monolithic")
+            part = fastest_by_x(here, lambda e: e == "symbolic partitioned")
+            for x in mono:
+                if x in part:
+                    both += 1
+                    mono_wins += mono[x] < part[x]
+                    ratios.append(part[x] / max(mono[x], 1e-3))
+    ratios.sort()
+    median = ratios[len(ratios) // 2] if ratios else None
+    return (sym_wins, shared), (mono_wins, both, median)
+
+
+def times_faster(ratios):
+    if len(ratios) == 1:
+        return f"{ratios[0]:.0f}x faster on the one point where it finished"
+    return f"{min(ratios):.0f}x to {max(ratios):.0f}x faster where it finished"
 
 
 def reading(sweep, points):
     """Two lines of reading for a figure, computed from its points."""
-    def best(engine_filter):
-        by_x = {}
-        for p in points:
-            if p.status in ("ok", "lost") and engine_filter(p.engine):
-                x = float(p.x)
-                by_x[x] = min(by_x.get(x, 1e18), float(p.cpu_s))
-        return by_x
-    sym = best(lambda e: e.startswith("symbolic"))
-    exp = best(lambda e: e.startswith("explicit"))
-    allb = best(lambda e: True)
+    sym = fastest_by_x(points, lambda e: e.startswith("symbolic"))
+    exp = fastest_by_x(points, lambda e: e.startswith("explicit") or e == "regret fast")
+    allb = fastest_by_x(points, lambda e: True)
     xs = sorted(allb)
     if not xs:
         return "No point finished."
     last = xs[-1]
-    lines = [f"Largest point: x = {last:g}, fastest engine {allb[last]:.2f} s CPU."]
+    fastest = min((p for p in points if float(p.x) == last and p.status in ("ok", "lost")),
+                  key=lambda p: float(p.cpu_s)).engine
+    lines = [f"Largest point: x = {last:g}, fastest engine {fastest} ({allb[last]:.2f} s CPU)."]
     common = [x for x in xs if x in sym and x in exp]
     if common:
-        wins = sum(1 for x in common if sym[x] < exp[x])
-        lines.append(f"Symbolic beats explicit on {wins} of {len(common)} points where both "
-                     f"finished (at x = {common[-1]:g}: symbolic {sym[common[-1]]:.2f} s, "
-                     f"explicit {exp[common[-1]]:.2f} s).")
+        wins = [x for x in common if sym[x] < exp[x]]
+        lines.append(f"Symbolic beats the fastest explicit engine on {len(wins)} of "
+                     f"{len(common)} points where both finished"
+                     + (f" (x = {', '.join(f'{x:g}' for x in wins)})" if wins else "")
+                     + f"; at x = {common[-1]:g}: symbolic {sym[common[-1]]:.2f} s, "
+                     f"explicit {exp[common[-1]]:.2f} s.")
+    (_, _), (mono_wins, both, median) = claims(points)
+    if both:
+        lines.append(f"Monolithic is faster than partitioned on {mono_wins} of {both} points"
+                     f" (median partitioned / monolithic CPU: {median:.2f}).")
     orig = ORIGINAL.get("regret_locs_b30" if sweep == "regret_locs" else sweep, {})
-    ratios = [orig[x][0] / allb[float(x)] for x in orig
-              if orig[x] is not None and float(x) in allb and allb[float(x)] > 0]
+    ratios = sorted(orig[x][0] / allb[float(x)] for x in orig
+                    if orig[x] is not None and float(x) in allb and allb[float(x)] > 0)
     if ratios:
-        lines.append(f"Against the original tool: {min(ratios):.0f}x to {max(ratios):.0f}x "
-                     "faster where it finished.")
+        lines.append("Against the original tool"
+                     + (" (its runs used B = 30 = 1.25 x min budget)" if sweep == "regret_locs"
+                        else "") + ": " + times_faster(ratios) + ".")
     return " ".join(lines)
 
 
@@ -449,7 +507,8 @@ def write_page(out_dir, page, sweeps_done, points, ltlf_summary, quick, elapsed,
                 "which it gave no result within its cap. The plots refuse to draw a point "
                 "whose engines disagree on the value.\n\n")
         cpu = sum(float(p.cpu_s) for p in points)
-        f.write(f"Last run: {time.strftime('%Y-%m-%d')}, {elapsed / 60:.1f} min of wall time, "
+        f.write(f"Last run: {info.get('date', time.strftime('%Y-%m-%d'))}, "
+                f"{elapsed / 60:.1f} min of wall time, "
                 f"{cpu / 60:.1f} min of CPU time summed over its {len(points)} points"
                 + (" (quick subset)" if quick else "")
                 + (f"; quasar at commit `{info['commit']}`" if info.get("commit") else "")
@@ -457,6 +516,18 @@ def write_page(out_dir, page, sweeps_done, points, ltlf_summary, quick, elapsed,
                    "CPU times, not wall times, are the measure on a shared machine)"
                    if info.get("load_average_at_end") is not None else "")
                 + ".\n\n")
+        (sym_wins, shared), (mono_wins, both, median) = claims(points)
+        if shared or both:
+            f.write("## The paper's claims on these points\n\n")
+            if shared:
+                f.write(f"- Symbolic vs explicit: the fastest symbolic engine beats the fastest "
+                        f"explicit one on {sym_wins} of the {shared} points where both "
+                        "finished.\n")
+            if both:
+                f.write(f"- Monolithic vs partitioned: monolithic is faster on {mono_wins} of "
+                        f"the {both} points where both finished; median partitioned / "
+                        f"monolithic CPU ratio {median:.2f}.\n")
+            f.write("\n")
         for s in sweeps_done:
             _, xlabel, title = SWEEPS[s]
             pts = [p for p in points if p.sweep == s]
@@ -465,9 +536,23 @@ def write_page(out_dir, page, sweeps_done, points, ltlf_summary, quick, elapsed,
         if ltlf_summary is not None:
             f.write("## LTLf translation: native vs MONA\n\n")
             f.write(f"![LTLf cactus]({rel}/ltlf_cactus.svg)\n\n")
-            f.write("Outcomes per backend: " + "; ".join(
-                f"{b}: " + ", ".join(f"{k} {v}" for k, v in sorted(s.items()))
-                for b, s in ltlf_summary.items()) + f". Data: `{rel}/ltlf.csv`.\n\n")
+            f.write(ltlf_reading(ltlf_summary) + f" Data: `{rel}/ltlf.csv` (made by "
+                    "`ltlf_bench`; how and how long: `docs/benchmarks.md`, \"LTLf → DFA "
+                    "translation\").\n\n")
+
+
+def ltlf_reading(summary):
+    """What the cactus plot says, in words: outcomes per backend and the overlap."""
+    counts = summary["counts"]
+    text = "Outcomes per backend: " + "; ".join(
+        f"{b}: " + ", ".join(f"{k} {v}" for k, v in sorted(c.items()))
+        for b, c in counts.items()) + "."
+    text += (f" Of {summary['files']} formulas, both finished {summary['both']}, native only "
+             f"{summary['native_only']}, MONA only {summary['mona_only']}; the minimal DFAs' "
+             f"state counts differ on {summary['states_differ']} of the formulas both "
+             f"finished. CPU time of the sweep: {summary['cpu_s'] / 3600:.1f} h "
+             f"(limit {LTLF_LIMIT_S} s of CPU per formula and backend).")
+    return text
 
 
 def main():
@@ -492,6 +577,9 @@ def main():
     out_dir.mkdir(parents=True, exist_ok=True)
     sweeps = args.only or list(SWEEPS)
     start = time.monotonic()
+    # Before any output is written: the run's own files must not make the tree "dirty".
+    commit = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"],
+                            capture_output=True, text=True).stdout.strip() or "unknown"
     points = []
     if args.plot_only:
         for s in sweeps:
@@ -536,8 +624,6 @@ def main():
         elapsed = json.loads(run_info.read_text())["wall_s"]
     else:
         elapsed = time.monotonic() - start
-        commit = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"],
-                                capture_output=True, text=True).stdout.strip() or "unknown"
         run_info.write_text(json.dumps({"wall_s": round(elapsed, 1),
                                         "date": time.strftime("%Y-%m-%d"),
                                         "commit": commit,

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <unordered_set>
 #include <utility>
 
 #include "common/bits.hpp"
@@ -618,9 +619,21 @@ Assignment SymbolicGame::assignment(std::span<const std::uint32_t> state, std::u
 dd::Bdd SymbolicGame::state_cube(std::span<const std::uint32_t> state) const {
   if (state.size() != domain_.size())
     throw Error(ErrorKind::usage, "symbolic game: state has the wrong number of variables");
-  dd::Bdd r = mgr_->bdd_true();
-  for (std::uint32_t v = 0; v < state.size(); ++v) r &= eq(Copy::x, v, state[v]);
-  return r;
+  // One cube over every x bit: strategy queries call this per state, and a conjunction of
+  // per-variable cubes cost most of their time.
+  std::vector<dd::Var> vs;
+  std::vector<bool> vals;
+  vs.reserve(x_.size());
+  vals.reserve(x_.size());
+  for (std::uint32_t v = 0; v < state.size(); ++v) {
+    if (state[v] >= domain_[v]) return mgr_->bdd_false();
+    const std::uint32_t n = num_bits_[v];
+    for (std::uint32_t i = 0; i < n; ++i) {
+      vs.push_back(x_[first_bit_[v] + i]);
+      vals.push_back(((state[v] >> (n - 1 - i)) & 1u) != 0);
+    }
+  }
+  return mgr_->cube(vs, vals);
 }
 
 const std::vector<RobotRelation>& SymbolicGame::robot_relations() const {
@@ -651,38 +664,72 @@ const dd::Bdd& SymbolicGame::operator_relation(std::uint32_t op) const {
   return op_rel_[op];
 }
 
+namespace {
+
+// Finds a path to true in f under a partial assignment `bits` (indexed by Var: 0 or 1 for a
+// fixed bit, -1 for a bit the path may choose, low first) and leaves the chosen values in
+// `bits`. No node is made, and a node found false under the fixed bits is not walked twice:
+// strategy queries ask this for every state and operator.
+bool witness(const dd::Bdd& f, std::vector<signed char>& bits,
+             std::unordered_set<std::uint64_t>& dead) {
+  if (f.is_true()) return true;
+  if (f.is_false() || dead.count(f.id())) return false;
+  signed char& b = bits.at(f.top_var());
+  if (b >= 0) {
+    if (witness(b ? f.high() : f.low(), bits, dead)) return true;
+  } else {
+    b = 0;
+    if (witness(f.low(), bits, dead)) return true;
+    b = 1;
+    if (witness(f.high(), bits, dead)) return true;
+    b = -1;
+  }
+  dead.insert(f.id());
+  return false;
+}
+
+}  // namespace
+
 std::optional<std::vector<std::uint32_t>> SymbolicGame::robot_successor(
     std::span<const std::uint32_t> state, std::uint32_t op) const {
+  if (state.size() != domain_.size())
+    throw Error(ErrorKind::usage, "symbolic game: state has the wrong number of variables");
+  // Full: R_a(x, t) over every t bit. Framed: R(x, t_W) of op alone (its precondition and
+  // effects), built once per operator; the other variables keep their values.
+  const dd::Bdd* r = nullptr;
+  std::vector<std::uint32_t> written;
   if (form_ == RelationForm::full) {
-    const dd::Bdd succ = mgr_->exists(operator_relation(op) & state_cube(state), x_set_);
-    if (succ.is_false()) return std::nullopt;
-    auto m = mgr_->pick_minterm(succ, t_);
-    if (!m) return std::nullopt;
-    std::vector<std::uint32_t> t(domain_.size(), 0);
-    for (std::size_t v = 0; v < domain_.size(); ++v) {
-      std::uint32_t val = 0;
-      for (std::uint32_t i = 0; i < num_bits_[v]; ++i)
-        val = (val << 1) | ((*m)[first_bit_[v] + i] ? 1u : 0u);
-      t[v] = val;
+    r = &operator_relation(op);
+    written.resize(domain_.size());
+    for (std::uint32_t v = 0; v < domain_.size(); ++v) written[v] = v;
+  } else {
+    const FramedGroup& g = groups_.at(group_of(op));
+    if (successor_rel_.size() < arena_->task.operators.size())
+      successor_rel_.resize(arena_->task.operators.size());
+    dd::Bdd& rel = successor_rel_[op];
+    if (!rel.valid()) {
+      const pddl::Operator& o = arena_->task.operators.at(op);
+      const View vx = uniform(Copy::x);
+      rel = conjunction(vx, o.precondition);
+      for (std::uint32_t v : g.writes) rel &= effect_on(vx, Copy::t, o, v, false);
     }
-    return t;
+    r = &rel;
+    written = g.writes;
   }
-  // Framed: R(x, t_W) of op alone (its precondition and effects), evaluated at the state.
-  const FramedGroup& g = groups_.at(group_of(op));
-  const pddl::Operator& o = arena_->task.operators.at(op);
-  const View vx = uniform(Copy::x);
-  dd::Bdd r = conjunction(vx, o.precondition);
-  for (std::uint32_t v : g.writes) r &= effect_on(vx, Copy::t, o, v, false);
-  const dd::Bdd succ = mgr_->exists(r & state_cube(state), x_set_);
-  if (succ.is_false()) return std::nullopt;
-  const std::vector<dd::Var> tw = bits_of(Copy::t, g.writes);
-  auto m = mgr_->pick_minterm(succ, tw);
-  if (!m) return std::nullopt;
+  std::vector<signed char> bits(mgr_->num_vars(), -1);
+  for (std::uint32_t v = 0; v < state.size(); ++v) {
+    if (state[v] >= domain_[v]) return std::nullopt;
+    const std::uint32_t n = num_bits_[v];
+    for (std::uint32_t i = 0; i < n; ++i)
+      bits[x_[first_bit_[v] + i]] = static_cast<signed char>((state[v] >> (n - 1 - i)) & 1u);
+  }
+  std::unordered_set<std::uint64_t> dead;
+  if (!witness(*r, bits, dead)) return std::nullopt;
   std::vector<std::uint32_t> t(state.begin(), state.end());
-  std::size_t k = 0;
-  for (std::uint32_t v : g.writes) {
+  for (std::uint32_t v : written) {
     std::uint32_t val = 0;
-    for (std::uint32_t i = 0; i < num_bits_[v]; ++i) val = (val << 1) | ((*m)[k++] ? 1u : 0u);
+    for (std::uint32_t i = 0; i < num_bits_[v]; ++i)
+      val = (val << 1) | (bits[t_[first_bit_[v] + i]] == 1 ? 1u : 0u);
     t[v] = val;
   }
   return t;

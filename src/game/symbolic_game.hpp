@@ -296,6 +296,8 @@ class SymbolicGame {
   std::vector<FramedGroup> groups_;
   std::vector<FramedRelation> framed_;
   std::vector<std::uint32_t> op_group_;  ///< per task operator (framed form)
+  /// Framed form: R_a(x, t_W) per task operator, built on the first robot_successor query.
+  mutable std::vector<dd::Bdd> successor_rel_;
   dd::Bdd initial_, accepting_, reachable_, game_reachable_, reference_domain_;
   std::uint32_t reach_layers_ = 0;
   std::uint64_t relations_us_ = 0, reach_us_ = 0;

@@ -142,6 +142,9 @@ if(QUASAR_BUILD_TESTS)
   add_test(NAME cli_doc
            COMMAND bash -c "'${CMAKE_SOURCE_DIR}/scripts/cli-doc.sh' '$<TARGET_FILE:quasar>' | diff -u '${CMAKE_SOURCE_DIR}/docs/cli.md' - && echo 'docs/cli.md matches --help'")
   set_tests_properties(cli_doc PROPERTIES LABELS e2e)
+  # Every tracked C++ file is clang-formatted (scripts/check-format.sh --fix formats them).
+  add_test(NAME clang_format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-format.sh)
+  set_tests_properties(clang_format PROPERTIES LABELS e2e)
   quasar_tests(api quasar_quasar)
 endif()
 

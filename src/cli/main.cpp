@@ -44,8 +44,11 @@ int report(bool json, quasar::ErrorKind kind, const std::string& what, const std
   if (json) {
     static const char* const keys[] = {"input",        "usage", "node_limit", "time_limit",
                                        "memory_limit", "io",    "internal"};
-    nlohmann::json e{{"kind", keys[static_cast<int>(kind)]}, {"message", message}, {"file", nullptr},
-                     {"line", nullptr}, {"column", nullptr}};
+    nlohmann::json e{{"kind", keys[static_cast<int>(kind)]},
+                     {"message", message},
+                     {"file", nullptr},
+                     {"line", nullptr},
+                     {"column", nullptr}};
     if (loc) {
       if (!loc->file.empty()) e["file"] = loc->file;
       if (loc->line > 0) e["line"] = loc->line;
@@ -53,7 +56,7 @@ int report(bool json, quasar::ErrorKind kind, const std::string& what, const std
     }
     // Names from the input may hold invalid UTF-8: replace it rather than throw.
     std::cout << nlohmann::json{{"error", e}}.dump(-1, ' ', false,
-                                                     nlohmann::json::error_handler_t::replace)
+                                                   nlohmann::json::error_handler_t::replace)
               << std::endl;
   }
   return 1;

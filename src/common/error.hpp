@@ -30,7 +30,9 @@ class Error : public std::runtime_error {
   Error(ErrorKind kind, const std::string& message)
       : std::runtime_error(message), kind_(kind), message_(message) {}
   Error(ErrorKind kind, SourceLoc loc, const std::string& message)
-      : std::runtime_error(format(loc, message)), kind_(kind), loc_(std::move(loc)),
+      : std::runtime_error(format(loc, message)),
+        kind_(kind),
+        loc_(std::move(loc)),
         message_(message) {}
 
   ErrorKind kind() const noexcept { return kind_; }

@@ -25,7 +25,8 @@ class Deadline {
   bool expired() const noexcept { return set_ && Clock::now() >= at_; }
   /// Throws Error(time_limit) naming `what` if the deadline has passed.
   void check(std::string_view what) const {
-    if (expired()) throw Error(ErrorKind::time_limit, "time limit reached during " + std::string(what));
+    if (expired())
+      throw Error(ErrorKind::time_limit, "time limit reached during " + std::string(what));
   }
 
  private:

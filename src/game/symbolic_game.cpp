@@ -14,10 +14,9 @@
 namespace quasar::game {
 
 SymbolicGame::SymbolicGame(const Arena& arena, const ltlf::Dfa& dfa,
-                           std::span<const Proposition> props, TrMode tr,
-                           const Deadline& deadline)
-    : SymbolicGame(arena, dfa, props, SymbolicGameOptions{tr, RelationForm::framed, {}},
-                   deadline) {}
+                           std::span<const Proposition> props, TrMode tr, const Deadline& deadline)
+    : SymbolicGame(arena, dfa, props, SymbolicGameOptions{tr, RelationForm::framed, {}}, deadline) {
+}
 
 SymbolicGame::SymbolicGame(const Arena& arena, const ltlf::Dfa& dfa,
                            std::span<const Proposition> props, const SymbolicGameOptions& options,

@@ -44,8 +44,8 @@ nlohmann::json play_json(const RunResult& run, const play::Play& play);
 /// play_json of the robot's strategy played against a human policy (play::autoplay): what
 /// `solve --html` shows and the façade's Result::play_json returns. Error(usage) when the run
 /// has no winning strategy or no explicit game.
-nlohmann::json autoplay_json(const RunResult& run, play::HumanPolicy policy,
-                             std::uint64_t seed = 0, std::uint32_t max_steps = 1000);
+nlohmann::json autoplay_json(const RunResult& run, play::HumanPolicy policy, std::uint64_t seed = 0,
+                             std::uint32_t max_steps = 1000);
 
 /// One line for a terminal: in a manipulation world the boxes by location and the robot
 /// ("l0:b1 l1:- l6:- l7:- else:b0 | robot holds b2 at l3"), else the true atoms.

@@ -91,9 +91,8 @@ double get_exact_number(const json& v, const std::string& key, const std::string
   if (v.is_number_unsigned() || v.is_number_integer()) {
     const bool neg = v.is_number_integer() && v.get<std::int64_t>() < 0;
     const double d = neg ? double(v.get<std::int64_t>()) : double(v.get<std::uint64_t>());
-    const bool exact =
-        neg ? (d >= -9.2e18 && std::int64_t(d) == v.get<std::int64_t>())
-            : (d < 1.8e19 && std::uint64_t(d) == v.get<std::uint64_t>());
+    const bool exact = neg ? (d >= -9.2e18 && std::int64_t(d) == v.get<std::int64_t>())
+                           : (d < 1.8e19 && std::uint64_t(d) == v.get<std::uint64_t>());
     if (!exact)
       bad(source, "\"" + key + "\": " + v.dump() +
                       " is not exactly representable (use a smaller value or a power of two)");
@@ -207,10 +206,10 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
   const json j = parse_json_text(text, source_name);
   if (!j.is_object()) bad(source_name, "a scenario must be a JSON object");
   static const std::set<std::string> known = {
-      "name",       "domain",    "problem",     "task",      "aliases",   "alias_pij",
-      "human",      "turns",     "human_bound", "weight",    "facts",     "set",
-      "unit_costs", "objective", "engine",      "tr",        "algorithm", "ltlf_backend",
-      "product",    "expect",    "comment",     "reference", "budget",    "reg_factor",
+      "name",        "domain",         "problem",     "task",      "aliases",   "alias_pij",
+      "human",       "turns",          "human_bound", "weight",    "facts",     "set",
+      "unit_costs",  "objective",      "engine",      "tr",        "algorithm", "ltlf_backend",
+      "product",     "expect",         "comment",     "reference", "budget",    "reg_factor",
       "empty_trace", "explicit_store", "labels"};
   for (auto it = j.begin(); it != j.end(); ++it)
     if (!known.count(it.key())) bad(source_name, "unknown scenario key \"" + it.key() + "\"");
@@ -320,8 +319,8 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
                               ? -1
                               : get_int(e["value"], "expect.value", 0, INT64_MAX - 2, source_name);
       if (e.contains("iterations"))
-        sc.expect_iterations =
-            std::uint32_t(get_int(e["iterations"], "expect.iterations", 0, UINT32_MAX, source_name));
+        sc.expect_iterations = std::uint32_t(
+            get_int(e["iterations"], "expect.iterations", 0, UINT32_MAX, source_name));
     }
     if (j.contains("labels")) {
       if (!j["labels"].is_object()) bad(source_name, "\"labels\" must be an object");

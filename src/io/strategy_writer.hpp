@@ -47,6 +47,7 @@ void write_file_atomic(const std::string& path, const std::string& text);
 nlohmann::json counter_strategy_json(const game::Arena& arena, const game::ExplicitGame& game,
                                      const play::CounterStrategy& strategy);
 std::string counter_strategy_dot(const game::Arena& arena, const game::ExplicitGame& game,
-                                 const play::CounterStrategy& strategy, std::size_t max_nodes = 400);
+                                 const play::CounterStrategy& strategy,
+                                 std::size_t max_nodes = 400);
 
 }  // namespace quasar::io

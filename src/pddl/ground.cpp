@@ -10,8 +10,8 @@
 #include <functional>
 #include <iomanip>
 #include <limits>
-#include <sstream>
 #include <optional>
+#include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -395,7 +395,8 @@ class Grounder {
         const Exact a = eval(x.kids[0]), b = eval(x.kids[1]);
         const __int128 l = static_cast<__int128>(a.num) * b.den;
         const __int128 r = static_cast<__int128>(b.num) * a.den;
-        return make_exact(x, x.kind == K::add ? l + r : l - r, static_cast<__int128>(a.den) * b.den);
+        return make_exact(x, x.kind == K::add ? l + r : l - r,
+                          static_cast<__int128>(a.den) * b.den);
       }
       case K::mul: {
         const Exact a = eval(x.kids[0]), b = eval(x.kids[1]);
@@ -439,10 +440,10 @@ class Grounder {
                       "...) must be static)");
         {
           const Exact a = eval(e.amount);
-          cost = make_exact(e.amount,
-                            static_cast<__int128>(cost.num) * a.den +
-                                static_cast<__int128>(a.num) * cost.den,
-                            static_cast<__int128>(cost.den) * a.den);
+          cost = make_exact(
+              e.amount,
+              static_cast<__int128>(cost.num) * a.den + static_cast<__int128>(a.num) * cost.den,
+              static_cast<__int128>(cost.den) * a.den);
           cost_expr_ = &e.amount;
         }
         return;
@@ -560,8 +561,7 @@ void Grounder::instantiate(const ActionDef& a, std::vector<GOperator>& ops) {
         if (cost.den != 1 || cost.num < 0) {
           const std::string v = std::to_string(cost.num) +
                                 (cost.den != 1 ? "/" + std::to_string(cost.den) : std::string());
-          const std::string what =
-              "is " + v + " (costs must be non-negative integers)";
+          const std::string what = "is " + v + " (costs must be non-negative integers)";
           if (cost_expr_) cost_fail(*cost_expr_, what);
           fail_at(d_.file, a.line, a.column, "the cost of '" + ground_action_name() + "' " + what);
         }

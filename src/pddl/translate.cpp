@@ -39,7 +39,9 @@ using detail::GroundTask;
 using detail::lit_atom;
 using detail::lit_negated;
 
-std::string read_file(const std::string& path) { return read_text_file(path, "file"); }
+std::string read_file(const std::string& path) {
+  return read_text_file(path, "file");
+}
 
 bool lit_less(const Literal& a, const Literal& b) {
   if (a.var != b.var) return a.var < b.var;

@@ -18,7 +18,9 @@ using game::GameGraph;
 
 // Saturating: an overflowing choice is worse than every representable one; solve_product
 // reports an overflow if a final value saturated.
-Value add_sat(Value a, Value b) { return add_saturating(a, b); }
+Value add_sat(Value a, Value b) {
+  return add_saturating(a, b);
+}
 
 /// Reverse adjacency of a game graph: for each target state, the responses leading to it;
 /// and for each response its choice, for each choice its state.

@@ -411,8 +411,8 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
   e.m = &m;
   e.budget = budget;
   if (progress) progress->phase("symbolic game");
-  e.g = std::make_unique<game::SymbolicGame>(input.arena, input.dfa, input.dfa_view.props, options.tr,
-                                             options.deadline);
+  e.g = std::make_unique<game::SymbolicGame>(input.arena, input.dfa, input.dfa_view.props,
+                                             options.tr, options.deadline);
   const game::SymbolicGame& g = *e.g;
   // Utility bits below the game bits: measured 2.5x faster than on top (ARIA LAB).
   e.u.create(m, bits_for(std::uint64_t(budget) + 1));

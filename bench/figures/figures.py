@@ -176,7 +176,10 @@ class Runner:
                 p.value = "" if j.get("value") is None else j["value"]
                 p.min_budget = j.get("min_budget", "") or ""
                 p.budget = j.get("budget", "") or ""
-                p.product_states = (j.get("product") or {}).get("states", "") or ""
+                # Min-max results have `product`; regret results count the product in
+                # their engine statistics (the regret games are built by the engine).
+                p.product_states = ((j.get("product") or {}).get("states")
+                                    or (j.get("stats") or {}).get("product_states", "") or "")
                 p.gu_states = (j.get("graph_of_utility") or {}).get("states", "") or ""
                 p.gbr_states = (j.get("graph_of_best_response") or {}).get("states", "") or ""
                 p.peak_nodes = (j.get("stats") or {}).get("peak_nodes", "") or ""
@@ -507,15 +510,21 @@ def write_page(out_dir, page, sweeps_done, points, ltlf_summary, quick, elapsed,
                 "which it gave no result within its cap. The plots refuse to draw a point "
                 "whose engines disagree on the value.\n\n")
         cpu = sum(float(p.cpu_s) for p in points)
-        f.write(f"Last run: {info.get('date', time.strftime('%Y-%m-%d'))}, "
-                f"{elapsed / 60:.1f} min of wall time, "
-                f"{cpu / 60:.1f} min of CPU time summed over its {len(points)} points"
-                + (" (quick subset)" if quick else "")
-                + (f"; quasar at commit `{info['commit']}`" if info.get("commit") else "")
-                + (f", load average {info['load_average_at_end']} (5-minute, at the end; "
-                   "CPU times, not wall times, are the measure on a shared machine)"
-                   if info.get("load_average_at_end") is not None else "")
-                + ".\n\n")
+        runs = info.get("sweeps", {})
+        provenance = sorted({(v.get("date"), v.get("commit"), v.get("load_average_at_end"))
+                             for v in runs.values()}, key=str)
+        f.write(f"Measured in {elapsed / 60:.1f} min of wall time, {cpu / 60:.1f} min of CPU "
+                f"time summed over its {len(points)} points"
+                + (" (quick subset)" if quick else "") + ". ")
+        for date, commit, load in provenance:
+            names = [s for s, v in runs.items()
+                     if (v.get("date"), v.get("commit"), v.get("load_average_at_end")) ==
+                     (date, commit, load)]
+            which = "" if len(provenance) == 1 else " (" + ", ".join(names) + ")"
+            f.write(f"Run of {date}{which}: quasar at commit `{commit}`, "
+                    + (f"load average {load} (5-minute, at the end). " if load is not None
+                       else "load average not recorded. "))
+        f.write("CPU times, not wall times, are the measure on a shared machine.\n\n")
         (sym_wins, shared), (mono_wins, both, median) = claims(points)
         if shared or both:
             f.write("## The paper's claims on these points\n\n")
@@ -580,17 +589,25 @@ def main():
     # Before any output is written: the run's own files must not make the tree "dirty".
     commit = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"],
                             capture_output=True, text=True).stdout.strip() or "unknown"
-    points = []
-    if args.plot_only:
-        for s in sweeps:
-            if (out_dir / f"{s}.csv").exists():
-                points += read_csv(out_dir / f"{s}.csv")
-    else:
+    # run.json: when and by which commit each sweep was measured, so that re-running some
+    # sweeps (--only) keeps the others' points and says where each came from.
+    run_info = out_dir / "run.json"
+    runs = {}
+    if run_info.exists() and not args.quick:
+        runs = json.loads(run_info.read_text()).get("sweeps", {})
+    if not args.plot_only:
         r = Runner(args)
         for s in sweeps:
-            pts = SWEEPS[s][0](r, args.quick)
-            write_csv(out_dir / f"{s}.csv", pts)
-            points += pts
+            t0 = time.monotonic()
+            write_csv(out_dir / f"{s}.csv", SWEEPS[s][0](r, args.quick))
+            runs[s] = {"wall_s": round(time.monotonic() - t0, 1),
+                       "date": time.strftime("%Y-%m-%d"), "commit": commit,
+                       "load_average_at_end": round(os.getloadavg()[1], 1)}
+    if not args.quick:
+        # Every sweep measured so far in this folder: the page shows them all.
+        sweeps = [s for s in SWEEPS if (out_dir / f"{s}.csv").exists()]
+    points = [p for s in sweeps if (out_dir / f"{s}.csv").exists()
+              for p in read_csv(out_dir / f"{s}.csv")]
     bad = disagreements(points)
     missing = oracle_missing(points)
     errors = [p for p in points if p.status == "error"]
@@ -618,18 +635,10 @@ def main():
             (out_dir / "ltlf.csv").write_text(ltlf_csv.read_text())
         ltlf_summary = ltlf_cactus(out_dir, out_dir / "ltlf.csv")
     page = Path(args.page) if args.page else ROOT / "docs" / "figures.md"
-    # The wall time of the run that measured the points (kept for --plot-only redraws).
-    run_info = out_dir / "run.json"
-    if args.plot_only and run_info.exists():
-        elapsed = json.loads(run_info.read_text())["wall_s"]
-    else:
-        elapsed = time.monotonic() - start
-        run_info.write_text(json.dumps({"wall_s": round(elapsed, 1),
-                                        "date": time.strftime("%Y-%m-%d"),
-                                        "commit": commit,
-                                        "load_average_at_end": round(os.getloadavg()[1], 1)})
-                            + "\n")
-    info = json.loads(run_info.read_text()) if run_info.exists() else {}
+    if not args.plot_only:
+        run_info.write_text(json.dumps({"sweeps": runs}, indent=1, sort_keys=True) + "\n")
+    info = {"sweeps": {s: v for s, v in runs.items() if s in done}}
+    elapsed = sum(float(v.get("wall_s") or 0) for v in info["sweeps"].values())
     write_page(out_dir, page, done, points, ltlf_summary, args.quick, elapsed, info)
     progress(f"done in {(time.monotonic() - start) / 60:.1f} min: {out_dir}, {page}")
     return 1 if errors else 0

@@ -329,7 +329,7 @@ def plot_sweep(out_dir, sweep, points, xlabel, title):
     bad = disagreements(points)
     if bad:
         raise SystemExit(f"figures: refusing to plot {sweep}: engines disagree: {bad}")
-    fig, (ax_t, ax_m) = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, (ax_t, ax_m) = plt.subplots(1, 2, figsize=(11, 4.9))
     engines = [e for e in ENGINES if any(p.engine == e for p in points)]
     for e in engines:
         colour, marker = ENGINES[e][1], ENGINES[e][2]
@@ -370,9 +370,11 @@ def plot_sweep(out_dir, sweep, points, xlabel, title):
     for ax in (ax_t, ax_m):
         ax.set_xlabel(xlabel)
         ax.grid(True, which="both", alpha=0.3)
-    ax_t.legend(fontsize=7, loc="upper left")
+    # One legend under both panels: inside a panel it hid the original tool's markers.
+    handles, labels = ax_t.get_legend_handles_labels()
     fig.suptitle(title + "  (x on the time axis: over the cap)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.14, 1, 1))
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=8, frameon=False)
     for ext in ("svg", "png"):
         fig.savefig(out_dir / f"{sweep}.{ext}", dpi=110)
     plt.close(fig)

@@ -510,22 +510,21 @@ def write_page(out_dir, page, sweeps_done, points, ltlf_summary, quick, elapsed,
                 "that process. The dashed black series is the original tool (Python + CUDD) "
                 "measured on the same machine type; a black triangle marks an instance on "
                 "which it gave no result within its cap. The plots refuse to draw a point "
-                "whose engines disagree on the value.\n\n")
+                "whose engines disagree on the value. Product sizes in the CSV files are as "
+                "each engine counts them: the explicit value-iteration stores solve the "
+                "reference's product domain (every reachable game state × every DFA state), "
+                "Dijkstra and the symbolic engines the reachable product.\n\n")
         cpu = sum(float(p.cpu_s) for p in points)
         runs = info.get("sweeps", {})
-        provenance = sorted({(v.get("date"), v.get("commit"), v.get("load_average_at_end"))
-                             for v in runs.values()}, key=str)
         f.write(f"Measured in {elapsed / 60:.1f} min of wall time, {cpu / 60:.1f} min of CPU "
                 f"time summed over its {len(points)} points"
                 + (" (quick subset)" if quick else "") + ". ")
-        for date, commit, load in provenance:
-            names = [s for s, v in runs.items()
-                     if (v.get("date"), v.get("commit"), v.get("load_average_at_end")) ==
-                     (date, commit, load)]
-            which = "" if len(provenance) == 1 else " (" + ", ".join(names) + ")"
-            f.write(f"Run of {date}{which}: quasar at commit `{commit}`, "
-                    + (f"load average {load} (5-minute, at the end). " if load is not None
-                       else "load average not recorded. "))
+        for date, commit in sorted({(v.get("date"), v.get("commit")) for v in runs.values()},
+                                   key=str):
+            names = [f"{s} (load average {v['load_average_at_end']} at its end)"
+                     if v.get("load_average_at_end") is not None else s
+                     for s, v in runs.items() if (v.get("date"), v.get("commit")) == (date, commit)]
+            f.write(f"Quasar at commit `{commit}` on {date}: " + ", ".join(names) + ". ")
         f.write("CPU times, not wall times, are the measure on a shared machine.\n\n")
         (sym_wins, shared), (mono_wins, both, median) = claims(points)
         if shared or both:

@@ -435,6 +435,7 @@ def claims(points):
     """The paper's two claims on these points: (symbolic wins, shared points, ratios) and
     (monolithic wins, shared points, median partitioned / monolithic CPU ratio)."""
     sym_wins = shared = 0
+    oracle_wins = oracle_shared = 0
     mono_wins = both = 0
     ratios = []
     for sweep in sorted({p.sweep for p in points}):
@@ -444,10 +445,14 @@ def claims(points):
             here = [p for p in pts if p.name == n]
             sym = fastest_by_x(here, lambda e: e.startswith("symbolic"))
             exp = fastest_by_x(here, lambda e: e.startswith("explicit") or e == "regret fast")
+            oracle = fastest_by_x(here, lambda e: e == ORACLE)
             for x in sym:
                 if x in exp:
                     shared += 1
                     sym_wins += sym[x] < exp[x]
+                if x in oracle:
+                    oracle_shared += 1
+                    oracle_wins += sym[x] < oracle[x]
             mono = fastest_by_x(here, lambda e: e == "symbolic monolithic")
             part = fastest_by_x(here, lambda e: e == "symbolic partitioned")
             for x in mono:
@@ -457,7 +462,7 @@ def claims(points):
                     ratios.append(part[x] / max(mono[x], 1e-3))
     ratios.sort()
     median = ratios[len(ratios) // 2] if ratios else None
-    return (sym_wins, shared), (mono_wins, both, median)
+    return (sym_wins, shared, oracle_wins, oracle_shared), (mono_wins, both, median)
 
 
 def times_faster(ratios):
@@ -486,7 +491,7 @@ def reading(sweep, points):
                      + (f" (x = {', '.join(f'{x:g}' for x in wins)})" if wins else "")
                      + f"; at x = {common[-1]:g}: symbolic {sym[common[-1]]:.2f} s, "
                      f"explicit {exp[common[-1]]:.2f} s.")
-    (_, _), (mono_wins, both, median) = claims(points)
+    _, (mono_wins, both, median) = claims(points)
     if both:
         lines.append(f"Monolithic is faster than partitioned on {mono_wins} of {both} points"
                      f" (median partitioned / monolithic CPU: {median:.2f}).")
@@ -526,13 +531,17 @@ def write_page(out_dir, page, sweeps_done, points, ltlf_summary, quick, elapsed,
                      for s, v in runs.items() if (v.get("date"), v.get("commit")) == (date, commit)]
             f.write(f"Quasar at commit `{commit}` on {date}: " + ", ".join(names) + ". ")
         f.write("CPU times, not wall times, are the measure on a shared machine.\n\n")
-        (sym_wins, shared), (mono_wins, both, median) = claims(points)
+        (sym_wins, shared, oracle_wins, oracle_shared), (mono_wins, both, median) = \
+            claims(points)
         if shared or both:
             f.write("## The paper's claims on these points\n\n")
             if shared:
-                f.write(f"- Symbolic vs explicit: the fastest symbolic engine beats the fastest "
-                        f"explicit one on {sym_wins} of the {shared} points where both "
-                        "finished.\n")
+                f.write(f"- Symbolic vs explicit: the fastest symbolic engine beats explicit "
+                        f"value iteration on the stored graph (`{ORACLE}`, the explicit "
+                        f"approach the paper compares with) on {oracle_wins} of the "
+                        f"{oracle_shared} points where both finished, and the fastest explicit "
+                        f"engine of quasar (compact store, Dijkstra, regret fast) on {sym_wins} "
+                        f"of {shared}.\n")
             if both:
                 f.write(f"- Monolithic vs partitioned: monolithic is faster on {mono_wins} of "
                         f"the {both} points where both finished; median partitioned / "

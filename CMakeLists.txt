@@ -137,6 +137,11 @@ if(QUASAR_BUILD_TESTS)
              COMMAND ${QUASAR_DEBIAN_PYTHON} ${CMAKE_SOURCE_DIR}/bench/figures/figures.py --quick
                      --quasar $<TARGET_FILE:quasar>)
     set_tests_properties(figures_quick PROPERTIES LABELS "e2e;figures")
+    # The script's own logic: caps, refusal to plot disagreeing engines, claims, provenance.
+    add_test(NAME figures_unit
+             COMMAND ${QUASAR_DEBIAN_PYTHON} -B -m pytest -q -p no:cacheprovider
+                     ${CMAKE_SOURCE_DIR}/bench/figures/test_figures.py)
+    set_tests_properties(figures_unit PROPERTIES LABELS "e2e;figures")
   endif()
   # docs/cli.md is the binary's --help (scripts/cli-doc.sh regenerates it).
   add_test(NAME cli_doc

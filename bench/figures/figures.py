@@ -16,6 +16,10 @@ point. The full run writes docs/figures/*.csv, *.svg, *.png and docs/figures.md.
 
 The plots refuse to draw a point whose engines disagree on the value: disagreement is an
 error, not a data point.
+
+run.json in the output folder records per sweep the date, commit, wall time and load of
+the run that measured it; `--only` re-runs some sweeps and the page still shows every
+sweep whose CSV is in the folder, with its provenance.
 """
 
 import argparse
@@ -432,8 +436,10 @@ def fastest_by_x(points, engine_filter):
 
 
 def claims(points):
-    """The paper's two claims on these points: (symbolic wins, shared points, ratios) and
-    (monolithic wins, shared points, median partitioned / monolithic CPU ratio)."""
+    """The paper's two claims on these points, counted per point (sweep, name, x):
+    (symbolic wins over the fastest explicit engine, points both finished, symbolic wins
+    over the explicit oracle, points both finished) and (monolithic wins over partitioned,
+    points both finished, median partitioned / monolithic CPU ratio)."""
     sym_wins = shared = 0
     oracle_wins = oracle_shared = 0
     mono_wins = both = 0

@@ -425,6 +425,15 @@ def ltlf_cactus(out_dir, csv_path):
             "cpu_s": sum(float(r["cpu_s"]) for r in rows)}
 
 
+def is_symbolic(engine):
+    return engine.startswith("symbolic")
+
+
+def is_explicit(engine):
+    """quasar's explicit engines: the stored-graph and compact stores, Dijkstra, regret fast."""
+    return engine.startswith("explicit") or engine == "regret fast"
+
+
 def fastest_by_x(points, engine_filter):
     """x -> the least CPU time among the finished points of the engines engine_filter keeps."""
     by_x = {}
@@ -449,8 +458,8 @@ def claims(points):
         names = sorted({p.name for p in pts})
         for n in names:
             here = [p for p in pts if p.name == n]
-            sym = fastest_by_x(here, lambda e: e.startswith("symbolic"))
-            exp = fastest_by_x(here, lambda e: e.startswith("explicit") or e == "regret fast")
+            sym = fastest_by_x(here, is_symbolic)
+            exp = fastest_by_x(here, is_explicit)
             oracle = fastest_by_x(here, lambda e: e == ORACLE)
             for x in sym:
                 if x in exp:
@@ -479,8 +488,8 @@ def times_faster(ratios):
 
 def reading(sweep, points):
     """Two lines of reading for a figure, computed from its points."""
-    sym = fastest_by_x(points, lambda e: e.startswith("symbolic"))
-    exp = fastest_by_x(points, lambda e: e.startswith("explicit") or e == "regret fast")
+    sym = fastest_by_x(points, is_symbolic)
+    exp = fastest_by_x(points, is_explicit)
     allb = fastest_by_x(points, lambda e: True)
     xs = sorted(allb)
     if not xs:

@@ -152,15 +152,13 @@ const std::vector<dd::Var>& SymbolicGame::copy_vars(Copy c) const {
 }
 
 dd::Bdd SymbolicGame::eq(Copy c, std::uint32_t var, std::uint32_t value) const {
-  const auto& vars = copy_vars(c);
-  const std::uint32_t n = num_bits_.at(var);
   if (value >= domain_.at(var)) return mgr_->bdd_false();
   std::vector<dd::Var> vs;
   std::vector<bool> vals;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    vs.push_back(vars[first_bit_[var] + i]);
-    vals.push_back(((value >> (n - 1 - i)) & 1u) != 0);
-  }
+  put_bits(copy_vars(c), var, value, [&](dd::Var b, bool on) {
+    vs.push_back(b);
+    vals.push_back(on);
+  });
   return mgr_->cube(vs, vals);
 }
 
@@ -601,9 +599,7 @@ Assignment SymbolicGame::assignment(std::span<const std::uint32_t> state, std::u
     for (std::size_t v = 0; v < s.size(); ++v) {
       if (s[v] >= domain_[v])
         throw Error(ErrorKind::usage, "symbolic game: value out of its domain");
-      const std::uint32_t n = num_bits_[v];
-      for (std::uint32_t i = 0; i < n; ++i)
-        a[vars[first_bit_[v] + i]] = ((s[v] >> (n - 1 - i)) & 1u) != 0;
+      put_bits(vars, std::uint32_t(v), s[v], [&](dd::Var b, bool on) { a[b] = on; });
     }
   };
   put(x_, state);
@@ -626,11 +622,10 @@ dd::Bdd SymbolicGame::state_cube(std::span<const std::uint32_t> state) const {
   vals.reserve(x_.size());
   for (std::uint32_t v = 0; v < state.size(); ++v) {
     if (state[v] >= domain_[v]) return mgr_->bdd_false();
-    const std::uint32_t n = num_bits_[v];
-    for (std::uint32_t i = 0; i < n; ++i) {
-      vs.push_back(x_[first_bit_[v] + i]);
-      vals.push_back(((state[v] >> (n - 1 - i)) & 1u) != 0);
-    }
+    put_bits(x_, v, state[v], [&](dd::Var b, bool on) {
+      vs.push_back(b);
+      vals.push_back(on);
+    });
   }
   return mgr_->cube(vs, vals);
 }
@@ -718,9 +713,7 @@ std::optional<std::vector<std::uint32_t>> SymbolicGame::robot_successor(
   std::vector<signed char> bits(mgr_->num_vars(), -1);
   for (std::uint32_t v = 0; v < state.size(); ++v) {
     if (state[v] >= domain_[v]) return std::nullopt;
-    const std::uint32_t n = num_bits_[v];
-    for (std::uint32_t i = 0; i < n; ++i)
-      bits[x_[first_bit_[v] + i]] = static_cast<signed char>((state[v] >> (n - 1 - i)) & 1u);
+    put_bits(x_, v, state[v], [&](dd::Var b, bool on) { bits[b] = on ? 1 : 0; });
   }
   std::unordered_set<std::uint64_t> dead;
   if (!witness(*r, bits, dead)) return std::nullopt;

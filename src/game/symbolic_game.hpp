@@ -251,6 +251,15 @@ class SymbolicGame {
   /// Dense state-bit indices in variable-creation order.
   std::vector<std::uint32_t> bit_order(StateOrder order) const;
   View uniform(Copy c) const { return View(domain_.size(), c); }
+  /// put(bit variable, bit) for each bit of `value` of state variable `var` in the copy
+  /// `vars`, most significant first: the one place that fixes how values are encoded.
+  template <class Put>
+  void put_bits(const std::vector<dd::Var>& vars, std::uint32_t var, std::uint32_t value,
+                Put put) const {
+    const std::uint32_t n = num_bits_[var];
+    for (std::uint32_t i = 0; i < n; ++i)
+      put(vars[first_bit_[var] + i], ((value >> (n - 1 - i)) & 1u) != 0);
+  }
   dd::Bdd eq(Copy c, std::uint32_t var, std::uint32_t value) const;
   dd::Bdd literal(const View& v, const pddl::Literal& l) const;
   dd::Bdd conjunction(const View& v, std::span<const pddl::Literal> lits) const;

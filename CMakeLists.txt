@@ -1,4 +1,11 @@
 cmake_minimum_required(VERSION 3.20)
+# -O2 rather than CMake's -O3 by default: GCC 12 emits false -Warray-bounds/-Wstringop positives
+# from inlined std::vector code at -O3. Set before project() and not forced, so a
+# -DCMAKE_CXX_FLAGS_RELEASE=... of the user's still wins. (Some numbers in docs/benchmarks.md
+# were measured at -O3.)
+if(NOT DEFINED CMAKE_CXX_FLAGS_RELEASE)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags of the Release build type")
+endif()
 project(quasar VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -9,13 +16,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# -O2 rather than CMake's default -O3: GCC 12 emits false -Warray-bounds/-Wstringop positives
-# from inlined std::vector code at -O3. (Some numbers in docs/benchmarks.md were measured at -O3.)
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
-
 option(QUASAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUASAR_BUILD_TESTS "Build the unit tests" ON)
-option(QUASAR_BUILD_BENCH "Build the benchmarks (needs BuDDy and Google Benchmark)" ON)
+option(QUASAR_BUILD_BENCH "Build the benchmarks (needs BuDDy and Google Benchmark; on in the release preset)" OFF)
+option(QUASAR_WERROR "Treat compiler warnings as errors (on in every preset, so in CI)" ON)
 option(QUASAR_FUZZ "Build the libFuzzer targets in tests/fuzz (clang++ only; the fuzz preset)" OFF)
 
 # ccache, when installed, makes rebuilds across checkouts cheap (scripts/install-deps.sh adds it).
@@ -24,14 +28,20 @@ if(QUASAR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${QUASAR_CCACHE}")
 endif()
 
-add_compile_options(-Wall -Wextra -Werror)
+# The warnings of quasar's own code: one interface target that every module links PUBLIC, so
+# the CLI, tests, benchmarks, fuzzers and the Python module get them too (third-party headers
+# come in as system includes and are exempt).
+add_library(quasar_warnings INTERFACE)
+target_compile_options(quasar_warnings INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor
+                       $<$<BOOL:${QUASAR_WERROR}>:-Werror>)
 # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string operator+ at -O2
 # (GCC bug 105329); the warning is disabled for that compiler only.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-restrict)
+  target_compile_options(quasar_warnings INTERFACE -Wno-restrict)
 endif()
 if(QUASAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_compile_definitions(QUASAR_SANITIZE=1)  # tests/common/workload.hpp reads it
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(QUASAR_FUZZ)
@@ -61,12 +71,12 @@ function(quasar_module name)
     add_library(quasar_${name} STATIC ${_srcs})
     set_target_properties(quasar_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     target_include_directories(quasar_${name} PUBLIC "${CMAKE_SOURCE_DIR}/src")
-    target_link_libraries(quasar_${name} PUBLIC ${ARGN})
+    target_link_libraries(quasar_${name} PUBLIC quasar_warnings ${ARGN})
     set_property(GLOBAL APPEND PROPERTY QUASAR_MODULES quasar_${name})
   else()
     add_library(quasar_${name} INTERFACE)
     target_include_directories(quasar_${name} INTERFACE "${CMAKE_SOURCE_DIR}/src")
-    target_link_libraries(quasar_${name} INTERFACE ${ARGN})
+    target_link_libraries(quasar_${name} INTERFACE quasar_warnings ${ARGN})
   endif()
 endfunction()
 # -fPIC would let the compiler assume any global function may be interposed at load time
@@ -99,12 +109,26 @@ if(QUASAR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # The tests labelled `slow` (each about a second of CPU or more in the release build):
+  # `ctest --preset quick` (ctest -LE slow, the inner loop) leaves them out; CI runs every test.
+  # One gtest filter per test binary; docs/testing.md lists them.
+  set(QUASAR_SLOW_TESTS_dd "DdBuddyDiff.*")
+  set(QUASAR_SLOW_TESTS_ltlf "LtlfTranslate.*AgreeWithMona:LtlfTranslate.*AgreesWithMona")
+  set(QUASAR_SLOW_TESTS_synth "SymbolicRandom.*:SymbolicEngine.*Arch*:SymbolicEngine.BoundedQualitative:RegretSymbolic.RandomGames*:RegretRandom.*:CheckerMutation.*")
+  set(QUASAR_SLOW_TESTS_io "ReferenceVectors.Iros23LargerInstances:ReferenceVectors.BoundedQualitativeGames")
+  set(QUASAR_SLOW_TESTS_e2e "SolveCli.EveryExampleMatchesItsReferenceValue:SolveCli.MemoryLimit*:Readme.*:ViewBrowser.*:SolveRegret.IrosInstancesCounts")
+  file(WRITE "${CMAKE_BINARY_DIR}/slow_labels.cmake" "")
   # One test binary per module: tests/<module>/*.cpp -> test_<module>.
   function(quasar_tests name)
     file(GLOB _tsrcs CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/tests/${name}/*.cpp")
+    if(name STREQUAL "dd" AND NOT BUDDY_LIB)
+      list(FILTER _tsrcs EXCLUDE REGEX "buddy_diff_test\\.cpp$")
+    endif()
     if(_tsrcs)
       add_executable(test_${name} ${_tsrcs})
       target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main Threads::Threads)
+      # tests/common/*.hpp are included as "tests/common/x.hpp".
+      target_include_directories(test_${name} PRIVATE "${CMAKE_SOURCE_DIR}")
       target_compile_definitions(test_${name} PRIVATE
         QUASAR_SHARED_DIR="${QUASAR_SHARED_DIR}" QUASAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         QUASAR_BINARY="$<TARGET_FILE:quasar>")
@@ -113,10 +137,29 @@ if(QUASAR_BUILD_TESTS)
       if(name STREQUAL "e2e")
         add_dependencies(test_${name} quasar)
       endif()
-      gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+      # The cases in QUASAR_SLOW_TESTS_<module> (a gtest filter) are labelled `slow` as well.
+      if(QUASAR_SLOW_TESTS_${name})
+        gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${QUASAR_SLOW_TESTS_${name}}"
+                             PROPERTIES LABELS ${name})
+        # (a two-label list does not survive gtest_discover_tests' PROPERTIES: the labels of
+        # these cases are set by slow_labels.cmake, which ctest reads after the discovery)
+        gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${QUASAR_SLOW_TESTS_${name}}"
+                             TEST_LIST test_${name}_slow_tests)
+        file(APPEND "${CMAKE_BINARY_DIR}/slow_labels.cmake"
+             "if(test_${name}_slow_tests)\n  set_tests_properties(\${test_${name}_slow_tests} PROPERTIES LABELS \"${name};slow\")\nendif()\n")
+      else()
+        gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+      endif()
     endif()
   endfunction()
-  find_library(BUDDY_LIB bdd REQUIRED)
+  # BuDDy is the kernel's differential oracle (tests/dd/buddy_diff_test.cpp); scripts/
+  # install-deps.sh installs it, so CI always runs that test. A plain configure without it
+  # builds the other kernel tests and says what it left out.
+  find_library(BUDDY_LIB bdd)
+  if(NOT BUDDY_LIB)
+    message(WARNING "quasar: BuDDy (libbdd-dev) not found: the kernel-vs-BuDDy tests are not built")
+    set(BUDDY_LIB "")
+  endif()
   quasar_tests(dd quasar_dd ${BUDDY_LIB})
   quasar_tests(ltlf quasar_ltlf)
   quasar_tests(pddl quasar_pddl)
@@ -136,12 +179,12 @@ if(QUASAR_BUILD_TESTS)
     add_test(NAME figures_quick
              COMMAND ${QUASAR_DEBIAN_PYTHON} ${CMAKE_SOURCE_DIR}/bench/figures/figures.py --quick
                      --quasar $<TARGET_FILE:quasar>)
-    set_tests_properties(figures_quick PROPERTIES LABELS "e2e;figures")
+    set_tests_properties(figures_quick PROPERTIES LABELS "e2e;figures;slow")
     # The script's own logic: caps, refusal to plot disagreeing engines, claims, provenance.
     add_test(NAME figures_unit
              COMMAND ${QUASAR_DEBIAN_PYTHON} -B -m pytest -q -p no:cacheprovider
                      ${CMAKE_SOURCE_DIR}/bench/figures/test_figures.py)
-    set_tests_properties(figures_unit PROPERTIES LABELS "e2e;figures")
+    set_tests_properties(figures_unit PROPERTIES LABELS "e2e;figures;slow")
   endif()
   # docs/cli.md is the binary's --help (scripts/cli-doc.sh regenerates it).
   add_test(NAME cli_doc
@@ -149,8 +192,9 @@ if(QUASAR_BUILD_TESTS)
   set_tests_properties(cli_doc PROPERTIES LABELS e2e)
   # Every tracked C++ file is clang-formatted (scripts/check-format.sh --fix formats them).
   add_test(NAME clang_format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-format.sh)
-  set_tests_properties(clang_format PROPERTIES LABELS e2e)
+  set_tests_properties(clang_format PROPERTIES LABELS "e2e;slow")
   quasar_tests(api quasar_quasar)
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_BINARY_DIR}/slow_labels.cmake")
 endif()
 
 # The installed package (libquasar static + shared, headers, CMake config, pkg-config) and

@@ -40,8 +40,20 @@ function(quasar_define_package)
 endfunction()
 cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL quasar_define_package)
 
-install(DIRECTORY "${CMAKE_SOURCE_DIR}/src/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quasar
-        FILES_MATCHING PATTERN "*.hpp" PATTERN "cli" EXCLUDE)
+# The public headers: the façade and the contract headers modules hand each other
+# (docs/design.md), with everything they include, and nothing else — no module internals
+# (dd/internal.hpp, synth/regret_internal.hpp, ...). tests/install/run.sh compiles each
+# installed header on its own, so a public header that includes a private one fails there.
+set(QUASAR_PUBLIC_HEADERS
+    quasar/quasar.hpp
+    common/error.hpp common/limits.hpp common/settings.hpp
+    dd/dd.hpp ltlf/dfa.hpp pddl/task.hpp
+    game/arena.hpp game/explicit_game.hpp game/symbolic_game.hpp
+    synth/solution.hpp synth/regret.hpp)
+foreach(_h IN LISTS QUASAR_PUBLIC_HEADERS)
+  get_filename_component(_d "${_h}" DIRECTORY)
+  install(FILES "${CMAKE_SOURCE_DIR}/src/${_h}" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quasar/${_d})
+endforeach()
 install(TARGETS quasar RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY "${CMAKE_SOURCE_DIR}/domains/" DESTINATION ${CMAKE_INSTALL_DATADIR}/quasar/domains)
 
@@ -63,5 +75,5 @@ if(QUASAR_BUILD_TESTS AND NOT QUASAR_SANITIZE)
   add_test(NAME install_package
            COMMAND bash "${CMAKE_SOURCE_DIR}/tests/install/run.sh" "${CMAKE_BINARY_DIR}"
                    "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/install-test")
-  set_tests_properties(install_package PROPERTIES LABELS install RUN_SERIAL ON)
+  set_tests_properties(install_package PROPERTIES LABELS "install;slow" RUN_SERIAL ON)
 endif()

@@ -58,7 +58,7 @@ if(QUASAR_BUILD_TESTS)
     add_test(NAME python_tests
              COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                      "${CMAKE_CURRENT_SOURCE_DIR}/tests")
-    set_tests_properties(python_tests PROPERTIES LABELS python
+    set_tests_properties(python_tests PROPERTIES LABELS "python;slow"
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;QUASAR_BINARY=$<TARGET_FILE:quasar>;QUASAR_SOURCE_DIR=${CMAKE_SOURCE_DIR};QUASAR_SHARED_DIR=${QUASAR_SHARED_DIR}")
   endif()
 endif()

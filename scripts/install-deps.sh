@@ -4,7 +4,7 @@
 set -euo pipefail
 pkgs=(build-essential cmake ninja-build pkg-config git
       libgtest-dev libgmock-dev googletest libbenchmark-dev
-      libbdd-dev mona nlohmann-json3-dev libcli11-dev libfmt-dev ccache
+      libbdd-dev mona nlohmann-json3-dev libcli11-dev ccache
       python3-matplotlib pybind11-dev python3-dev python3-pytest graphviz chromium tmux
       clang libclang-rt-14-dev  # clang++ and libFuzzer (a recommendation of clang, not a dependency)
       clang-format)  # the clang_format test

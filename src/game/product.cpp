@@ -116,18 +116,18 @@ ProductGame build_product(const ExplicitGame& game, const DfaView& dfa,
   std::vector<std::uint32_t> dense_index(dense ? pairs : 0, kUnknown);
   KeyIndex index;
   auto intern = [&](std::uint32_t s, std::uint32_t z) {
-    const std::uint64_t key = std::uint64_t(s) * nz + z;
+    const std::uint64_t pair_key = std::uint64_t(s) * nz + z;
     const std::uint32_t next = static_cast<std::uint32_t>(prod.game_state.size());
     std::uint32_t id = next;
     bool fresh = true;
     if (dense) {
-      std::uint32_t& slot = dense_index[key];
+      std::uint32_t& slot = dense_index[pair_key];
       if (slot == kUnknown)
         slot = next;
       else
         id = slot, fresh = false;
     } else {
-      std::tie(id, fresh) = index.intern(key, next);
+      std::tie(id, fresh) = index.intern(pair_key, next);
     }
     if (fresh) {
       prod.game_state.push_back(s);

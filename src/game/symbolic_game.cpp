@@ -475,16 +475,16 @@ void SymbolicGame::build_framed_relations(const Deadline& deadline) {
     }
     std::sort(all.begin(), all.end());
     all.erase(std::unique(all.begin(), all.end()), all.end());
-    std::vector<dd::Bdd> terms;
+    std::vector<dd::Bdd> framed;
     for (const HumanPart& h : g.human) {
       dd::Bdd r = h.rel;
       for (std::uint32_t v : all)
         if (!contains(h.writes, v)) r &= same(base[v], Copy::y, v);
-      terms.push_back(r);
+      framed.push_back(r);
     }
     HumanPart merged;
     merged.writes = all;
-    merged.rel = or_all(*mgr_, std::move(terms));
+    merged.rel = or_all(*mgr_, std::move(framed));
     // With four or more parts (boxes) the merged one was faster on every IROS'23 world even
     // where its diagram is larger (varying_boxes p02–p04: 1.2–2.5x less attractor time).
     const bool keep_split = human_parts_ == HumanParts::automatic && g.human.size() < 4 &&

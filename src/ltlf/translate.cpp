@@ -292,11 +292,11 @@ class NativeTranslator {
       std::unordered_map<std::uint64_t, std::size_t> at;
       at.reserve(hi.size() + lo.size());
       auto add = [&](const dd::Bdd& q, const dd::Bdd& g) {
-        auto [it, fresh] = at.emplace(q.id(), out.size());
+        auto [slot, fresh] = at.emplace(q.id(), out.size());
         if (fresh)
           out.emplace_back(q, g);
         else
-          out[it->second].second |= g;
+          out[slot->second].second |= g;
       };
       for (const auto& [q, g] : hi) add(q, pv & g);
       for (const auto& [q, g] : lo) add(q, nv & g);

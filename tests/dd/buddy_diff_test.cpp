@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "dd/dd.hpp"
+#include "tests/common/workload.hpp"
 
 namespace quasar::dd {
 namespace {
@@ -26,11 +27,7 @@ constexpr int kBuddyVars = 4 * kVars;
 
 std::uint64_t op_count() {
   if (const char* s = std::getenv("QUASAR_DD_DIFF_OPS")) return std::strtoull(s, nullptr, 10);
-#if defined(__SANITIZE_ADDRESS__)
-  return 30000;  // sanitizer builds are ~10x slower; still a substantial run
-#else
-  return 120000;
-#endif
+  return quasar::test::workload(120000, 30000);  // still a substantial run under the sanitizers
 }
 
 // Rebuilds our BDD inside BuDDy, bottom-up (memoized on our node, with complement).

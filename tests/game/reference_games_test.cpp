@@ -10,6 +10,7 @@
 #include "franka_fixture.hpp"
 #include "game/explicit_game.hpp"
 #include "game/load.hpp"
+#include "tests/common/workload.hpp"
 
 namespace quasar::game {
 namespace {
@@ -62,7 +63,7 @@ TEST(ReferenceGames, ReactiveEdgeCounts) {
   }
 }
 
-#if !defined(__SANITIZE_ADDRESS__)
+#if !QUASAR_TEST_SANITIZED
 TEST(ReferenceGames, VaryingBoxesP02) {  // the largest reference vector (~0.4 M edges)
   ExplicitGame g = explore_file(kDomain, kPddl + "iros23/varying_boxes/p02.pddl", {});
   EXPECT_EQ(g.graph.num_states(), 25441u);

@@ -50,7 +50,29 @@ c++ "$src/examples/cpp/solve.cpp" -o "$work/pkgconfig-solve" $flags -Wl,-rpath,"
 # §8.1 test_cooperative_game.py: the same world and task, cooperative value.
 expect "pkg-config" "$work/pkgconfig.out" "value: 5"
 
+# Only the public headers are installed, and each compiles on its own (so none includes a
+# header that was not installed).
+for h in dd/internal.hpp synth/regret_internal.hpp io/pipeline.hpp cli/commands.hpp; do
+  if [ -e "$prefix/include/quasar/$h" ]; then
+    echo "FAIL: a private header is installed: include/quasar/$h" >&2; exit 1; fi
+done
+nheaders=0
+while IFS= read -r h; do
+  echo "#include \"${h#"$prefix/include/quasar/"}\"" >"$work/header.cpp"
+  if ! c++ -std=c++20 -fsyntax-only -I"$prefix/include/quasar" "$work/header.cpp" 2>"$work/header.log"; then
+    echo "FAIL: the installed header $h does not compile on its own:" >&2
+    cat "$work/header.log" >&2; exit 1; fi
+  nheaders=$((nheaders + 1))
+done < <(find "$prefix/include/quasar" -name '*.hpp' | sort)
+[ "$nheaders" -ge 12 ] || { echo "FAIL: only $nheaders headers installed" >&2; exit 1; }
+echo "ok   $nheaders public headers, each compiles on its own"
+
+# The Python package is checked whenever the build made the module (a build without
+# pybind11 or python3-dev has none, and says so at configure time).
 pyinit=$(find "$prefix" -path "*/quasar/__init__.py" | head -1)
+if [ -z "$pyinit" ] && [ -e "$build/python/quasar/__init__.py" ]; then
+  echo "FAIL: the build has the Python module but the install has none" >&2; exit 1
+fi
 if [ -n "$pyinit" ]; then
   pydir=$(dirname "$(dirname "$pyinit")")
   got=$(cd "$work" && PYTHONPATH="$pydir" python3 -c \

@@ -11,6 +11,7 @@
 
 #include "io/scenario.hpp"
 #include "synth/explicit.hpp"
+#include "tests/common/workload.hpp"
 
 namespace {
 
@@ -22,13 +23,6 @@ using quasar::synth::Objective;
 // Release build only (not compiled under the sanitizers, so no skipped test counts as
 // passing): the larger IROS'23 instances, and the arch vectors on the symbolic engine.
 // docs/testing.md lists every such test.
-#if defined(__SANITIZE_ADDRESS__)
-#define QUASAR_TEST_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define QUASAR_TEST_SANITIZED 1
-#endif
-#endif
 
 std::string example(const std::string& rel) {
   return std::string(QUASAR_SOURCE_DIR) + "/examples/" + rel;
@@ -73,7 +67,7 @@ void run_vector(const Vector& v, quasar::io::Algorithm alg = quasar::io::Algorit
 // layers).
 // The arch games take a second of CPU each on the symbolic engine: release build only.
 bool symbolic_here(const Vector& v) {
-#if defined(QUASAR_TEST_SANITIZED)
+#if QUASAR_TEST_SANITIZED
   return v.file.find("arch") == std::string::npos;
 #else
   (void)v;
@@ -168,7 +162,7 @@ TEST(ReferenceVectors, Iros23MinBudgets) {
 // Larger IROS'23 instances: varying_boxes p02 (layers 20 measured), p03/p04 (36 derived, not
 // measured by the reference: confirmed for p03 by the explicit engine and the checker; p04,
 // 16 s), varying_locs p02..p05 (24 derived). Release only.
-#if !defined(QUASAR_TEST_SANITIZED)
+#if !QUASAR_TEST_SANITIZED
 TEST(ReferenceVectors, Iros23LargerInstances) {
   run_vector({"iros23/varying_boxes/p02.json", 24, 20}, quasar::io::Algorithm::dijkstra);
   run_vector({"iros23/varying_boxes/p02.json", 24, 20});

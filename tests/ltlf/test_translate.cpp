@@ -15,6 +15,7 @@
 #include "ltlf/translate.hpp"
 #include "ltlf/writers.hpp"
 #include "random_formula.hpp"
+#include "tests/common/workload.hpp"
 
 namespace quasar::ltlf {
 namespace {
@@ -89,11 +90,7 @@ TEST(LtlfMona, ParsesMonaOutput) {
                Error);
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kRandomFormulas = 150;  // MONA runs dominate; keep the sanitizer run short
-#else
-constexpr int kRandomFormulas = 500;
-#endif
+constexpr int kRandomFormulas = quasar::test::workload(500, 150);  // MONA runs dominate
 
 struct RefCase {
   const char* formula;

@@ -214,8 +214,8 @@ TEST_P(EveryReferenceProblem, CountsFollowTheFormulas) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Pddl, EveryReferenceProblem, ::testing::ValuesIn(reference_pairs()),
-                         [](const auto& info) {
-                           std::string n = info.param.second.substr(kRef.size());
+                         [](const auto& test_info) {
+                           std::string n = test_info.param.second.substr(kRef.size());
                            for (char& ch : n)
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return n;

@@ -17,15 +17,12 @@
 #include "pddl/pddl.hpp"
 #include "random_franka.hpp"
 #include "symbolic_test_util.hpp"
+#include "tests/common/workload.hpp"
 
 namespace quasar::synth::symtest {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kGames = 40;
-#else
-constexpr int kGames = 240;
-#endif
+constexpr int kGames = quasar::test::workload(240, 40);
 
 using randgame::random_problem;
 using randgame::random_task;
@@ -267,7 +264,7 @@ TEST(CheckerMutation, ReferenceGamesEveryObjective) {
       {"problem.pddl", "F(p01 & p16 & F(p17 & F(p16)))", {}},
       {"problem.pddl", "F(p01 | p11)", {}},
   };
-#if !defined(__SANITIZE_ADDRESS__)  // the arch games are the heaviest: release build only
+#if !QUASAR_TEST_SANITIZED  // the arch games are the heaviest: release build only
   refs.push_back({"problem_arch1.pddl",
                   "F(p00 & p12 & p21) & G(~(p00 & p21) -> ~(p12))",
                   {"support(l0)", "support(l1)", "top(l2)"}});

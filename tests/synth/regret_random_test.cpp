@@ -9,15 +9,12 @@
 #include "random_franka.hpp"
 #include "regret_test_util.hpp"
 #include "synth/regret_checker.hpp"
+#include "tests/common/workload.hpp"
 
 namespace quasar::synth::regtest {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(QUASAR_SANITIZE)
-constexpr int kGames = 120;
-#else
-constexpr int kGames = 1100;
-#endif
+constexpr int kGames = quasar::test::workload(1100, 120);
 
 void expect_same_counts(const std::optional<RegretGraphCounts>& a,
                         const std::optional<RegretGraphCounts>& b) {

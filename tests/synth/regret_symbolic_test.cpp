@@ -19,15 +19,12 @@
 #include "regret_test_util.hpp"
 #include "synth/regret.hpp"
 #include "synth/regret_checker.hpp"
+#include "tests/common/workload.hpp"
 
 namespace quasar::synth {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(QUASAR_SANITIZE)
-constexpr int kRandomGames = 100;
-#else
-constexpr int kRandomGames = 1100;
-#endif
+constexpr int kRandomGames = quasar::test::workload(1100, 100);
 
 using dd::kInf;
 using dd::Value;

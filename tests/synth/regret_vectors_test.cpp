@@ -123,8 +123,9 @@ TEST_P(RegretVectors, Issue3) {
 
 INSTANTIATE_TEST_SUITE_P(Engines, RegretVectors,
                          ::testing::Values(RegretAlgorithm::reference, RegretAlgorithm::fast),
-                         [](const auto& info) {
-                           return info.param == RegretAlgorithm::reference ? "explicit" : "fast";
+                         [](const auto& test_info) {
+                           return test_info.param == RegretAlgorithm::reference ? "explicit"
+                                                                                : "fast";
                          });
 
 }  // namespace
@@ -214,8 +215,9 @@ TEST_P(RegretFirstActions, InitialLabelNotRead) {
 
 INSTANTIATE_TEST_SUITE_P(Engines, RegretFirstActions,
                          ::testing::Values(RegretAlgorithm::reference, RegretAlgorithm::fast),
-                         [](const auto& info) {
-                           return info.param == RegretAlgorithm::reference ? "explicit" : "fast";
+                         [](const auto& test_info) {
+                           return test_info.param == RegretAlgorithm::reference ? "explicit"
+                                                                                : "fast";
                          });
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "common/error.hpp"
 #include "game/symbolic_game.hpp"
 #include "symbolic_test_util.hpp"
+#include "tests/common/workload.hpp"
 
 namespace quasar::synth::symtest {
 namespace {
@@ -19,13 +20,10 @@ const dd::Value none = dd::kInf;
 
 // The arch games are the heaviest cases: under the sanitizers only the partitioned relation
 // and no cost-layered run (the release build covers both relations and all algorithms).
-#if defined(__SANITIZE_ADDRESS__)
-const std::vector<TrMode> kArchTrs = {TrMode::partitioned};
-constexpr bool kArchLayered = false;
-#else
-const std::vector<TrMode> kArchTrs = {TrMode::monolithic, TrMode::partitioned};
-constexpr bool kArchLayered = true;
-#endif
+const std::vector<TrMode> kArchTrs =
+    quasar::test::kSanitized ? std::vector<TrMode>{TrMode::partitioned}
+                             : std::vector<TrMode>{TrMode::monolithic, TrMode::partitioned};
+constexpr bool kArchLayered = !quasar::test::kSanitized;
 
 // The four formulas of the quantitative tests on problem.pddl; `qualitative` swaps in the
 // qualitative test's third formula F(p01 & p16 & F(p17 & F(p16))).

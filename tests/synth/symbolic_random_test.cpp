@@ -16,15 +16,12 @@
 #include "pddl/pddl.hpp"
 #include "random_franka.hpp"
 #include "symbolic_test_util.hpp"
+#include "tests/common/workload.hpp"
 
 namespace quasar::synth::symtest {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kGames = 120;
-#else
-constexpr int kGames = 1000;
-#endif
+constexpr int kGames = quasar::test::workload(1000, 120);
 constexpr std::uint32_t kLarge = 100;  // product states of a "larger" game
 
 using randgame::random_formula;

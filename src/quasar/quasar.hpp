@@ -1,8 +1,9 @@
 // quasar — the library's façade: load a scenario or a world (PDDL domain + problem) and an
 // LTLf task, solve it with an objective and an engine, and read the value, the strategy and
 // rollouts, without the module internals. Everything here uses only standard types; the
-// work is done by io::run_pipeline, the same path `quasar solve` takes, so every objective,
-// engine and option the CLI has is reachable by its name.
+// work is done by io::run_pipeline, the same path `quasar solve` takes, so every objective
+// and engine the CLI has is reachable by its name; the run options are those of
+// SolveOptions below, a subset of the CLI's (no state order, store or memory limit).
 //
 //   #include <quasar/quasar.hpp>
 //   quasar::Problem p;

@@ -11,7 +11,7 @@
 //   explicit + reference: the oracle (regret_explicit.cpp) — builds G^u and G^br by BFS
 //                         exactly as the reference does and always reports every count;
 //   explicit + fast:      quasar's own algorithm (regret_fast.cpp); counts optional;
-//   symbolic + reference: the paper's symbolic variant (regret_symbolic.cpp, another branch).
+//   symbolic + reference: the paper's symbolic variant (regret_symbolic.cpp).
 //
 // Counting conventions (the §8.2 vectors decide any doubt):
 //   states     = expanded (non-accepting, non-trap) states of the BFS;

@@ -19,6 +19,7 @@
 #include "cli/solve_outputs.hpp"
 #include "cli/world_options.hpp"
 #include "common/error.hpp"
+#include "io/explain.hpp"
 #include "io/pipeline.hpp"
 #include "io/play_record.hpp"
 #include "io/report.hpp"
@@ -63,10 +64,14 @@ std::string counts_text(const std::optional<synth::RegretGraphCounts>& c, const 
   return os.str();
 }
 
-/// The replay page of a rollout (the --rollout policy, adversarial by default), if --html.
+/// The replay page of a rollout (the --rollout policy, adversarial by default), if --html;
+/// in a lost game, of the explanation's witness.
 std::string replay_html(const SolveArgs& a, const io::RunResult& r,
-                        const std::optional<play::HumanPolicy>& policy) {
-  if (a.html.empty() || !r.winning()) return "";
+                        const std::optional<play::HumanPolicy>& policy,
+                        const LostGame* lost = nullptr) {
+  if (a.html.empty()) return "";
+  if (lost) return io::play_html(io::witness_play_json(r, lost->explanation));
+  if (!r.winning()) return "";
   return io::play_html(
       io::autoplay_json(r, policy.value_or(play::HumanPolicy::adversarial), a.seed, a.max_steps));
 }
@@ -206,14 +211,14 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
 
   // A lost game is explained by the human's counter-strategy and a witness play.
   std::optional<LostGame> lost;
-  if (!win) lost = explain_lost(*r, ro.deadline);
+  if (!win) lost = explain_lost(*r, ro.deadline, a.explain);
   std::string rollout_text;
   std::optional<play::Rollout> roll;
   if (policy && win) {
     roll = play::rollout(*r->game, r->dfa_view, sol, *policy, a.seed, a.max_steps);
     rollout_text = play::format_rollout(r->arena, *r->game, *roll);
   }
-  const std::string html_text = replay_html(a, *r, policy);
+  const std::string html_text = replay_html(a, *r, policy, lost ? &*lost : nullptr);
   ro.deadline.check("output");
   // Strategy files (each written atomically; one that cannot be produced spares the rest).
   const WrittenOutputs written = write_strategies(a.out, *r, lost ? &*lost : nullptr, ro.deadline);
@@ -231,7 +236,10 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   if (a.json) {
     nlohmann::json j = io::result_json(*r);
     if (roll) j["rollout"] = io::rollout_json(r->arena, *r->game, *roll, *policy, a.seed);
-    if (lost) j["counter_play"] = counter_play_json(*r, lost->play);
+    if (lost) {
+      j["counter_play"] = counter_play_json(*r, lost->play);
+      j["explanation"] = io::explanation_json(*r, lost->explanation);
+    }
     if (worst) {
       nlohmann::json iv = nlohmann::json::array();
       for (const auto& x : worst->interventions)
@@ -299,10 +307,9 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     for (const auto& p : written.written)
       os << (lost ? "counter-strategy: written to " : "strategy:    written to ") << p << "\n";
     if (!html_text.empty()) os << "replay page: written to " << a.html << "\n";
-    if (!a.html.empty() && !win) os << "replay page: none (no winning strategy)\n";
     if (lost)
-      os << "\nwhy: the human has a counter to every robot action (a witness play):\n"
-         << play::format_counter_play(r->arena, *r->game, lost->play);
+      os << "\nwhy: the human has a counter to every robot action.\n"
+         << io::format_explanation(*r, lost->explanation);
     if (policy && !win) os << "rollout:     none (no winning strategy)\n";
     if (roll) os << "\nrollout (" << play::to_string(*policy) << " human):\n" << rollout_text;
     if (worst)
@@ -346,13 +353,15 @@ Command register_solve(CLI::App& root) {
                   "finish only with a helping human");
   app->add_option("--html", args->html,
                   "Write the replay page (HTML) of a rollout (--rollout policy, default "
-                  "adversarial)");
+                  "adversarial); in a lost game, of the explanation's witness");
   app->add_option("--seed", args->seed, "Seed for --rollout random");
   app->add_option("--max-steps", args->max_steps, "Rollout length limit (default 1000)");
   app->add_flag("--json", args->json, "One JSON object on stdout");
   app->add_flag("--explain", args->explain,
-                "Min-max: print the worst-case play and the human moves that raise its cost "
-                "(a lost game is always explained: the human's counter to every robot action)");
+                "Min-max: print the worst-case play and the human moves that raise its cost. A "
+                "lost game is always explained (witness, dead step, moves that matter, largest "
+                "winnable human bound); --explain also re-solves it without each top-level "
+                "conjunct of the task");
   app->add_flag("--verify", args->verify, "Check the strategy with the independent checker");
   app->add_flag("--all-optimal", args->all_optimal,
                 "Verify every optimal action, not only the chosen one");

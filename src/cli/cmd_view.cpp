@@ -13,6 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "common/error.hpp"
+#include "io/explain.hpp"
 #include "io/json_text.hpp"
 #include "io/play_record.hpp"
 #include "io/strategy_writer.hpp"
@@ -80,6 +81,9 @@ int run_view(const ViewArgs& a) {
   std::string page;
   if (io::is_play_json(j)) {
     page = io::play_html(io::load_play_json(a.input));
+  } else if (io::is_counter_strategy_json(j)) {
+    // A lost game's counter-strategy: the page replays its witness, marked.
+    page = io::play_html(io::parse_play_json(j["witness_play"].dump(), a.input));
   } else if (io::is_strategy_json(j)) {
     const std::size_t n = j["states"].size();
     std::string note, svg;
@@ -97,8 +101,8 @@ int run_view(const ViewArgs& a) {
     page = io::strategy_html(j, svg, note);
   } else {
     throw Error(ErrorKind::input, SourceLoc{a.input, 0, 0},
-                "neither a play file (quasar play --record) nor a strategy file (quasar solve "
-                "--strategy-out)");
+                "neither a play file (quasar play --record) nor a strategy or counter-strategy "
+                "file (quasar solve --strategy-out)");
   }
   io::write_file_atomic(a.output, page);
   std::cout << "wrote " << a.output << "\n";
@@ -111,7 +115,8 @@ Command register_view(CLI::App& root) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* app = root.add_subcommand(
       "view", "Write one self-contained HTML page of a play (replay) or of a strategy (table)");
-  app->add_option("file", args->input, "play.json (quasar play --record) or strategy.json")
+  app->add_option("file", args->input, "play.json (quasar play --record), strategy.json or a lost game's "
+                  "counter-strategy file (quasar solve --strategy-out)")
       ->required();
   app->add_option("-o,--output", args->output, "The HTML file to write")->required();
   app->add_option("--max-graph", args->max_graph,

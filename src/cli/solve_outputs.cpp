@@ -37,7 +37,7 @@ void check_outputs(const OutputArgs& a) {
                 "--strategy-out: at most one JSON file and one DOT file (.dot) per run");
 }
 
-LostGame explain_lost(io::RunResult& r, const Deadline& deadline) {
+LostGame explain_lost(io::RunResult& r, const Deadline& deadline, bool conjuncts) {
   if (!r.game) {
     game::ExploreOptions eo;
     eo.deadline = deadline;
@@ -46,6 +46,10 @@ LostGame explain_lost(io::RunResult& r, const Deadline& deadline) {
   LostGame out;
   out.strategy = play::counter_strategy(*r.game, r.dfa_view, *r.solution, 0, deadline);
   out.play = play::counter_play(out.strategy);
+  io::ExplainOptions eo;
+  eo.conjuncts = conjuncts;
+  eo.deadline = deadline;
+  out.explanation = io::explain_lost_game(r, eo);
   return out;
 }
 
@@ -74,7 +78,7 @@ WrittenOutputs write_strategies(const OutputArgs& a, const io::RunResult& r, con
         text = lost ? io::counter_strategy_dot(r.arena, *r.game, lost->strategy, a.dot_max_states)
                     : io::strategy_dot(r.arena, *r.game, *outcome, a.dot_max_states);
       else
-        text = (lost ? io::counter_strategy_json(r.arena, *r.game, lost->strategy)
+        text = (lost ? io::counter_strategy_file_json(r, lost->strategy, lost->explanation)
                      : io::strategy_json(r.arena, *r.game, *outcome, r.scenario.objective))
                    .dump(1, ' ', false, nlohmann::json::error_handler_t::replace) +
                "\n";

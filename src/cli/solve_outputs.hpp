@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/limits.hpp"
+#include "io/explain.hpp"
 #include "io/pipeline.hpp"
 #include "play/counter.hpp"
 
@@ -31,13 +32,16 @@ void add_output_options(CLI::App* app, OutputArgs& args);
 /// file. Throws Error(usage / io).
 void check_outputs(const OutputArgs& args);
 
-/// The lost game explained: the human's counter-strategy and a witness play.
+/// The lost game explained: the human's counter-strategy, its plain play (the "counter_play"
+/// key) and the explanation (io/explain.hpp).
 struct LostGame {
   play::CounterStrategy strategy;
   play::CounterPlay play;
+  io::Explanation explanation;
 };
-/// Builds the explicit game if the run has none (symbolic engine).
-LostGame explain_lost(io::RunResult& r, const Deadline& deadline);
+/// Builds the explicit game if the run has none (symbolic engine). `conjuncts`: re-solve
+/// the task without each top-level conjunct (--explain).
+LostGame explain_lost(io::RunResult& r, const Deadline& deadline, bool conjuncts);
 nlohmann::json counter_play_json(const io::RunResult& r, const play::CounterPlay& play);
 
 /// Writes every --strategy-out file: the robot's strategy, or with `lost` the human's

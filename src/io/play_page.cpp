@@ -66,6 +66,9 @@ h1{font-size:18px;margin:0 0 4px}
 .fin-yes{color:#080;font-weight:bold}.fin-no{color:#a60}
 #facts td{padding:1px 6px}.add{color:#080}.del{color:#b00}
 .mono{font-family:ui-monospace,monospace}
+#why{background:#fff0f0;border:1px solid #e0b0b0;border-radius:6px;padding:6px 10px;margin:8px 0}
+#steps tr.matters td:nth-child(3){color:#b00;font-weight:bold}
+#steps tr.dead{background:#f3d0d0}#steps tr.dead.cur{background:#f0c090}
 )CSS";
 
 const char* kPlayJs = R"JS(
@@ -211,7 +214,7 @@ const char* kPlayJs = R"JS(
     $('finished').textContent = fin ? 'yes' : 'no';
     $('finished').className = fin ? 'fin-yes' : 'fin-no';
     var trs = $('steps').querySelectorAll('tbody tr');
-    for (var i = 0; i < trs.length; ++i) trs[i].className = i === cur ? 'cur' : '';
+    for (var i = 0; i < trs.length; ++i) trs[i].className = (i === cur ? 'cur' : '') + (trs[i].dataset.mark || '');
     if (manip) drawScene(cur); else drawFacts(cur);
   }
   // The list of steps.
@@ -222,9 +225,25 @@ const char* kPlayJs = R"JS(
      s ? String(s.cost_so_far) : '0', val(st.value)].forEach(function (t) {
       var td = document.createElement('td'); td.textContent = t; tr.appendChild(td);
     });
+    var note = '';
+    if (s && s.matters) note = 'matters';
+    if (st.dead) note += (note ? ', ' : '') + 'task dead';
+    var td = document.createElement('td'); td.textContent = note; tr.appendChild(td);
+    tr.dataset.mark = (s && s.matters ? ' matters' : '') + (st.dead ? ' dead' : '');
     tr.addEventListener('click', function () { stop(); show(k); });
     tbody.appendChild(tr);
   });
+  // A lost game's witness (quasar solve): why the robot loses.
+  if (data.explanation) {
+    var ex = data.explanation, b = ex.largest_realizable_bound, parts = [];
+    parts.push(ex.dead_step === null ? 'the task never dies: the human wins by repeating a loop'
+               : 'the task is dead ' + (ex.dead_step === 0 ? 'from the start' : 'after step ' + ex.dead_step));
+    parts.push('human moves that matter: ' + (ex.moves_that_matter.length ? 'step ' + ex.moves_that_matter.join(', ') : 'none'));
+    parts.push('largest winnable human bound: ' + (b === null ? 'none' : b === 'every' ? 'every finite K' : 'K = ' + b));
+    if (ex.blockable_conjuncts) parts.push('blockable conjuncts: ' + (ex.blockable_conjuncts.length ? ex.blockable_conjuncts.join('; ') : 'none'));
+    $('why').textContent = 'Lost game: ' + parts.join('. ') + '.';
+    $('why').style.display = '';
+  }
   function stop() { if (timer) { clearInterval(timer); timer = null; $('play').textContent = '\u25b6'; } }
   function toggle() {
     if (timer) { stop(); return; }
@@ -304,6 +323,7 @@ std::string play_html(const nlohmann::json& play) {
                                         : std::to_string(play["play_regret"].get<long long>())) +
          "</b>";
   h += " &mdash; " + html_escape(play.value("end", std::string())) + "</div>\n";
+  h += "<div id=\"why\" style=\"display:none\"></div>\n";
   h += "<div id=\"controls\"><button id=\"first\" title=\"first (Home)\">|&#x25C0;</button>"
        "<button id=\"prev\" title=\"previous (&larr;)\">&#x25C0;</button>"
        "<button id=\"play\" title=\"play/pause (space)\">&#x25B6;</button>"
@@ -330,7 +350,8 @@ std::string play_html(const nlohmann::json& play) {
        "<tr><td>task</td><td id=\"task\" class=\"mono\"></td></tr>"
        "<tr><td>finished</td><td id=\"finished\"></td></tr></table></div></div>\n";
   h += "<table id=\"steps\"><thead><tr><th>step</th><th>robot</th><th>human</th><th>cost so "
-       "far</th><th>value</th></tr></thead><tbody></tbody></table>\n<pre id=\"errors\"></pre>\n";
+       "far</th><th>value</th><th>note</th></tr></thead><tbody></tbody></table>\n<pre "
+       "id=\"errors\"></pre>\n";
   h += "<script type=\"application/json\" id=\"play-data\">" + embed(play) + "</script>\n";
   h += "<script>";
   h += kPlayJs;

@@ -189,7 +189,7 @@ TEST(HostileInputs, Table) {
        {"solve", lost, "--engine", "symbolic"},
        "",
        2,
-       "human counters:",
+       "moves that matter: step",
        true},
       {"json error",
        {"solve", game, "--task", "F(p01 &", "--json"},

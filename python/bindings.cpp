@@ -186,6 +186,7 @@ PYBIND11_MODULE(_quasar, m) {
       .def("dfa_step", &R::dfa_step, py::arg("dfa"), py::arg("atoms"))
       .def("dfa_initial", &R::dfa_initial)
       .def("strategy_json", &R::strategy_json, nogil)
+      .def("explanation_json", &R::explanation_json, py::arg("conjuncts"), nogil)
       .def("rollout_json", &R::rollout_json, py::arg("policy"), py::arg("seed"),
            py::arg("max_steps"), nogil)
       .def("play_json", &R::play_json, py::arg("policy"), py::arg("seed"), py::arg("max_steps"),

@@ -138,6 +138,17 @@ class Result:
     def strategy(self):
         return Strategy(self._core)
 
+    @property
+    def explanation(self):
+        """Why the game is lost (None when the robot wins): a dict with "dead_step",
+        "moves_that_matter", "largest_realizable_bound", "blockable_conjuncts" and "witness",
+        as in `quasar solve --json` (docs/formats.md). Re-solves the task once per top-level
+        conjunct; the result is kept."""
+        if "_explanation" not in self.__dict__:
+            text = self._core.explanation_json(True)
+            self.__dict__["_explanation"] = _json.loads(text) if text else None
+        return self.__dict__["_explanation"]
+
     def rollout(self, policy="adversarial", seed=0, max_steps=1000):
         """A play of the strategy against a human policy (one of POLICIES), as a dict in
         the "quasar-rollout/1" format."""

@@ -241,7 +241,7 @@ const char* kPlayJs = R"JS(
     parts.push('human moves that matter: ' + (ex.moves_that_matter.length ? 'step ' + ex.moves_that_matter.join(', ') : 'none'));
     parts.push('largest winnable human bound: ' + (b === null ? 'none' : b === 'every' ? 'every finite K' : 'K = ' + b));
     if (ex.blockable_conjuncts) parts.push('blockable conjuncts: ' + (ex.blockable_conjuncts.length ? ex.blockable_conjuncts.join('; ') : 'none'));
-    $('why').textContent = 'Lost game: ' + parts.join('. ') + '.';
+    $('why').textContent = 'Lost game: ' + parts.join('; ') + '.';
     $('why').style.display = '';
   }
   function stop() { if (timer) { clearInterval(timer); timer = null; $('play').textContent = '\u25b6'; } }

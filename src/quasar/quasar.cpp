@@ -5,6 +5,7 @@
 
 #include "common/limits.hpp"
 #include "game/arena.hpp"
+#include "io/explain.hpp"
 #include "io/pipeline.hpp"
 #include "io/play_record.hpp"
 #include "io/prism.hpp"
@@ -14,6 +15,7 @@
 #include "ltlf/parser.hpp"
 #include "ltlf/translate.hpp"
 #include "ltlf/writers.hpp"
+#include "play/counter.hpp"
 #include "play/rollout.hpp"
 
 #ifndef QUASAR_VERSION
@@ -315,8 +317,23 @@ std::string Result::strategy_json() const {
     const play::RegretOutcome out = play::regret_outcome(*r.game, r.dfa_view, *r.regret);
     return io::regret_strategy_json(r.arena, *r.game, out, r.regret->report().budget).dump();
   }
+  if (!r.winning()) {
+    const play::CounterStrategy cs = play::counter_strategy(*r.game, r.dfa_view, *r.solution);
+    io::ExplainOptions eo;
+    eo.conjuncts = false;
+    return io::counter_strategy_file_json(*state_->run, cs, io::explain_lost_game(*state_->run, eo))
+        .dump();
+  }
   const play::Outcome out = play::strategy_outcome(*r.game, r.dfa_view, *r.solution);
   return io::strategy_json(r.arena, *r.game, out, r.scenario.objective).dump();
+}
+
+std::string Result::explanation_json(bool conjuncts) const {
+  io::RunResult& r = *state_->run;  // has its explicit game: explaining adds nothing to it
+  if (r.winning()) return "";
+  io::ExplainOptions eo;
+  eo.conjuncts = conjuncts;
+  return io::explanation_json(r, io::explain_lost_game(r, eo)).dump();
 }
 
 Rollout Result::rollout(const std::string& policy, std::uint64_t seed,

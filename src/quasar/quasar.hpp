@@ -158,8 +158,14 @@ class Result {
   /// The strategy's outcome; at most max_states states (0 = all).
   std::vector<StrategyState> strategy(std::size_t max_states = 0) const;
   /// The strategy file `solve --strategy-out` writes ("quasar-strategy/1"; regret:
-  /// "quasar-regret-strategy/1"), as JSON text.
+  /// "quasar-regret-strategy/1"; a lost min-max, cooperative or qualitative game: the
+  /// human's counter-strategy, "quasar-counter-strategy/1"), as JSON text.
   std::string strategy_json() const;
+  /// Why a game is lost: the "explanation" object of `solve --json` (dead step, moves that
+  /// matter, largest realizable human bound, blockable conjuncts, witness; docs/formats.md)
+  /// as JSON text, or "" when the robot wins. conjuncts: also re-solve the task without
+  /// each top-level conjunct (else "blockable_conjuncts" is null).
+  std::string explanation_json(bool conjuncts = true) const;
   /// A play against a human policy: "adversarial" | "cooperative" | "pass" | "random".
   Rollout rollout(const std::string& policy = "adversarial", std::uint64_t seed = 0,
                   std::uint32_t max_steps = 1000) const;

@@ -1,0 +1,153 @@
+// End-to-end tests of lost-game explanations: `solve` text and --json ("explanation"),
+// the counter-strategy file ("format", "witness_play") and `quasar view` of it, `--html` of
+// a lost game, and the replay page's marks in headless Chromium.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "cli_run.hpp"
+
+namespace {
+
+using namespace quasar_e2e;
+
+struct Dir {
+  fs::path path;
+  Dir() {
+    static int n = 0;
+    path = fs::temp_directory_path() /
+           ("quasar-explain-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
+    fs::create_directories(path);
+  }
+  ~Dir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::string kBlockable = "examples/explain/blockable.json";
+
+TEST(ExplainCli, TextNamesDeadStepMovesBoundAndConjunct) {
+  const Result r = run({"solve", src(kBlockable), "--explain"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  for (const char* want :
+       {"4: robot release(b0,l0), human human-move(b1,l6,l7)  [matters",
+        "-> [ready(l0) on(b0,l0) on(b1,l7)] (DFA 1)", "the task is dead after step 4",
+        "dead step:        4", "moves that matter: step 4",
+        "largest human bound K the robot wins: 0 (--human-bound 0 is winnable, 1 is not)",
+        "blockable conjuncts: G !p17 (without it the task is winnable)"})
+    EXPECT_NE(r.out.find(want), std::string::npos) << want << "\n" << r.out;
+  // The bound it names is the truth: K = 0 wins, K = 1 loses.
+  EXPECT_EQ(run({"solve", src(kBlockable), "--human-bound", "0"}).code, 0);
+  EXPECT_EQ(run({"solve", src(kBlockable), "--human-bound", "1"}).code, 2);
+  // Without the conjunct the task is winnable, without the other it is not.
+  EXPECT_EQ(run({"solve", src(kBlockable), "--task", "F(p00)"}).code, 0);
+  EXPECT_EQ(run({"solve", src(kBlockable), "--task", "G(!p17)"}).code, 2);
+}
+
+TEST(ExplainCli, JsonExplanationOnBothEngines) {
+  nlohmann::json first;
+  for (const char* engine : {"explicit", "symbolic"}) {
+    SCOPED_TRACE(engine);
+    const Result r = run({"solve", src(kBlockable), "--explain", "--json", "--engine", engine});
+    EXPECT_EQ(r.code, 2) << r.err;
+    const auto j = json_of(r);
+    ASSERT_TRUE(j.contains("explanation")) << r.out;
+    const auto& e = j["explanation"];
+    EXPECT_EQ(e["dead_step"], 4);
+    EXPECT_EQ(e["moves_that_matter"], nlohmann::json::array({4}));
+    EXPECT_EQ(e["largest_realizable_bound"], 0);
+    EXPECT_EQ(e["blockable_conjuncts"], nlohmann::json::array({"G !p17"}));
+    EXPECT_EQ(e["witness"]["end"], "dead");
+    EXPECT_EQ(e["witness"]["steps"].size(), 4u);
+    EXPECT_EQ(e["witness"]["steps"][3]["after"]["dfa"], 1);
+    if (first.is_null())
+      first = e;
+    else
+      EXPECT_EQ(e, first);
+  }
+  // Without --explain the conjuncts are not re-solved.
+  const auto j = json_of(run({"solve", src(kBlockable), "--json"}));
+  EXPECT_TRUE(j["explanation"]["blockable_conjuncts"].is_null());
+  EXPECT_EQ(j["explanation"]["dead_step"], 4);
+  // The loop world: no dead step, every bound, a loop back to position 1.
+  const auto l = json_of(run({"solve", src("examples/explain/loop.json"), "--json"}));
+  EXPECT_TRUE(l["explanation"]["dead_step"].is_null());
+  EXPECT_EQ(l["explanation"]["largest_realizable_bound"], "every");
+  EXPECT_EQ(l["explanation"]["witness"]["end"], "loop");
+  EXPECT_EQ(l["explanation"]["witness"]["loop_to"], 1);
+  for (const char* k : {"2", "5"})
+    EXPECT_EQ(run({"solve", src("examples/explain/loop.json"), "--human-bound", k}).code, 0) << k;
+}
+
+TEST(ExplainCli, CounterStrategyFileIsViewable) {
+  Dir d;
+  const std::string h = d / "h.json", page = d / "page.html", replay = d / "replay.html";
+  const Result r = run({"solve", src(kBlockable), "--strategy-out", h, "--html", replay});
+  EXPECT_EQ(r.code, 2) << r.err;
+  const auto j = nlohmann::json::parse(read(h));
+  EXPECT_EQ(j["format"], "quasar-counter-strategy/1");
+  EXPECT_EQ(j["player"], "human");
+  EXPECT_EQ(j["explanation"]["dead_step"], 4);
+  EXPECT_EQ(j["witness_play"]["format"], "quasar-play");
+  EXPECT_EQ(j["witness_play"]["steps"][3]["matters"], true);
+  const Result v = run({"view", h, "-o", page});
+  ASSERT_EQ(v.code, 0) << v.err;
+  const std::string html = read(page);
+  EXPECT_NE(html.find("\"moves_that_matter\":[4]"), std::string::npos);
+  EXPECT_NE(html.find("id=\"why\""), std::string::npos);
+  // solve --html of a lost game is the same page.
+  EXPECT_EQ(read(replay), html);
+  // A broken witness inside the file is an input error naming the file, nothing written.
+  auto bad = j;
+  bad["witness_play"].erase("steps");
+  const std::string b = d / "bad.json";
+  std::ofstream(b) << bad.dump();
+  const Result e = run({"view", b, "-o", d / "bad.html"});
+  EXPECT_EQ(e.code, 1);
+  EXPECT_NE(e.err.find("bad.json"), std::string::npos) << e.err;
+  EXPECT_FALSE(fs::exists(d / "bad.html"));
+}
+
+TEST(ExplainCli, ReplayPageMarksInHeadlessChromium) {
+  std::string chromium;
+  for (const char* c : {"chromium", "chromium-browser", "google-chrome"})
+    if (std::system(("command -v " + std::string(c) + " >/dev/null 2>&1").c_str()) == 0) {
+      chromium = c;
+      break;
+    }
+  ASSERT_FALSE(chromium.empty()) << "chromium is missing: scripts/install-deps.sh installs it";
+  Dir d;
+  const std::string page = d / "page.html", dom = d / "dom.html", log = d / "log.txt";
+  ASSERT_EQ(run({"solve", src(kBlockable), "--explain", "--html", page}).code, 2);
+  const std::string cmd = chromium +
+                          " --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" +
+                          quote(d / "profile") + " --enable-logging=stderr --v=0 --dump-dom " +
+                          quote("file://" + page) + " >" + quote(dom) + " 2>" + quote(log);
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(log);
+  const std::string t = read(dom);
+  EXPECT_NE(t.find("<pre id=\"errors\"></pre>"), std::string::npos) << "page errors";
+  EXPECT_NE(t.find("the task is dead after step 4"), std::string::npos) << t;
+  EXPECT_NE(t.find("human moves that matter: step 4"), std::string::npos);
+  EXPECT_NE(t.find("blockable conjuncts: G !p17"), std::string::npos);
+  // Row 4 (the fifth row: row 0 is the initial state) carries both marks.
+  const std::regex row("<tr[^>]*class=\"[^\"]*matters dead\"[^>]*><td>4</td>");
+  EXPECT_TRUE(std::regex_search(t, row)) << t;
+  EXPECT_NE(t.find("<td>matters, task dead</td>"), std::string::npos);
+}
+
+}  // namespace

@@ -220,3 +220,24 @@ def test_play_in_the_viewers_format(aria_lab, tmp_path):
     assert direct.read_text() == page.read_text()
     with pytest.raises(quasar.UsageError, match="no winning strategy"):
         quasar.solve(example("tests/games/minmax-1.json")).play()
+
+
+def test_lost_game_is_explained():
+    # examples/explain/blockable.json: the human moves b1 onto l7 just as b0 is released.
+    r = quasar.solve(example("explain/blockable.json"))
+    assert not r.winning
+    e = r.explanation
+    assert e["dead_step"] == 4
+    assert e["moves_that_matter"] == [4]
+    assert e["largest_realizable_bound"] == 0
+    assert e["blockable_conjuncts"] == ["G !p17"]
+    assert e["witness"]["steps"][3]["human"] == "human-move(b1,l6,l7)"
+    # The same object as `quasar solve --explain --json` prints.
+    assert e == cli_json("solve", example("explain/blockable.json"), "--explain")["explanation"]
+    # The strategy of a lost game is the human's counter-strategy file.
+    s = r.strategy.json()
+    assert s["format"] == "quasar-counter-strategy/1"
+    assert s["explanation"]["dead_step"] == 4
+    assert len(r.strategy) == len(s["states"]) > 1
+    # A winning game has no explanation.
+    assert quasar.solve(example("tests/games/minmax-2.json")).explanation is None

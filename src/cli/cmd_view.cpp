@@ -115,7 +115,8 @@ Command register_view(CLI::App& root) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* app = root.add_subcommand(
       "view", "Write one self-contained HTML page of a play (replay) or of a strategy (table)");
-  app->add_option("file", args->input, "play.json (quasar play --record), strategy.json or a lost game's "
+  app->add_option("file", args->input,
+                  "play.json (quasar play --record), strategy.json or a lost game's "
                   "counter-strategy file (quasar solve --strategy-out)")
       ->required();
   app->add_option("-o,--output", args->output, "The HTML file to write")->required();

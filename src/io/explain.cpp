@@ -111,9 +111,8 @@ json explanation_json(const RunResult& r, const Explanation& e) {
                      {"matters", s.matters},
                      {"after", position_json(r, s.after, s.dead_after)}});
   }
-  json witness{{"initial", position_json(r, w.initial, w.initial_dead)},
-               {"steps", steps},
-               {"end", w.end}};
+  json witness{
+      {"initial", position_json(r, w.initial, w.initial_dead)}, {"steps", steps}, {"end", w.end}};
   if (w.end == "loop") witness["loop_to"] = w.loop_to;
   return {{"dead_step", w.dead_step ? json(*w.dead_step) : json(nullptr)},
           {"moves_that_matter", w.moves_that_matter},
@@ -174,8 +173,8 @@ std::string format_explanation(const RunResult& r, const Explanation& e) {
      << play::format_witness(r.arena, *r.game, w);
   os << "dead step:        ";
   if (w.dead_step)
-    os << *w.dead_step << (*w.dead_step == 0 ? " (the robot cannot finish alone from the start)" : "")
-       << "\n";
+    os << *w.dead_step
+       << (*w.dead_step == 0 ? " (the robot cannot finish alone from the start)" : "") << "\n";
   else
     os << "none (the task stays possible; the human wins by repeating a loop)\n";
   os << "moves that matter: ";

@@ -61,7 +61,8 @@ Set winning_set(const ProductGame& p, const std::vector<std::uint32_t>& owner,
   const GameGraph& g = p.graph;
   const Reverse rv = reverse(g, [](std::uint32_t, std::uint32_t) { return true; });
   std::vector<std::uint32_t> left(g.num_choices());
-  for (std::uint32_t c = 0; c < g.num_choices(); ++c) left[c] = g.resp_begin[c + 1] - g.resp_begin[c];
+  for (std::uint32_t c = 0; c < g.num_choices(); ++c)
+    left[c] = g.resp_begin[c + 1] - g.resp_begin[c];
   Set win(g.num_states(), 0);
   std::vector<std::uint32_t> queue;
   for (std::uint32_t s = 0; s < g.num_states(); ++s)
@@ -76,8 +77,8 @@ Set winning_set(const ProductGame& p, const std::vector<std::uint32_t>& owner,
 
 /// W_0 (prev == nullptr): the states from which the robot finishes if the human always
 /// passes. W_{k+1} (prev = W_k): the pass keeps the bound, a human move must lead into W_k.
-Set pass_layer(const ProductGame& p, const std::vector<std::uint32_t>& owner, const Reverse& pass_rev,
-               const Set* prev) {
+Set pass_layer(const ProductGame& p, const std::vector<std::uint32_t>& owner,
+               const Reverse& pass_rev, const Set* prev) {
   const GameGraph& g = p.graph;
   std::vector<std::uint8_t> eligible(g.num_choices(), 0);
   Set in(g.num_states(), 0);
@@ -130,7 +131,7 @@ struct Analysis {
   ProductGame product;
   std::vector<std::uint32_t> owner;
   Set win, alive;
-  std::vector<dd::Value> finish;   ///< pass_cost
+  std::vector<dd::Value> finish;    ///< pass_cost
   std::vector<std::uint32_t> rank;  ///< steps the robot can keep a losing state alive
 };
 
@@ -168,7 +169,8 @@ void compute_ranks(Analysis& a, const Deadline& deadline) {
       if (done[c]) continue;
       done[c] = 1;
       const std::uint32_t s = a.owner[c];
-      if (a.rank[s] == kUnranked && --pending[s] == 0) a.rank[s] = a.rank[q] + 1, queue.push_back(s);
+      if (a.rank[s] == kUnranked && --pending[s] == 0)
+        a.rank[s] = a.rank[q] + 1, queue.push_back(s);
     }
   }
 }
@@ -182,8 +184,8 @@ Analysis analyze(const game::ExplicitGame& game, const game::DfaView& dfa,
   const GameGraph& g = a.product.graph;
   a.owner = choice_owner(g);
   a.win = winning_set(a.product, a.owner, deadline);
-  const Reverse pass_rev =
-      reverse(g, [&](std::uint32_t c, std::uint32_t r) { return std::int64_t(r) == pass_of(g, c); });
+  const Reverse pass_rev = reverse(
+      g, [&](std::uint32_t c, std::uint32_t r) { return std::int64_t(r) == pass_of(g, c); });
   a.alive = pass_layer(a.product, a.owner, pass_rev, nullptr);
   a.finish = pass_cost(a.product, a.owner, pass_rev);
   compute_ranks(a, deadline);
@@ -195,8 +197,8 @@ std::uint32_t human_reply(const Analysis& a, std::uint32_t c) {
   const GameGraph& g = a.product.graph;
   std::int64_t best = -1;
   for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r)
-    if (allowed(a, c, r) && (best < 0 || a.rank[g.resp_target[r]] <
-                                             a.rank[g.resp_target[std::size_t(best)]]))
+    if (allowed(a, c, r) &&
+        (best < 0 || a.rank[g.resp_target[r]] < a.rank[g.resp_target[std::size_t(best)]]))
       best = r;
   if (best < 0) throw Error(ErrorKind::internal, "explanation: a losing choice has no counter");
   return std::uint32_t(best);
@@ -216,10 +218,9 @@ std::int64_t robot_choice(const Analysis& a, std::uint32_t s) {
     if (g.resp_begin[c] == g.resp_begin[c + 1]) continue;
     const bool alive = a.rank[g.resp_target[human_reply(a, c)]] > 0;
     const std::int64_t pass = pass_of(g, c);
-    const dd::Value cost =
-        pass < 0 ? dd::kInf
-                 : add_saturating(std::max<std::int64_t>(0, g.choice_cost[c]),
-                                  a.finish[g.resp_target[std::size_t(pass)]]);
+    const dd::Value cost = pass < 0 ? dd::kInf
+                                    : add_saturating(std::max<std::int64_t>(0, g.choice_cost[c]),
+                                                     a.finish[g.resp_target[std::size_t(pass)]]);
     if (best < 0 || cost < best_cost || (cost == best_cost && alive && !best_alive))
       best = c, best_alive = alive, best_cost = cost;
   }
@@ -283,15 +284,14 @@ Witness explain_witness(const game::ExplicitGame& game, const game::DfaView& dfa
 }
 
 BoundAnswer largest_realizable_bound(const game::ExplicitGame& unbounded, const game::DfaView& dfa,
-                                     std::optional<std::uint32_t> below,
-                                     const Deadline& deadline) {
+                                     std::optional<std::uint32_t> below, const Deadline& deadline) {
   game::ExploreOptions eo;
   eo.deadline = deadline;
   const ProductGame p = game::build_product(unbounded, dfa, eo);
   const GameGraph& g = p.graph;
   const auto owner = choice_owner(g);
-  const Reverse pass_rev =
-      reverse(g, [&](std::uint32_t c, std::uint32_t r) { return std::int64_t(r) == pass_of(g, c); });
+  const Reverse pass_rev = reverse(
+      g, [&](std::uint32_t c, std::uint32_t r) { return std::int64_t(r) == pass_of(g, c); });
   BoundAnswer out;
   Set prev = pass_layer(p, owner, pass_rev, nullptr);
   out.layers = 1;
@@ -328,8 +328,9 @@ std::string format_witness(const game::Arena& arena, const game::ExplicitGame& g
   }
   if (w.end == "dead") {
     const PlayState& at = w.steps.empty() ? w.initial : w.steps.back().after;
-    os << "  the task is dead " << (w.steps.empty() ? std::string("from the start")
-                                                     : "after step " + std::to_string(*w.dead_step))
+    os << "  the task is dead "
+       << (w.steps.empty() ? std::string("from the start")
+                           : "after step " + std::to_string(*w.dead_step))
        << ": from " << where(at)
        << " the robot cannot finish even if the human passes from now on\n";
   } else if (w.end == "loop") {

@@ -41,9 +41,9 @@ struct Witness {
   PlayState initial;
   bool initial_dead = false;
   std::vector<WitnessStep> steps;
-  std::string end;             ///< "dead", "loop" or "max_steps"
-  std::uint32_t loop_to = 0;   ///< end == "loop": the position (0 = initial) it returns to
-  std::optional<std::uint32_t> dead_step;  ///< position of the first dead state (0 = initial)
+  std::string end;            ///< "dead", "loop" or "max_steps"
+  std::uint32_t loop_to = 0;  ///< end == "loop": the position (0 = initial) it returns to
+  std::optional<std::uint32_t> dead_step;        ///< position of the first dead state (0 = initial)
   std::vector<std::uint32_t> moves_that_matter;  ///< step numbers (1-based)
 };
 

@@ -64,7 +64,8 @@ class BruteForce {
     const auto& g = r_.game->graph;
     std::vector<bool> w(std::size_t(g.num_states()) * nz_, false);
     for (std::uint32_t s = 0; s < g.num_states(); ++s)
-      for (std::uint32_t z = 0; z < nz_; ++z) w[std::size_t(s) * nz_ + z] = r_.dfa_view.accepting[z];
+      for (std::uint32_t z = 0; z < nz_; ++z)
+        w[std::size_t(s) * nz_ + z] = r_.dfa_view.accepting[z];
     for (bool changed = true; changed;) {
       changed = false;
       for (std::uint32_t s = 0; s < g.num_states(); ++s)
@@ -95,7 +96,8 @@ class BruteForce {
 };
 
 /// The pass response's target of robot operator `op` at game state s.
-std::optional<std::uint32_t> pass_target(const io::RunResult& r, std::uint32_t s, std::uint32_t op) {
+std::optional<std::uint32_t> pass_target(const io::RunResult& r, std::uint32_t s,
+                                         std::uint32_t op) {
   const auto& g = r.game->graph;
   for (std::uint32_t c = g.choice_begin[s]; c < g.choice_begin[s + 1]; ++c)
     if (g.choice_op[c] == op && g.resp_begin[c] < g.resp_begin[c + 1] &&
@@ -266,9 +268,9 @@ TEST(Explain, JsonHasTheIssueKeys) {
   const auto j = io::explanation_json(*r, e);
   std::set<std::string> keys;
   for (auto it = j.begin(); it != j.end(); ++it) keys.insert(it.key());
-  EXPECT_EQ(keys, (std::set<std::string>{"dead_step", "moves_that_matter",
-                                         "largest_realizable_bound", "blockable_conjuncts",
-                                         "witness"}));
+  EXPECT_EQ(keys,
+            (std::set<std::string>{"dead_step", "moves_that_matter", "largest_realizable_bound",
+                                   "blockable_conjuncts", "witness"}));
   EXPECT_EQ(j["dead_step"], 4);
   EXPECT_EQ(j["largest_realizable_bound"], 0);
   EXPECT_EQ(j["witness"]["steps"].size(), 4u);

@@ -27,5 +27,6 @@ Command register_export(CLI::App& root);
 Command register_generate(CLI::App& root);
 Command register_play(CLI::App& root);
 Command register_view(CLI::App& root);
+Command register_analyze(CLI::App& root);
 
 }  // namespace quasar::cli

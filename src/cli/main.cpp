@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
   commands.push_back(quasar::cli::register_generate(app));
   commands.push_back(quasar::cli::register_play(app));
   commands.push_back(quasar::cli::register_view(app));
+  commands.push_back(quasar::cli::register_analyze(app));
 
   // Decided before parsing so that option errors are reported as JSON too.
   bool json = false;

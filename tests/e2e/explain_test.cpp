@@ -1,6 +1,6 @@
 // End-to-end tests of lost-game explanations: `solve` text and --json ("explanation"),
 // the counter-strategy file ("format", "witness_play") and `quasar view` of it, `--html` of
-// a lost game, and the replay page's marks in headless Chromium.
+// a lost game, and the replay page's marks in headless Chromium; `quasar analyze`.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
@@ -148,6 +148,48 @@ TEST(ExplainCli, ReplayPageMarksInHeadlessChromium) {
   const std::regex row("<tr[^>]*class=\"[^\"]*matters dead\"[^>]*><td>4</td>");
   EXPECT_TRUE(std::regex_search(t, row)) << t;
   EXPECT_NE(t.find("<td>matters, task dead</td>"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+using namespace quasar_e2e;
+
+TEST(AnalyzeCli, JsonAndTable) {
+  const Result r = run({"analyze", src("examples/tests/games/minmax-2.json"), "--json",
+                        "--max-human-bound", "2"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = json_of(r);
+  for (const char* k : {"by_human_bound", "by_budget", "by_goal"}) EXPECT_TRUE(j.contains(k)) << k;
+  ASSERT_EQ(j["by_human_bound"].size(), 3u);
+  EXPECT_EQ(j["by_human_bound"][2],
+            (nlohmann::json{{"human_bound", 2}, {"min_budget", 9}, {"coop_value", 5}}));
+  // Each point is what `solve` says for it.
+  for (const auto& p : j["by_human_bound"]) {
+    const std::string k = p["human_bound"].dump();
+    const auto m = json_of(run({"solve", src("examples/tests/games/minmax-2.json"),
+                                "--human-bound", k, "--json"}));
+    EXPECT_EQ(p["min_budget"], m["value"]) << k;
+    const auto c = json_of(run({"solve", src("examples/tests/games/minmax-2.json"),
+                                "--human-bound", k, "--objective", "coop", "--json"}));
+    EXPECT_EQ(p["coop_value"], c["value"]) << k;
+  }
+  const auto b0 = j["by_budget"][0];
+  EXPECT_EQ(b0["budget"], 9);
+  const auto reg = json_of(run({"solve", src("examples/tests/games/minmax-2.json"), "--objective",
+                                "regret", "--budget", "9", "--json"}));
+  EXPECT_EQ(b0["regret"], reg["value"]);
+  const Result t = run({"analyze", src("examples/explain/blockable.json")});
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("by human bound K:"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("none (no winning strategy, so no budget)"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("4           F p00"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("inf         the whole task: F(p00) & G(!p17)"), std::string::npos);
+  // Bad input: a clear error, exit 1.
+  const Result e = run({"analyze", src("examples/explain/blockable.json"), "--timeout", "0"});
+  EXPECT_EQ(e.code, 1);
+  EXPECT_NE(e.err.find("--timeout"), std::string::npos) << e.err;
 }
 
 }  // namespace

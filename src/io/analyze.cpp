@@ -1,0 +1,125 @@
+// What-if sweeps (see analyze.hpp).
+#include "io/analyze.hpp"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+#include "io/explain.hpp"
+#include "io/pipeline.hpp"
+#include "synth/regret.hpp"
+
+namespace quasar::io {
+namespace {
+
+using nlohmann::json;
+
+std::unique_ptr<RunResult> run(const Scenario& sc, const Deadline& deadline) {
+  RunOptions ro;
+  ro.verify = false;
+  ro.need_explicit_game = false;
+  ro.deadline = deadline;
+  return run_pipeline(sc, ro);
+}
+
+/// The initial value of `sc` solved for `objective` (kInf: no winning strategy).
+dd::Value value_of(Scenario sc, synth::Objective objective, const Deadline& deadline) {
+  sc.objective = objective;
+  return run(sc, deadline)->solution->initial_value();
+}
+
+dd::Value regret_at(Scenario sc, std::int64_t budget, const Deadline& deadline) {
+  sc.objective = synth::Objective::regret;
+  sc.engine = synth::Engine::explicit_state;
+  sc.algorithm = Algorithm::fast;
+  sc.budget = budget;
+  sc.reg_factor.clear();
+  const auto r = run(sc, deadline);
+  return r->regret->report().min_budget == dd::kInf ? dd::kInf : r->regret->report().regret;
+}
+
+json value_json(dd::Value v) {
+  return v == dd::kInf ? json(nullptr) : json(v);
+}
+
+std::string text(dd::Value v) {
+  return v == dd::kInf ? "inf" : std::to_string(v);
+}
+
+}  // namespace
+
+Analysis analyze(const Scenario& scenario, const AnalyzeOptions& o) {
+  Analysis a;
+  Scenario base = scenario;
+  if (base.objective == synth::Objective::regret) base.objective = synth::Objective::minmax;
+  for (std::uint32_t k = 0; k <= o.max_human_bound; ++k) {
+    Scenario s = base;
+    s.human_bound = k;
+    BoundPoint p;
+    p.human_bound = k;
+    p.min_budget = value_of(s, synth::Objective::minmax, o.deadline);
+    p.coop_value = value_of(s, synth::Objective::coop, o.deadline);
+    a.by_human_bound.push_back(p);
+    if (p.min_budget == dd::kInf) break;
+  }
+  a.min_budget = value_of(base, synth::Objective::minmax, o.deadline);
+  if (a.min_budget != dd::kInf) {
+    synth::BudgetChoice choice;
+    choice.budget = scenario.budget;
+    if (!scenario.reg_factor.empty()) choice.factor = synth::parse_reg_factor(scenario.reg_factor);
+    a.default_budget = synth::resolve_budget(a.min_budget, choice);
+    const std::int64_t top = std::max<std::int64_t>(2 * a.min_budget, *a.default_budget);
+    for (std::int64_t b = a.min_budget; b <= top; ++b) {
+      a.by_budget.push_back({b, regret_at(base, b, o.deadline)});
+      if (a.by_budget.back().regret == 0) break;
+    }
+  }
+  const std::vector<std::string> parts = top_level_conjuncts(scenario.task);
+  if (parts.size() > 1)
+    for (const auto& g : parts) {
+      Scenario s = base;
+      s.task = g;
+      a.by_goal.push_back({g, value_of(s, synth::Objective::minmax, o.deadline)});
+    }
+  a.by_goal.push_back({scenario.task, a.min_budget});
+  return a;
+}
+
+json analysis_json(const Analysis& a) {
+  json k = json::array(), b = json::array(), g = json::array();
+  for (const auto& p : a.by_human_bound)
+    k.push_back({{"human_bound", p.human_bound},
+                 {"min_budget", value_json(p.min_budget)},
+                 {"coop_value", value_json(p.coop_value)}});
+  for (const auto& p : a.by_budget)
+    b.push_back({{"budget", p.budget}, {"regret", value_json(p.regret)}});
+  for (const auto& p : a.by_goal) g.push_back({{"goal", p.goal}, {"min_budget", value_json(p.min_budget)}});
+  return {{"by_human_bound", k},
+          {"by_budget", b},
+          {"by_goal", g},
+          {"min_budget", value_json(a.min_budget)},
+          {"default_budget", a.default_budget ? json(*a.default_budget) : json(nullptr)}};
+}
+
+std::string format_analysis(const Analysis& a) {
+  std::ostringstream os;
+  os << "by human bound K:\n  " << std::left << std::setw(6) << "K" << std::setw(12)
+     << "min budget" << "coop value\n";
+  for (const auto& p : a.by_human_bound)
+    os << "  " << std::setw(6) << p.human_bound << std::setw(12) << text(p.min_budget)
+       << text(p.coop_value) << "\n";
+  os << "by budget B (regret strategy):\n";
+  if (a.by_budget.empty()) os << "  none (no winning strategy, so no budget)\n";
+  else os << "  " << std::setw(8) << "B" << "regret\n";
+  for (const auto& p : a.by_budget)
+    os << "  " << std::setw(8) << p.budget << text(p.regret)
+       << (a.default_budget && p.budget == *a.default_budget ? "   <- the default budget" : "")
+       << "\n";
+  os << "by goal (min budget):\n";
+  for (std::size_t i = 0; i < a.by_goal.size(); ++i)
+    os << "  " << std::setw(12) << text(a.by_goal[i].min_budget)
+       << (i + 1 == a.by_goal.size() ? "the whole task: " : "") << a.by_goal[i].goal << "\n";
+  return os.str();
+}
+
+}  // namespace quasar::io

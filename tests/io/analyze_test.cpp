@@ -1,0 +1,108 @@
+// What-if sweeps (io/analyze.hpp): every point equals an independent solve of the modified
+// scenario on another engine (min budget and cooperative value: the symbolic engine;
+// regret: the explicit reference pipeline, where the sweep uses the fast algorithm).
+#include "io/analyze.hpp"
+
+#include <gtest/gtest.h>
+
+#include "io/pipeline.hpp"
+
+namespace {
+
+namespace io = quasar::io;
+using quasar::synth::Objective;
+
+io::Scenario scenario(const std::string& rel) {
+  return io::load_scenario(std::string(QUASAR_SOURCE_DIR) + "/examples/" + rel);
+}
+
+quasar::dd::Value independent(io::Scenario sc, Objective obj, std::optional<std::uint32_t> k) {
+  sc.objective = obj;
+  sc.human_bound = k;
+  sc.engine = quasar::synth::Engine::symbolic;
+  sc.algorithm = io::Algorithm::vi;
+  io::RunOptions ro;
+  ro.verify = true;
+  return io::run_pipeline(sc, ro)->solution->initial_value();
+}
+
+quasar::dd::Value independent_regret(io::Scenario sc, std::int64_t budget) {
+  sc.objective = Objective::regret;
+  sc.engine = quasar::synth::Engine::explicit_state;
+  sc.algorithm = io::Algorithm::vi;
+  sc.budget = budget;
+  sc.reg_factor.clear();
+  io::RunOptions ro;
+  ro.verify = true;
+  const auto r = io::run_pipeline(sc, ro);
+  EXPECT_TRUE(r->regret_check && r->regret_check->ok);
+  return r->regret->report().regret;
+}
+
+void check(const std::string& rel, std::uint32_t max_k) {
+  SCOPED_TRACE(rel);
+  const io::Scenario sc = scenario(rel);
+  io::AnalyzeOptions o;
+  o.max_human_bound = max_k;
+  const io::Analysis a = io::analyze(sc, o);
+  ASSERT_FALSE(a.by_human_bound.empty());
+  for (std::size_t i = 0; i < a.by_human_bound.size(); ++i) {
+    const auto& p = a.by_human_bound[i];
+    EXPECT_EQ(p.human_bound, i);
+    EXPECT_EQ(p.min_budget, independent(sc, Objective::minmax, p.human_bound)) << "K " << i;
+    EXPECT_EQ(p.coop_value, independent(sc, Objective::coop, p.human_bound)) << "K " << i;
+  }
+  // It stops only at max_k or right after the first lost K.
+  const auto& last = a.by_human_bound.back();
+  EXPECT_TRUE(last.human_bound == max_k || last.min_budget == quasar::dd::kInf);
+  for (std::size_t i = 0; i + 1 < a.by_human_bound.size(); ++i)
+    EXPECT_NE(a.by_human_bound[i].min_budget, quasar::dd::kInf);
+  EXPECT_EQ(a.min_budget, independent(sc, Objective::minmax, sc.human_bound));
+  if (a.min_budget != quasar::dd::kInf) {
+    ASSERT_FALSE(a.by_budget.empty());
+    EXPECT_EQ(a.by_budget.front().budget, a.min_budget);
+    for (const auto& p : a.by_budget)
+      EXPECT_EQ(p.regret, independent_regret(sc, p.budget)) << "B " << p.budget;
+  } else {
+    EXPECT_TRUE(a.by_budget.empty());
+  }
+  ASSERT_FALSE(a.by_goal.empty());
+  EXPECT_EQ(a.by_goal.back().goal, sc.task);
+  EXPECT_EQ(a.by_goal.back().min_budget, a.min_budget);
+  for (std::size_t i = 0; i + 1 < a.by_goal.size(); ++i) {
+    io::Scenario g = sc;
+    g.task = a.by_goal[i].goal;
+    EXPECT_EQ(a.by_goal[i].min_budget, independent(g, Objective::minmax, sc.human_bound))
+        << a.by_goal[i].goal;
+  }
+}
+
+TEST(Analyze, EveryPointEqualsAnIndependentSolve) {
+  check("tests/games/minmax-2.json", 3);
+  check("explain/blockable.json", 3);
+  check("explain/loop.json", 2);
+}
+
+TEST(Analyze, KnownValues) {
+  const io::Analysis a = io::analyze(scenario("tests/games/minmax-2.json"), {4, {}});
+  // §8.1 minmax-2: min budget 9 against the unbounded human; a passive human costs 5.
+  ASSERT_EQ(a.by_human_bound.size(), 5u);
+  EXPECT_EQ(a.by_human_bound[0].min_budget, 5);
+  EXPECT_EQ(a.by_human_bound[4].min_budget, 9);
+  EXPECT_EQ(a.min_budget, 9);
+  EXPECT_EQ(a.default_budget, 12);  // ceil(1.25 x 9)
+  const io::Analysis b = io::analyze(scenario("explain/blockable.json"), {10, {}});
+  ASSERT_EQ(b.by_human_bound.size(), 2u);  // K = 1 is lost: the sweep stops
+  EXPECT_EQ(b.by_human_bound[1].min_budget, quasar::dd::kInf);
+  ASSERT_EQ(b.by_goal.size(), 3u);
+  EXPECT_EQ(b.by_goal[0].goal, "F p00");
+  EXPECT_EQ(b.by_goal[0].min_budget, 4);
+  EXPECT_EQ(b.by_goal[1].min_budget, quasar::dd::kInf);
+  const auto j = io::analysis_json(b);
+  EXPECT_TRUE(j["by_human_bound"][1]["min_budget"].is_null());
+  EXPECT_EQ(j["by_human_bound"][0]["coop_value"], 4);
+  EXPECT_EQ(j["by_budget"], nlohmann::json::array());
+  EXPECT_EQ(j["by_goal"][0]["goal"], "F p00");
+}
+
+}  // namespace

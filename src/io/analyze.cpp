@@ -93,7 +93,8 @@ json analysis_json(const Analysis& a) {
                  {"coop_value", value_json(p.coop_value)}});
   for (const auto& p : a.by_budget)
     b.push_back({{"budget", p.budget}, {"regret", value_json(p.regret)}});
-  for (const auto& p : a.by_goal) g.push_back({{"goal", p.goal}, {"min_budget", value_json(p.min_budget)}});
+  for (const auto& p : a.by_goal)
+    g.push_back({{"goal", p.goal}, {"min_budget", value_json(p.min_budget)}});
   return {{"by_human_bound", k},
           {"by_budget", b},
           {"by_goal", g},
@@ -103,14 +104,17 @@ json analysis_json(const Analysis& a) {
 
 std::string format_analysis(const Analysis& a) {
   std::ostringstream os;
-  os << "by human bound K:\n  " << std::left << std::setw(6) << "K" << std::setw(12)
-     << "min budget" << "coop value\n";
+  os << "by human bound K:\n  " << std::left << std::setw(6) << "K" << std::setw(12) << "min budget"
+     << "coop value\n";
   for (const auto& p : a.by_human_bound)
     os << "  " << std::setw(6) << p.human_bound << std::setw(12) << text(p.min_budget)
        << text(p.coop_value) << "\n";
   os << "by budget B (regret strategy):\n";
-  if (a.by_budget.empty()) os << "  none (no winning strategy, so no budget)\n";
-  else os << "  " << std::setw(8) << "B" << "regret\n";
+  if (a.by_budget.empty())
+    os << "  none (no winning strategy, so no budget)\n";
+  else
+    os << "  " << std::setw(8) << "B"
+       << "regret\n";
   for (const auto& p : a.by_budget)
     os << "  " << std::setw(8) << p.budget << text(p.regret)
        << (a.default_budget && p.budget == *a.default_budget ? "   <- the default budget" : "")

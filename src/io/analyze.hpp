@@ -38,7 +38,7 @@ struct GoalPoint {
 
 struct Analysis {
   std::vector<BoundPoint> by_human_bound;
-  dd::Value min_budget = dd::kInf;  ///< of the scenario as given (its own bound)
+  dd::Value min_budget = dd::kInf;             ///< of the scenario as given (its own bound)
   std::optional<std::int64_t> default_budget;  ///< the B `solve --objective regret` picks
   std::vector<BudgetPoint> by_budget;
   std::vector<GoalPoint> by_goal;

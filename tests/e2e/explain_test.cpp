@@ -157,8 +157,8 @@ namespace {
 using namespace quasar_e2e;
 
 TEST(AnalyzeCli, JsonAndTable) {
-  const Result r = run({"analyze", src("examples/tests/games/minmax-2.json"), "--json",
-                        "--max-human-bound", "2"});
+  const Result r = run(
+      {"analyze", src("examples/tests/games/minmax-2.json"), "--json", "--max-human-bound", "2"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = json_of(r);
   for (const char* k : {"by_human_bound", "by_budget", "by_goal"}) EXPECT_TRUE(j.contains(k)) << k;
@@ -168,11 +168,11 @@ TEST(AnalyzeCli, JsonAndTable) {
   // Each point is what `solve` says for it.
   for (const auto& p : j["by_human_bound"]) {
     const std::string k = p["human_bound"].dump();
-    const auto m = json_of(run({"solve", src("examples/tests/games/minmax-2.json"),
-                                "--human-bound", k, "--json"}));
+    const auto m = json_of(
+        run({"solve", src("examples/tests/games/minmax-2.json"), "--human-bound", k, "--json"}));
     EXPECT_EQ(p["min_budget"], m["value"]) << k;
-    const auto c = json_of(run({"solve", src("examples/tests/games/minmax-2.json"),
-                                "--human-bound", k, "--objective", "coop", "--json"}));
+    const auto c = json_of(run({"solve", src("examples/tests/games/minmax-2.json"), "--human-bound",
+                                k, "--objective", "coop", "--json"}));
     EXPECT_EQ(p["coop_value"], c["value"]) << k;
   }
   const auto b0 = j["by_budget"][0];

@@ -195,6 +195,8 @@ PYBIND11_MODULE(_quasar, m) {
            nogil)
       .def("prism_model", &R::prism_model, nogil);
 
+  m.def("analyze_json", &quasar::analyze_json, py::arg("problem"), py::arg("options"),
+        py::arg("max_human_bound"), nogil, "What if: one solve per point (GIL released).");
   m.def("solve", &quasar::solve, py::arg("problem"), py::arg("options"), nogil,
         "Solve a problem (the GIL is released while it runs).");
 

@@ -23,7 +23,7 @@ from ._quasar import (Error, FileError, InputError, InternalError, MemoryLimitEr
                       NodeLimitError, TimeLimitError, UsageError)
 
 __version__ = _quasar.version()
-__all__ = ["solve", "dfa", "Result", "Strategy", "Dfa", "POLICIES", "Error", "InputError",
+__all__ = ["solve", "sweep", "dfa", "Result", "Strategy", "Dfa", "POLICIES", "Error", "InputError",
            "UsageError", "TimeLimitError", "NodeLimitError", "MemoryLimitError", "FileError",
            "InternalError"]
 
@@ -65,6 +65,31 @@ def solve(scenario=None, *, domain=None, problem=None, task=None, aliases=None,
     regret: budget=B or reg_factor="1.25", count_graphs=True.
     Returns a Result; raises quasar.Error subclasses.
     """
+    return Result(_quasar.solve(*_build(**locals())))
+
+
+def sweep(scenario=None, *, max_human_bound=10, **kwargs):
+    """What if (`quasar analyze --json`, docs/formats.md): a dict with "by_human_bound"
+    (min budget and cooperative value for K = 0 … max_human_bound, stopping after the first
+    lost K), "by_budget" (regret per budget B), "by_goal" (min budget of each top-level
+    conjunct, then of the whole task), "min_budget" and "default_budget". Takes solve()'s
+    keyword arguments; each point is one solve."""
+    if int(max_human_bound) < 0:
+        raise ValueError("max_human_bound must not be negative")
+    try:
+        p, o = _build(scenario, **kwargs)
+    except TypeError as e:
+        raise TypeError(str(e).replace("_build()", "sweep()")) from None
+    return _json.loads(_quasar.analyze_json(p, o, int(max_human_bound)))
+
+
+def _build(scenario=None, *, domain=None, problem=None, task=None, aliases=None,
+           alias_pij=None, facts=None, set=None, weight=None, turns=None, human_bound=None,
+           human_prefixes=None, human_actions=None, unit_costs=None, objective=None,
+           engine=None, tr=None, algorithm=None, product=None, ltlf_backend=None,
+           timeout=None, node_limit=0, verify=False, budget=None, reg_factor=None,
+           count_graphs=False):
+    """The Problem and SolveOptions of solve()'s arguments."""
     p = _quasar.Problem()
     if scenario is not None:
         p.scenario = str(scenario)
@@ -106,7 +131,7 @@ def solve(scenario=None, *, domain=None, problem=None, task=None, aliases=None,
     if reg_factor is not None:
         o.reg_factor = str(reg_factor)
     o.count_graphs = bool(count_graphs)
-    return Result(_quasar.solve(p, o))
+    return p, o
 
 
 class Result:

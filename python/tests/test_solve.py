@@ -241,3 +241,19 @@ def test_lost_game_is_explained():
     assert len(r.strategy) == len(s["states"]) > 1
     # A winning game has no explanation.
     assert quasar.solve(example("tests/games/minmax-2.json")).explanation is None
+
+
+def test_sweep_equals_the_cli_and_independent_solves():
+    s = quasar.sweep(example("tests/games/minmax-2.json"), max_human_bound=2)
+    assert s == json.loads(run_cli("analyze", example("tests/games/minmax-2.json"), "--json",
+                                   "--max-human-bound", "2").stdout)
+    assert [p["human_bound"] for p in s["by_human_bound"]] == [0, 1, 2]
+    for p in s["by_human_bound"]:
+        k = p["human_bound"]
+        scenario = example("tests/games/minmax-2.json")
+        assert p["min_budget"] == quasar.solve(scenario, human_bound=k, engine="symbolic").value
+        assert p["coop_value"] == quasar.solve(scenario, human_bound=k, objective="coop").value
+    assert s["by_budget"][0] == {"budget": 9, "regret": quasar.solve(
+        example("tests/games/minmax-2.json"), objective="regret", budget=9).value}
+    with pytest.raises(TypeError, match="sweep"):
+        quasar.sweep(example("tests/games/minmax-2.json"), no_such_option=1)

@@ -82,6 +82,13 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
   const synth::RegretSolution& sol = *r.regret;
   const synth::RegretReport& rep = sol.report();
   const bool win = rep.min_budget != dd::kInf;
+  std::optional<io::Explanation> why;  // a lost game: why there is no budget
+  if (!win) {
+    io::ExplainOptions eo;
+    eo.conjuncts = false;
+    eo.deadline = deadline;
+    why = io::explain_lost_game(r, eo);
+  }
   std::vector<std::pair<std::string, std::string>> files;  // path, text
   if (!a.out.strategy_out.empty() && win) {
     const play::RegretOutcome out = play::regret_outcome(*r.game, r.dfa_view, sol, 0, deadline);
@@ -102,6 +109,7 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
   if (a.json) {
     nlohmann::json j = io::result_json(r);
     if (roll) j["rollout"] = io::regret_rollout_json(r.arena, *r.game, *roll, *policy, a.seed);
+    if (why) j["explanation"] = io::explanation_json(r, *why);
     j["memory_mb"] = peak_memory_mb();
     std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
   } else {
@@ -141,6 +149,7 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
     if (roll)
       os << "\nrollout (" << play::to_string(*policy) << " human):\n"
          << play::format_regret_rollout(r.arena, *r.game, *roll);
+    if (why) os << "\nwhy:\n" << io::format_explanation(r, *why);
     std::cout << os.str();
   }
   if (!win)

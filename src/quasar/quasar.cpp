@@ -5,6 +5,7 @@
 
 #include "common/limits.hpp"
 #include "game/arena.hpp"
+#include "io/analyze.hpp"
 #include "io/explain.hpp"
 #include "io/pipeline.hpp"
 #include "io/play_record.hpp"
@@ -208,6 +209,16 @@ Result solve(const Problem& problem, const SolveOptions& options) {
   Result r;
   r.state_ = std::move(st);
   return r;
+}
+
+std::string analyze_json(const Problem& problem, const SolveOptions& options,
+                         std::uint32_t max_human_bound) {
+  const io::Scenario sc = make_scenario(problem, options);
+  if (options.timeout_s < 0) throw Error(ErrorKind::usage, "timeout must not be negative");
+  io::AnalyzeOptions ao;
+  ao.max_human_bound = max_human_bound;
+  if (options.timeout_s > 0) ao.deadline = Deadline::after_seconds(options.timeout_s);
+  return io::analysis_json(io::analyze(sc, ao)).dump();
 }
 
 std::string Result::objective() const {

@@ -194,6 +194,13 @@ class Result {
 /// option value, naming it), time_limit, node_limit, memory_limit, io.
 Result solve(const Problem& problem, const SolveOptions& options = {});
 
+/// What if (`quasar analyze --json`, docs/formats.md): the min budget and cooperative value
+/// per human bound K = 0 … max_human_bound, the regret per budget B, the min budget per
+/// top-level conjunct of the task, as JSON text. One solve per point; options.timeout_s
+/// bounds the whole sweep. Throws like solve().
+std::string analyze_json(const Problem& problem, const SolveOptions& options = {},
+                         std::uint32_t max_human_bound = 10);
+
 /// The minimal DFA of an LTLf formula.
 struct Dfa {
   std::vector<std::string> propositions;

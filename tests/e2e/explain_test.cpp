@@ -94,6 +94,17 @@ TEST(ExplainCli, JsonExplanationOnBothEngines) {
     EXPECT_EQ(run({"solve", src("examples/explain/loop.json"), "--human-bound", k}).code, 0) << k;
 }
 
+TEST(ExplainCli, LostRegretGameIsExplainedToo) {
+  const Result r = run({"solve", src(kBlockable), "--objective", "regret", "--json"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  const auto j = json_of(r);
+  ASSERT_TRUE(j.contains("explanation")) << r.out;
+  EXPECT_EQ(j["explanation"]["dead_step"], 4);
+  EXPECT_EQ(j["explanation"]["largest_realizable_bound"], 0);
+  const Result t = run({"solve", src(kBlockable), "--objective", "regret"});
+  EXPECT_NE(t.out.find("dead step:        4"), std::string::npos) << t.out;
+}
+
 TEST(ExplainCli, CounterStrategyFileIsViewable) {
   Dir d;
   const std::string h = d / "h.json", page = d / "page.html", replay = d / "replay.html";

@@ -7,6 +7,7 @@
 
 #include "io/explain.hpp"
 #include "io/pipeline.hpp"
+#include "play/bound_sweep.hpp"
 #include "synth/regret.hpp"
 
 namespace quasar::io {
@@ -52,15 +53,27 @@ Analysis analyze(const Scenario& scenario, const AnalyzeOptions& o) {
   Analysis a;
   Scenario base = scenario;
   if (base.objective == synth::Objective::regret) base.objective = synth::Objective::minmax;
-  for (std::uint32_t k = 0; k <= o.max_human_bound; ++k) {
+  {
+    // Every K on one game: the scenario's world without an intervention counter (the
+    // pipeline with K = 0 gives the arena and the DFA; any turn model accepts K = 0).
     Scenario s = base;
-    s.human_bound = k;
-    BoundPoint p;
-    p.human_bound = k;
-    p.min_budget = value_of(s, synth::Objective::minmax, o.deadline);
-    p.coop_value = value_of(s, synth::Objective::coop, o.deadline);
-    a.by_human_bound.push_back(p);
-    if (p.min_budget == dd::kInf) break;
+    s.human_bound = 0;
+    s.objective = synth::Objective::minmax;
+    RunOptions ro;
+    ro.verify = false;
+    ro.need_explicit_game = true;
+    ro.deadline = o.deadline;
+    const auto r = run_pipeline(s, ro);
+    game::Arena free = r->arena;
+    free.human_bound.reset();
+    game::ExploreOptions eo;
+    eo.deadline = o.deadline;
+    const game::ExplicitGame g = game::explore(free, eo);
+    const play::BoundSweep sw =
+        play::sweep_human_bound(g, r->dfa_view, o.max_human_bound, o.deadline);
+    for (const auto& p : sw.points)
+      a.by_human_bound.push_back({p.human_bound, p.min_budget, p.coop_value});
+    a.bound_stable = sw.stable;
   }
   a.min_budget = value_of(base, synth::Objective::minmax, o.deadline);
   if (a.min_budget != dd::kInf) {
@@ -99,6 +112,7 @@ json analysis_json(const Analysis& a) {
           {"by_budget", b},
           {"by_goal", g},
           {"min_budget", value_json(a.min_budget)},
+          {"human_bound_stable", a.bound_stable},
           {"default_budget", a.default_budget ? json(*a.default_budget) : json(nullptr)}};
 }
 
@@ -109,6 +123,7 @@ std::string format_analysis(const Analysis& a) {
   for (const auto& p : a.by_human_bound)
     os << "  " << std::setw(6) << p.human_bound << std::setw(12) << text(p.min_budget)
        << text(p.coop_value) << "\n";
+  if (a.bound_stable) os << "  (the same for every larger K: the values stopped changing)\n";
   os << "by budget B (regret strategy):\n";
   if (a.by_budget.empty())
     os << "  none (no winning strategy, so no budget)\n";

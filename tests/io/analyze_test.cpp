@@ -52,9 +52,15 @@ void check(const std::string& rel, std::uint32_t max_k) {
     EXPECT_EQ(p.min_budget, independent(sc, Objective::minmax, p.human_bound)) << "K " << i;
     EXPECT_EQ(p.coop_value, independent(sc, Objective::coop, p.human_bound)) << "K " << i;
   }
-  // It stops only at max_k or right after the first lost K.
+  // It stops only at max_k, right after the first lost K, or when the values stopped
+  // changing — and then every larger K solves to the same values.
   const auto& last = a.by_human_bound.back();
-  EXPECT_TRUE(last.human_bound == max_k || last.min_budget == quasar::dd::kInf);
+  EXPECT_TRUE(last.human_bound == max_k || last.min_budget == quasar::dd::kInf || a.bound_stable);
+  if (a.bound_stable)
+    for (std::uint32_t k = last.human_bound + 1; k <= max_k; ++k) {
+      EXPECT_EQ(last.min_budget, independent(sc, Objective::minmax, k)) << "K " << k;
+      EXPECT_EQ(last.coop_value, independent(sc, Objective::coop, k)) << "K " << k;
+    }
   for (std::size_t i = 0; i + 1 < a.by_human_bound.size(); ++i)
     EXPECT_NE(a.by_human_bound[i].min_budget, quasar::dd::kInf);
   EXPECT_EQ(a.min_budget, independent(sc, Objective::minmax, sc.human_bound));
@@ -81,6 +87,8 @@ TEST(Analyze, EveryPointEqualsAnIndependentSolve) {
   check("tests/games/minmax-2.json", 3);
   check("explain/blockable.json", 3);
   check("explain/loop.json", 2);
+  check("explain/blocked-order.json", 6);
+  check("tests/bounded/qual-1.json", 4);  // the alternating turn model
 }
 
 TEST(Analyze, KnownValues) {

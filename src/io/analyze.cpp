@@ -53,6 +53,8 @@ Analysis analyze(const Scenario& scenario, const AnalyzeOptions& o) {
   Analysis a;
   Scenario base = scenario;
   if (base.objective == synth::Objective::regret) base.objective = synth::Objective::minmax;
+  // A regret scenario's algorithm (fast) has no min-max / coop meaning: use the default.
+  if (base.algorithm == Algorithm::fast) base.algorithm = Algorithm::vi;
   {
     // Every K on one game: the scenario's world without an intervention counter (the
     // pipeline with K = 0 gives the arena and the DFA; any turn model accepts K = 0).
@@ -81,11 +83,16 @@ Analysis analyze(const Scenario& scenario, const AnalyzeOptions& o) {
     choice.budget = scenario.budget;
     if (!scenario.reg_factor.empty()) choice.factor = synth::parse_reg_factor(scenario.reg_factor);
     a.default_budget = synth::resolve_budget(a.min_budget, choice);
+    // The floor is taken as the regret at B_max = max(2 x min budget, default B); the sweep
+    // walks up from the min budget and stops once it is there (past the default budget),
+    // then shows B_max itself.
     const std::int64_t top = std::max<std::int64_t>(2 * a.min_budget, *a.default_budget);
-    for (std::int64_t b = a.min_budget; b <= top; ++b) {
+    const dd::Value floor = regret_at(base, top, o.deadline);
+    for (std::int64_t b = a.min_budget; b < top; ++b) {
       a.by_budget.push_back({b, regret_at(base, b, o.deadline)});
-      if (a.by_budget.back().regret == 0) break;
+      if (a.by_budget.back().regret == floor && b >= *a.default_budget) break;
     }
+    a.by_budget.push_back({top, floor});
   }
   const std::vector<std::string> parts = top_level_conjuncts(scenario.task);
   if (parts.size() > 1)

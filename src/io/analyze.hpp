@@ -48,9 +48,10 @@ struct Analysis {
 
 /// by_human_bound: K = 0 … max_human_bound, stopping after the first K with no winning
 /// strategy (a stronger human cannot do less) or at the first K whose value functions equal
-/// those of K − 1 (then every larger K gives the same values). by_budget: B from the scenario's min
-/// budget up, until the regret is 0 or B = max(2 × min budget, default B); empty when the game is
-/// lost. by_goal: each top-level conjunct alone, then the whole task. Regret points use
+/// those of K − 1 (then every larger K gives the same values). by_budget: B from the
+/// scenario's min budget up, until the regret equals its value at B_max = max(2 × min
+/// budget, default B) and B ≥ the default B, then B_max; empty when the game is lost.
+/// by_goal: each top-level conjunct alone, then the whole task. Regret points use
 /// the explicit fast algorithm; the others the scenario's engine.
 Analysis analyze(const Scenario& scenario, const AnalyzeOptions& options = {});
 

@@ -15,7 +15,7 @@ using game::ProductGame;
 using Values = std::vector<dd::Value>;
 
 struct Shape {
-  std::vector<std::uint32_t> owner;                   ///< state of each choice
+  std::vector<std::uint32_t> owner;                    ///< state of each choice
   std::vector<std::uint32_t> pass_begin, pass_choice;  ///< choices whose pass enters a state
 };
 

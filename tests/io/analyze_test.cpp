@@ -87,8 +87,10 @@ TEST(Analyze, EveryPointEqualsAnIndependentSolve) {
   check("tests/games/minmax-2.json", 3);
   check("explain/blockable.json", 3);
   check("explain/loop.json", 2);
+#if !defined(__SANITIZE_ADDRESS__)  // about 15 s of CPU in the release build
   check("explain/blocked-order.json", 6);
   check("tests/bounded/qual-1.json", 4);  // the alternating turn model
+#endif
 }
 
 TEST(Analyze, KnownValues) {
@@ -111,6 +113,22 @@ TEST(Analyze, KnownValues) {
   EXPECT_EQ(j["by_human_bound"][0]["coop_value"], 4);
   EXPECT_EQ(j["by_budget"], nlohmann::json::array());
   EXPECT_EQ(j["by_goal"][0]["goal"], "F p00");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Analyze, RegretScenarioWithTheFastAlgorithm) {
+  // The shipped regret scenarios say "algorithm": "fast", which only regret has.
+  auto sc = scenario("tests/games/minmax-2.json");
+  sc.objective = Objective::regret;
+  sc.algorithm = io::Algorithm::fast;
+  const io::Analysis a = io::analyze(sc, {1, {}});
+  ASSERT_EQ(a.by_human_bound.size(), 2u);
+  EXPECT_EQ(a.by_human_bound[1].min_budget, 9);
+  EXPECT_EQ(a.min_budget, 9);
+  EXPECT_FALSE(a.by_budget.empty());
 }
 
 }  // namespace

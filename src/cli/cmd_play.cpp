@@ -75,6 +75,7 @@ class TextIo : public play::PlayIo {
            << play::value_text(resp[i].value) << "]\n";
     prompt_ = "human response (1-" + std::to_string(resp.size()) + ", u, q, ?, a)> ";
     n_ = resp.size();
+    resp_.assign(resp.begin(), resp.end());
   }
   void notice(Notice kind, std::string_view detail) override {
     switch (kind) {
@@ -86,6 +87,7 @@ class TextIo : public play::PlayIo {
         out_ << "   commands: a number from the list; p = pass (human turn); u = undo the last "
                 "step; q = quit; a = show every robot action with its value; ? = this help"
              << (detail == "robot" ? "; Enter = the robot's default choice" : "") << "\n";
+        if (detail == "human") explain_responses();
         break;
       case Notice::undone:
         out_ << "   undone: back to step " << (std::stoul(std::string(detail)) + 1) << "\n";
@@ -94,6 +96,17 @@ class TextIo : public play::PlayIo {
         out_ << "   nothing to undo\n";
         break;
     }
+  }
+  /// Which of the listed responses matter (raise the robot's value over passing).
+  void explain_responses() {
+    const auto fx = play::response_effects(resp_);
+    out_ << "   which responses matter (raise the robot's value over passing):\n";
+    for (std::size_t i = 0; i < resp_.size(); ++i)
+      out_ << "   " << (i + 1) << ") " << op(resp_[i].op) << ": "
+           << (!fx[i].matters         ? std::string("does not matter")
+               : fx[i].by == dd::kInf ? std::string("matters: the robot can no longer win")
+                                      : "matters: +" + std::to_string(fx[i].by))
+           << "\n";
   }
   std::optional<std::string> read_line() override {
     out_ << prompt_ << std::flush;
@@ -114,6 +127,7 @@ class TextIo : public play::PlayIo {
   bool echo_;
   std::string prompt_ = "> ";
   std::size_t n_ = 0;
+  std::vector<play::HumanOption> resp_;  ///< the responses listed at the last human turn
 };
 
 int run_play(const PlayArgs& a, CLI::App* app) {

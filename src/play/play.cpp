@@ -260,6 +260,21 @@ std::optional<dd::Value> Play::play_regret() const {
   return p.u - std::min<dd::Value>(p.u, p.b);
 }
 
+std::vector<ResponseEffect> response_effects(std::span<const HumanOption> responses) {
+  std::vector<ResponseEffect> out(responses.size());
+  if (responses.empty()) return out;
+  dd::Value base = responses.front().value;
+  for (const auto& r : responses) base = std::min(base, r.value);
+  for (const auto& r : responses)
+    if (r.op == game::kNoMove) base = r.value;
+  for (std::size_t i = 0; i < responses.size(); ++i) {
+    const dd::Value v = responses[i].value;
+    out[i].matters = v > base;
+    out[i].by = !out[i].matters ? 0 : v == dd::kInf ? dd::kInf : v - base;
+  }
+  return out;
+}
+
 std::string value_text(dd::Value v) {
   return v == dd::kInf ? "inf" : std::to_string(v);
 }

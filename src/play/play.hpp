@@ -160,6 +160,15 @@ Play play_interactive(const StrategyModel& model, PlayIo& io, const PlayOptions&
 Play autoplay(const StrategyModel& model, HumanPolicy policy, std::uint64_t seed = 0,
               std::uint32_t max_steps = 1000);
 
+/// Whether a human response matters: it raises the strategy's value above what passing
+/// leads to (min-max: the robot's worst case), and by how much (kInf: the robot then
+/// loses). Without a pass among the responses, against the lowest response.
+struct ResponseEffect {
+  bool matters = false;
+  dd::Value by = 0;
+};
+std::vector<ResponseEffect> response_effects(std::span<const HumanOption> responses);
+
 /// Text of a value: "inf" for kInf.
 std::string value_text(dd::Value v);
 

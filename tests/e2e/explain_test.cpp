@@ -204,3 +204,22 @@ TEST(AnalyzeCli, JsonAndTable) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace quasar_e2e;
+
+TEST(PlayCli, QuestionMarkSaysWhichResponsesMatter) {
+  Dir d;
+  const std::string script = d / "s.txt";
+  std::ofstream(script) << "?\nq\n";
+  // loop.json's cooperative play: the robot heads for b0; passing leaves 3 to go, moving
+  // b0 away 4 (one more transit).
+  const Result r =
+      run({"play", src("examples/explain/loop.json"), "--objective", "coop", "--script", script});
+  EXPECT_NE(r.out.find("which responses matter"), std::string::npos) << r.out << r.err;
+  EXPECT_NE(r.out.find("1) pass: does not matter"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2) human-move(b0,l6,l7): matters: +1"), std::string::npos) << r.out;
+}
+
+}  // namespace

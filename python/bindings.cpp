@@ -186,6 +186,7 @@ PYBIND11_MODULE(_quasar, m) {
       .def("dfa_step", &R::dfa_step, py::arg("dfa"), py::arg("atoms"))
       .def("dfa_initial", &R::dfa_initial)
       .def("strategy_json", &R::strategy_json, nogil)
+      .def("explanation_json", &R::explanation_json, py::arg("conjuncts"), nogil)
       .def("rollout_json", &R::rollout_json, py::arg("policy"), py::arg("seed"),
            py::arg("max_steps"), nogil)
       .def("play_json", &R::play_json, py::arg("policy"), py::arg("seed"), py::arg("max_steps"),
@@ -194,6 +195,8 @@ PYBIND11_MODULE(_quasar, m) {
            nogil)
       .def("prism_model", &R::prism_model, nogil);
 
+  m.def("analyze_json", &quasar::analyze_json, py::arg("problem"), py::arg("options"),
+        py::arg("max_human_bound"), nogil, "What if: one solve per point (GIL released).");
   m.def("solve", &quasar::solve, py::arg("problem"), py::arg("options"), nogil,
         "Solve a problem (the GIL is released while it runs).");
 

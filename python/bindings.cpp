@@ -163,6 +163,7 @@ PYBIND11_MODULE(_quasar, m) {
       .def("value", &R::value)
       .def("iterations", &R::iterations)
       .def("json", &R::json, nogil)
+      .def("warnings", &R::warnings)
       .def("objective", &R::objective)
       // Regret strategies have memory (u, b); the other objectives take none.
       .def(

@@ -17,6 +17,8 @@ documented in docs/formats.md.
 """
 
 import json as _json
+import math as _math
+import operator as _operator
 
 from . import _quasar
 from ._quasar import (Error, FileError, InputError, InternalError, MemoryLimitError,
@@ -39,6 +41,34 @@ def _strings(name, value):
         if not isinstance(v, str):
             raise TypeError(f"{name} must contain strings, not {type(v).__name__}")
     return out
+
+
+def _integer(name, value):
+    """An int (or an object with __index__), never a float truncated: 2.7 is a TypeError."""
+    if isinstance(value, bool):
+        raise TypeError(f"{name} must be an integer, not bool")
+    try:
+        return _operator.index(value)
+    except TypeError:
+        raise TypeError(f"{name} must be an integer, not {type(value).__name__} "
+                        f"({value!r})") from None
+
+
+def _path(name, value):
+    """A file path as text; a NUL would cut it short in C, so it is refused here."""
+    text = str(value)
+    if "\0" in text:
+        raise ValueError(f"{name}: the path contains a NUL character")
+    return text
+
+
+def _timeout(value):
+    """Seconds, as every subcommand reads --timeout: finite and > 0 (above 1e9 = no practical
+    limit); 0, negatives, NaN and infinity are ValueError."""
+    t = float(value)
+    if not (t > 0) or _math.isinf(t):
+        raise ValueError(f"timeout must be a finite number of seconds > 0, not {value!r}")
+    return t
 
 
 def _mapping(name, value, kind):
@@ -67,8 +97,11 @@ def solve(scenario=None, *, domain=None, problem=None, task=None, aliases=None,
     """
     p = _quasar.Problem()
     if scenario is not None:
-        p.scenario = str(scenario)
-    for key, val in (("domain", domain), ("problem", problem), ("task", task), ("turns", turns)):
+        p.scenario = _path("scenario", scenario)
+    for key, val in (("domain", domain), ("problem", problem)):
+        if val is not None:
+            setattr(p, key, _path(key, val))
+    for key, val in (("task", task), ("turns", turns)):
         if val is not None:
             setattr(p, key, str(val))
     if aliases is not None:
@@ -82,7 +115,7 @@ def solve(scenario=None, *, domain=None, problem=None, task=None, aliases=None,
     if weight is not None:
         p.weight = float(weight)
     if human_bound is not None:
-        p.human_bound = int(human_bound)
+        p.human_bound = _integer("human_bound", human_bound)
     if human_prefixes is not None:
         p.human_prefixes = _strings("human_prefixes", human_prefixes)
     if human_actions is not None:
@@ -96,13 +129,11 @@ def solve(scenario=None, *, domain=None, problem=None, task=None, aliases=None,
         if val is not None:
             setattr(o, key, str(val))
     if timeout is not None:
-        if timeout <= 0:
-            raise ValueError("timeout must be positive (seconds)")
-        o.timeout_s = float(timeout)
-    o.node_limit = int(node_limit)
+        o.timeout_s = _timeout(timeout)
+    o.node_limit = _integer("node_limit", node_limit)
     o.verify = bool(verify)
     if budget is not None:
-        o.budget = int(budget)
+        o.budget = _integer("budget", budget)
     if reg_factor is not None:
         o.reg_factor = str(reg_factor)
     o.count_graphs = bool(count_graphs)
@@ -141,7 +172,7 @@ class Result:
     def rollout(self, policy="adversarial", seed=0, max_steps=1000):
         """A play of the strategy against a human policy (one of POLICIES), as a dict in
         the "quasar-rollout/1" format."""
-        return _json.loads(self._core.rollout_json(str(policy), int(seed), int(max_steps)))
+        return _json.loads(self._core.rollout_json(str(policy), _integer("seed", seed), _integer("max_steps", max_steps)))
 
     def rollouts(self, policies=POLICIES, seed=0, max_steps=1000):
         """{policy: rollout} for several human policies."""
@@ -150,16 +181,16 @@ class Result:
     def play(self, policy="adversarial", seed=0, max_steps=1000):
         """The same play in the format the viewer reads ("quasar-play/1": what
         `quasar play --record` writes and `quasar view` turns into a replay page), as a dict."""
-        return _json.loads(self._core.play_json(str(policy), int(seed), int(max_steps)))
+        return _json.loads(self._core.play_json(str(policy), _integer("seed", seed), _integer("max_steps", max_steps)))
 
     def write_play(self, path, policy="adversarial", seed=0, max_steps=1000):
         """Writes that play to `path` as JSON (for `quasar view PATH`), or, when `path` ends
         in .html, its self-contained replay page."""
         path = str(path)
         if path.endswith(".html"):
-            text = self._core.play_html(str(policy), int(seed), int(max_steps))
+            text = self._core.play_html(str(policy), _integer("seed", seed), _integer("max_steps", max_steps))
         else:
-            text = self._core.play_json(str(policy), int(seed), int(max_steps)) + "\n"
+            text = self._core.play_json(str(policy), _integer("seed", seed), _integer("max_steps", max_steps)) + "\n"
         with open(path, "w", encoding="utf-8") as f:
             f.write(text)
 
@@ -241,5 +272,5 @@ def dfa(formula, backend="native", timeout=None):
     """Translate an LTLf formula (finite non-empty traces) into its minimal DFA."""
     if not isinstance(formula, str):
         raise TypeError("formula must be a string")
-    t = 0.0 if timeout is None else float(timeout)
+    t = 0.0 if timeout is None else _timeout(timeout)
     return Dfa(_quasar.dfa(formula, str(backend), t), formula)

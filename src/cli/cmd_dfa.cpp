@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/resources.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/limits.hpp"
@@ -29,10 +30,10 @@ struct DfaArgs {
   std::string empty_trace = "reject";
   bool hoa = false, dot = false, dot_ltlf2dfa = false, stats = false, json = false;
   bool weak_x = false, direct = false;
-  double timeout = 0;
+  LimitArgs limits;
 };
 
-int run_dfa(const DfaArgs& a) {
+int run_dfa(const DfaArgs& a, const CLI::App& app) {
   std::string text = a.formula;
   std::string source = "<formula>";
   if (!a.file.empty()) {
@@ -44,6 +45,7 @@ int run_dfa(const DfaArgs& a) {
   if (!a.file.empty() && !a.formula.empty())
     throw Error(ErrorKind::usage, "give either a FORMULA or --file, not both");
 
+  const Deadline deadline = apply_limits(a.limits, app);
   const auto t0 = std::chrono::steady_clock::now();
   ltlf::FormulaStore store;
   ltlf::ParseOptions po;
@@ -59,7 +61,7 @@ int run_dfa(const DfaArgs& a) {
   opt.empty_trace = ltlf::parse_empty_trace(a.empty_trace);
   opt.compositional = !a.direct;
   opt.mona_path = a.mona;
-  if (a.timeout > 0) opt.deadline = Deadline::after_seconds(a.timeout);
+  opt.deadline = deadline;
   const ltlf::Dfa dfa = ltlf::translate(store, f, mgr, opt);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -135,13 +137,13 @@ Command register_dfa(CLI::App& root) {
   app->add_flag(
       "--direct", args->direct,
       "native: one progression over the whole formula instead of composing its Boolean structure");
-  app->add_option("--timeout", args->timeout, "give up after this many seconds (0 = no limit)");
+  add_limit_options(app, args->limits, false);
   app->add_option("--empty-trace", args->empty_trace,
                   "reject (default): the empty trace is never accepted | accept: the initial "
                   "state accepts iff the formula holds on the empty trace, as LTLf2DFA/MONA "
                   "count it (G(a): 2 states)")
       ->check(CLI::IsMember({"accept", "reject"}));
-  return Command{app, [args] { return run_dfa(*args); }};
+  return Command{app, [args, app] { return run_dfa(*args, *app); }};
 }
 
 }  // namespace quasar::cli

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/resources.hpp"
 #include "cli/world_options.hpp"
 #include "common/error.hpp"
 #include "io/pipeline.hpp"
@@ -20,7 +21,7 @@ struct ExportArgs {
   WorldArgs world;
   std::string format = "prism";
   std::string out;
-  double timeout = 0;
+  LimitArgs limits;
 };
 
 int run_export(const ExportArgs& a, CLI::App* app) {
@@ -31,13 +32,12 @@ int run_export(const ExportArgs& a, CLI::App* app) {
   sc.engine = synth::Engine::explicit_state;
   sc.algorithm = io::Algorithm::dijkstra;
   sc.product = "reachable";
-  if (app->count("--timeout") && a.timeout <= 0)
-    throw Error(ErrorKind::usage, "--timeout must be positive");
   io::RunOptions ro;
-  if (a.timeout > 0) ro.deadline = Deadline::after_seconds(a.timeout);
+  ro.deadline = apply_limits(a.limits, *app);
   ro.verify = false;
   ro.need_explicit_game = true;
   const std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
+  print_warnings(io::world_warnings(r->arena));
   const std::string text = io::prism_model(*r);
   ro.deadline.check("export");
   if (a.out.empty() || a.out == "-") {
@@ -62,7 +62,7 @@ Command register_export(CLI::App& root) {
   app->add_option("--format", args->format, "prism (PRISM-games 3.2 smg model; default)")
       ->check(CLI::IsMember({"prism"}));
   app->add_option("--out", args->out, "Output file (default: stdout); written atomically");
-  app->add_option("--timeout", args->timeout, "Time limit in seconds");
+  add_limit_options(app, args->limits, false);
   return Command{app, [args, app] { return run_export(*args, app); }};
 }
 

@@ -32,8 +32,7 @@ namespace {
 struct GameArgs {
   WorldArgs world;
   bool json = false;
-  std::uint64_t memory_limit_mb = 0;
-  double timeout = 0;
+  LimitArgs limits;
   std::uint64_t max_states = 0;
 };
 
@@ -52,9 +51,8 @@ class Stopwatch {
 
 int run_game(const GameArgs& a, CLI::App* app) {
   const io::Scenario sc = world_scenario(a.world, *app, TaskUse::optional);
-  apply_memory_limit(a.memory_limit_mb);
   game::ExploreOptions eo;
-  if (a.timeout > 0) eo.deadline = Deadline::after_seconds(a.timeout);
+  eo.deadline = apply_limits(a.limits, *app);
   eo.max_states = a.max_states;
   const std::string& domain = sc.domain;
 
@@ -67,7 +65,9 @@ int run_game(const GameArgs& a, CLI::App* app) {
     total += t;
   };
 
-  game::Arena arena = io::load_world(sc);
+  game::Arena arena = io::load_world(sc, eo.deadline);
+  const std::vector<std::string> warnings = io::world_warnings(arena);
+  print_warnings(warnings);  // on stderr under --json too, as every subcommand does
   phase("translate");
   game::ExplicitGame g = game::explore(arena, eo);
   phase("explore");
@@ -134,7 +134,7 @@ int run_game(const GameArgs& a, CLI::App* app) {
     } else {
       j["product"] = nullptr;
     }
-    j["warnings"] = arena.task.warnings;
+    j["warnings"] = warnings;
     nlohmann::json t = times;
     t["total"] = total;
     j["time_s"] = t;
@@ -148,7 +148,6 @@ int run_game(const GameArgs& a, CLI::App* app) {
     for (const auto& [k, v] : m) s += (s.empty() ? "" : ", ") + k + " " + std::to_string(v);
     return s;
   };
-  for (const auto& w : arena.task.warnings) std::cerr << "quasar: warning: " << w << '\n';
   std::cout << "domain            " << domain << '\n'
             << "problem           " << sc.problem << '\n'
             << "turn model        " << game::turn_model_name(arena.turns);
@@ -206,9 +205,10 @@ Command register_game(CLI::App& root) {
       "Build the robot-vs-human game (and its product with a task's DFA); print sizes and times");
   add_world_options(app, args->world, TaskUse::optional);
   app->add_flag("--json", args->json, "One JSON object on stdout");
-  app->add_option("--timeout", args->timeout, "Time limit in seconds");
-  app->add_option("--max-states", args->max_states, "Stop beyond this many game/product states");
-  add_memory_limit_option(app, args->memory_limit_mb);
+  app->add_option("--max-states", args->max_states,
+                  "Stop (exit 1) beyond this many game/product states (an integer >= 1)")
+      ->check(integer_range(1, UINT64_MAX));
+  add_limit_options(app, args->limits, false);
   return Command{app, [args, app]() { return run_game(*args, app); }};
 }
 

@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
+#include "cli/resources.hpp"
 #include "cli/world_options.hpp"
 #include "common/error.hpp"
 #include "io/pipeline.hpp"
@@ -27,8 +28,7 @@ struct PlayArgs {
   std::string script, record, html;
   bool choose_robot = false;
   std::uint32_t max_steps = 1000;
-  double timeout = 0;
-  std::uint64_t node_limit = 0;
+  LimitArgs limits;
 };
 
 /// Renders the loop's events on `out` and reads lines from `in`; lines read from a script
@@ -119,21 +119,20 @@ class TextIo : public play::PlayIo {
 int run_play(const PlayArgs& a, CLI::App* app) {
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   apply_solver_options(a.solver, *app, sc);
-  if (app->count("--timeout") && a.timeout <= 0)
-    throw Error(ErrorKind::usage, "--timeout must be positive");
   std::ifstream script;
   if (!a.script.empty()) {
     script.open(a.script);
     if (!script) throw Error(ErrorKind::io, "cannot read script '" + a.script + "'");
   }
   io::RunOptions ro;
-  if (app->count("--timeout")) ro.deadline = Deadline::after_seconds(a.timeout);
-  ro.node_limit = a.node_limit;
+  ro.deadline = apply_limits(a.limits, *app);
+  ro.node_limit = a.limits.node_limit;
   ro.verify = false;
   ro.need_explicit_game = true;
   StderrProgress progress;
   ro.progress = &progress;
   std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
+  print_warnings(io::world_warnings(r->arena));
   std::cout << (sc.name.empty() ? std::string("quasar play") : sc.name) << "\n"
             << "task " << sc.task << "; objective " << io::to_string(sc.objective);
   if (r->regret) {
@@ -192,10 +191,9 @@ Command register_play(CLI::App& root) {
                 "Pick the robot's actions too (Enter = the strategy's choice)");
   app->add_option("--record", args->record, "Write the play as JSON (what quasar view reads)");
   app->add_option("--html", args->html, "Write the replay page of the play");
-  app->add_option("--max-steps", args->max_steps, "Stop after this many steps (default 1000)");
-  app->add_option("--timeout", args->timeout, "Time limit for solving, in seconds");
-  app->add_option("--node-limit", args->node_limit,
-                  "Decision-diagram node limit (symbolic engine)");
+  app->add_option("--max-steps", args->max_steps, "Stop after this many steps (default 1000)")
+      ->check(integer_range(0, UINT32_MAX));
+  add_limit_options(app, args->limits, true);
   return Command{app, [args, app] { return run_play(*args, app); }};
 }
 

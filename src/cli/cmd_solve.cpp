@@ -37,9 +37,7 @@ struct SolveArgs {
   std::string rollout, html;
   std::uint64_t seed = 0;
   bool json = false, verify = false, all_optimal = false, explain = false;
-  double timeout = 0;
-  std::uint64_t node_limit = 0;
-  std::uint64_t memory_limit_mb = 0;
+  LimitArgs limits;
   std::uint32_t max_steps = 1000;
   std::int64_t budget = 0;
   std::string reg_factor;
@@ -73,7 +71,8 @@ std::string replay_html(const SolveArgs& a, const io::RunResult& r,
 
 /// Output of `solve --objective regret` (the pipeline has run).
 int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
-                  const std::optional<play::HumanPolicy>& policy, const Deadline& deadline) {
+                  const std::optional<play::HumanPolicy>& policy, const Deadline& deadline,
+                  const std::vector<std::string>& notes) {
   const synth::RegretSolution& sol = *r.regret;
   const synth::RegretReport& rep = sol.report();
   const bool win = rep.min_budget != dd::kInf;
@@ -96,6 +95,7 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
   const auto& check = r.regret_check;
   if (a.json) {
     nlohmann::json j = io::result_json(r);
+    for (const auto& n : notes) j["warnings"].push_back(n);
     if (roll) j["rollout"] = io::regret_rollout_json(r.arena, *r.game, *roll, *policy, a.seed);
     j["memory_mb"] = peak_memory_mb();
     std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
@@ -149,6 +149,27 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
   return win ? 0 : 2;
 }
 
+/// The regret-only flags: an error where they would change nothing the user asked for, a
+/// warning (in `notes`) where they are merely redundant.
+void check_regret_flags(const SolveArgs& a, const CLI::App& app, const io::Scenario& sc,
+                        std::vector<std::string>& notes) {
+  const bool regret = sc.objective == synth::Objective::regret;
+  if (app.count("--count-graphs") > 0) {
+    if (!regret)
+      throw Error(ErrorKind::usage, "--count-graphs counts the regret graphs (--objective regret)");
+    if (sc.algorithm != io::Algorithm::fast)
+      notes.push_back("--count-graphs is redundant with --algorithm " +
+                      std::string(io::to_string(sc.algorithm)) + " (it always counts G^u / G^br)");
+  }
+  if (app.count("--utility-zero-code") > 0 &&
+      !(regret && sc.engine == synth::Engine::symbolic && sc.algorithm == io::Algorithm::vi))
+    throw Error(ErrorKind::usage,
+                "--utility-zero-code applies to --objective regret --engine symbolic only "
+                "(it reproduces the symbolic engine's iteration count)");
+  if (app.count("--reg-factor") > 0 && a.reg_factor.empty())
+    throw Error(ErrorKind::usage, "--reg-factor: empty value (give a decimal >= 1, e.g. 1.25)");
+}
+
 int run_solve(const SolveArgs& a, CLI::App* app) {
   auto given = [&](const char* name) { return app->count(name) > 0; };
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
@@ -157,6 +178,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
   if (given("--budget")) {
     sc.budget = a.budget;
+    sc.budget_name = "--budget";
     sc.reg_factor.clear();  // the flag overrides the scenario's choice
   }
   if (given("--reg-factor")) {
@@ -165,8 +187,6 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   }
   std::optional<play::HumanPolicy> policy;
   if (!a.rollout.empty()) policy = play::parse_policy(a.rollout);
-  if (given("--timeout") && a.timeout <= 0)
-    throw Error(ErrorKind::usage, "--timeout must be positive");
   // Options that cannot apply are errors when the user expects them to change the result,
   // warnings when they only shape output that this run does not print.
   if (given("--node-limit") && sc.engine != synth::Engine::symbolic)
@@ -174,22 +194,23 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
                 "--node-limit bounds decision diagrams: it applies to --engine symbolic only");
   if (given("--all-optimal") && !a.verify)
     throw Error(ErrorKind::usage, "--all-optimal is a --verify setting (add --verify)");
+  std::vector<std::string> notes;  // option warnings: printed now, listed under --json
   if (given("--seed") && !(policy && *policy == play::HumanPolicy::random))
-    std::cerr << "quasar: warning: --seed is ignored (it seeds --rollout random)\n";
-  if (given("--max-steps") && !policy)
-    std::cerr << "quasar: warning: --max-steps is ignored without --rollout\n";
+    notes.push_back("--seed is ignored (it seeds --rollout random)");
+  if (given("--max-steps") && !policy) notes.push_back("--max-steps is ignored without --rollout");
   if (given("--dot-max-states") &&
       std::none_of(a.out.strategy_out.begin(), a.out.strategy_out.end(),
                    [](const std::string& p) { return p.size() > 4 && p.ends_with(".dot"); }))
-    std::cerr << "quasar: warning: --dot-max-states is ignored without a .dot --strategy-out\n";
+    notes.push_back("--dot-max-states is ignored without a .dot --strategy-out");
+  check_regret_flags(a, *app, sc, notes);
+  print_warnings(notes);
   check_outputs(a.out);
   if (a.explain && sc.objective != synth::Objective::minmax)
     throw Error(ErrorKind::usage, "--explain explains min-max values (--objective minmax)");
 
-  apply_memory_limit(a.memory_limit_mb);
   io::RunOptions ro;
-  if (given("--timeout")) ro.deadline = Deadline::after_seconds(a.timeout);
-  ro.node_limit = a.node_limit;
+  ro.deadline = apply_limits(a.limits, *app);
+  ro.node_limit = a.limits.node_limit;
   ro.verify = a.verify;
   ro.all_optimal = a.all_optimal;
   ro.need_explicit_game =
@@ -199,7 +220,8 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   StderrProgress progress;
   ro.progress = &progress;
   std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
-  if (r->regret) return report_regret(a, sc, *r, policy, ro.deadline);
+  print_warnings(io::world_warnings(r->arena));
+  if (r->regret) return report_regret(a, sc, *r, policy, ro.deadline, notes);
   const synth::Solution& sol = *r->solution;
   const bool win = r->winning();
   const auto stats = sol.stats();
@@ -230,6 +252,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
 
   if (a.json) {
     nlohmann::json j = io::result_json(*r);
+    for (const auto& n : notes) j["warnings"].push_back(n);
     if (roll) j["rollout"] = io::rollout_json(r->arena, *r->game, *roll, *policy, a.seed);
     if (lost) j["counter_play"] = counter_play_json(*r, lost->play);
     if (worst) {
@@ -314,8 +337,9 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   }
   for (const auto& f : written.failed) std::cerr << "quasar: " << f << "\n";
   if (unfinished)
-    std::cerr << "quasar: the " << play::to_string(*policy) << " play did not finish the task "
-              << "within " << a.max_steps << " steps (" << roll->end << ")"
+    std::cerr << "quasar: the " << play::to_string(*policy) << " play did not finish the task"
+              << (roll->cycled ? "" : " within " + std::to_string(a.max_steps) + " steps") << " ("
+              << roll->end << ")"
               << (sc.objective == synth::Objective::coop
                       ? "; a cooperative strategy finishes only with a helping human"
                       : "")
@@ -347,8 +371,10 @@ Command register_solve(CLI::App& root) {
   app->add_option("--html", args->html,
                   "Write the replay page (HTML) of a rollout (--rollout policy, default "
                   "adversarial)");
-  app->add_option("--seed", args->seed, "Seed for --rollout random");
-  app->add_option("--max-steps", args->max_steps, "Rollout length limit (default 1000)");
+  app->add_option("--seed", args->seed, "Seed for --rollout random")
+      ->check(integer_range(0, UINT64_MAX));
+  app->add_option("--max-steps", args->max_steps, "Rollout length limit (default 1000)")
+      ->check(integer_range(0, UINT32_MAX));
   app->add_flag("--json", args->json, "One JSON object on stdout");
   app->add_flag("--explain", args->explain,
                 "Min-max: print the worst-case play and the human moves that raise its cost "
@@ -356,11 +382,10 @@ Command register_solve(CLI::App& root) {
   app->add_flag("--verify", args->verify, "Check the strategy with the independent checker");
   app->add_flag("--all-optimal", args->all_optimal,
                 "Verify every optimal action, not only the chosen one");
-  app->add_option("--timeout", args->timeout, "Time limit in seconds");
-  app->add_option("--node-limit", args->node_limit,
-                  "Decision-diagram node limit (symbolic engine)");
   app->add_option("--budget", args->budget,
-                  "Regret: the budget B every play must stay within (>= the min budget)");
+                  "Regret: the budget B every play must stay within (>= the min budget; at "
+                  "most 2^31-1, the largest any regret engine represents)")
+      ->check(integer_range(0, io::kMaxBudget));
   app->add_option("--reg-factor", args->reg_factor,
                   "Regret: B = ceil(F x min budget), F a decimal >= 1 computed exactly "
                   "(default 1.25; not with --budget)");
@@ -371,7 +396,7 @@ Command register_solve(CLI::App& root) {
                 "Regret, --engine symbolic: reproduce the reference's symbolic cooperative "
                 "iteration count when B + 1 is a power of two (REFERENCE-SEMANTICS 9.4); "
                 "values unchanged");
-  add_memory_limit_option(app, args->memory_limit_mb);
+  add_limit_options(app, args->limits, true);
   return Command{app, [args, app] { return run_solve(*args, app); }};
 }
 

@@ -40,7 +40,12 @@ const char* kind_name(quasar::ErrorKind k) {
 /// internal); the stderr line uses the readable one.
 int report(bool json, quasar::ErrorKind kind, const std::string& what, const std::string& message,
            const std::optional<quasar::SourceLoc>& loc) {
-  std::cerr << "quasar: " << kind_name(kind) << ": " << what << '\n';
+  // "time limit reached during ..." already says what kind it is: do not say it twice.
+  const std::string_view head = kind_name(kind);
+  if (std::string_view(what).starts_with(head))
+    std::cerr << "quasar: " << what << '\n';
+  else
+    std::cerr << "quasar: " << head << ": " << what << '\n';
   if (json) {
     static const char* const keys[] = {"input",        "usage", "node_limit", "time_limit",
                                        "memory_limit", "io",    "internal"};
@@ -70,7 +75,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Exit codes: 0 success (a winning strategy exists), 2 no winning strategy, 3 a printed "
-      "play did not finish within --max-steps, 1 error.");
+      "play did not finish (within --max-steps, or it cycles), 1 error.");
 
   std::vector<quasar::cli::Command> commands;
   // Subcommands register here (one line each): commands.push_back(quasar::cli::register_x(app));

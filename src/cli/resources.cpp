@@ -31,11 +31,43 @@ std::uint64_t address_space_bytes() {
 
 }  // namespace
 
-void add_memory_limit_option(CLI::App* app, std::uint64_t& mb) {
-  app->add_option("--memory-limit", mb,
+CLI::Validator integer_range(std::uint64_t lo, std::uint64_t hi) {
+  const std::string range = std::to_string(lo) + ".." + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const std::string want = "an integer from " + range + " is needed, got '" + text + "'";
+        if (text.empty() || text.size() > 20) return want;
+        std::uint64_t v = 0;
+        for (char c : text) {
+          if (c < '0' || c > '9') return want;
+          if (__builtin_mul_overflow(v, 10, &v) || __builtin_add_overflow(v, c - '0', &v))
+            return want;
+        }
+        return v < lo || v > hi ? want : "";
+      },
+      "INTEGER " + range);
+}
+
+void add_limit_options(CLI::App* app, LimitArgs& a, bool node_limit) {
+  app->add_option("--timeout", a.timeout,
+                  "Time limit in seconds for the whole run (a finite number > 0; above 1e9 = no "
+                  "practical limit): beyond it quasar stops with \"time limit reached\" (exit 1)")
+      ->type_name("SECONDS");
+  app->add_option("--memory-limit", a.memory_limit_mb,
                   "Memory limit in MiB (address space): beyond it quasar stops with \"memory "
                   "limit reached\" (exit 1) and writes no output files")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_range(1, std::uint64_t(1) << 40));
+  if (node_limit)
+    app->add_option("--node-limit", a.node_limit, "Decision-diagram node limit (symbolic engine)")
+        ->check(integer_range(1, UINT64_MAX));
+}
+
+Deadline apply_limits(const LimitArgs& a, const CLI::App& app) {
+  Deadline d;
+  if (app.count("--timeout") > 0)
+    d = Deadline::after_seconds(parse_timeout(a.timeout, "--timeout"));
+  apply_memory_limit(a.memory_limit_mb);
+  return d;
 }
 
 void apply_memory_limit(std::uint64_t mb) {

@@ -5,7 +5,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 
+#include "cli/resources.hpp"
 #include "common/error.hpp"
 #include "game/arena.hpp"
 #include "pddl/pddl.hpp"
@@ -50,9 +52,9 @@ void add_world_options(CLI::App* app, WorldArgs& a, TaskUse task) {
             if (end == text.c_str() || *end != '\0' || errno == ERANGE || !(v >= 1) ||
                 v != std::floor(v))
               return "the weighting factor must be an integer >= 1, got '" + text + "'";
-            if (v >= 9.2e18L || static_cast<long double>(static_cast<double>(v)) != v)
-              return "the weighting factor " + text +
-                     " is not exactly representable (use at most 2^53, or a power of two)";
+            if (v > 9007199254740992.0L)
+              return "the weighting factor must be at most 2^53 (9007199254740992), got '" + text +
+                     "'";
             return "";
           },
           "INTEGER>=1"));
@@ -61,7 +63,8 @@ void add_world_options(CLI::App* app, WorldArgs& a, TaskUse task) {
                   "Static atom added to the problem's :init, e.g. 'top(l2)' (repeatable)");
   app->add_option("--turns", a.turns, "Turn model: reactive (default) | sequential | alternating");
   app->add_option("--human-bound", a.human_bound,
-                  "Bound K on human interventions (a counter in the state)");
+                  "Bound K on human interventions (a counter in the state)")
+      ->check(integer_range(0, UINT32_MAX));
   app->add_option("--human-prefix", a.human_prefixes,
                   "Action-name prefix of human actions (repeatable; default \"human\")");
   app->add_option("--human-action", a.human_actions, "Action name of a human action (repeatable)");
@@ -141,6 +144,10 @@ io::Scenario world_scenario(const WorldArgs& a, const CLI::App& app, TaskUse tas
   // The domain default depends on the turn model, so it is settled after the flags.
   if (sc.domain.empty()) sc.domain = io::default_domain(sc.turns);
   return sc;
+}
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "quasar: warning: " << w << '\n';
 }
 
 void apply_solver_options(const SolverArgs& a, const CLI::App& app, io::Scenario& sc) {

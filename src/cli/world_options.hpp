@@ -46,6 +46,10 @@ void add_solver_options(CLI::App* app, SolverArgs& args);
 /// Throws Error(usage) when the problem (or a required task) is missing.
 io::Scenario world_scenario(const WorldArgs& args, const CLI::App& app, TaskUse task);
 
+/// Prints each warning on stderr as "quasar: warning: ...". Every subcommand that builds a
+/// world prints io::world_warnings of it this way (and lists them under --json).
+void print_warnings(const std::vector<std::string>& warnings);
+
 /// Applies the solver flags given on `app` to `sc` (flags override the file).
 void apply_solver_options(const SolverArgs& args, const CLI::App& app, io::Scenario& sc);
 

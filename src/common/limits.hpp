@@ -3,12 +3,41 @@
 #pragma once
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <string>
 #include <string_view>
 
 #include "common/error.hpp"
 
 namespace quasar {
+
+/// Time limits above this many seconds (about 31.7 years) mean "no practical limit": they
+/// are clamped here, so that no clock arithmetic overflows (1e19 s in nanoseconds does).
+inline constexpr double kMaxTimeoutSeconds = 1e9;
+
+/// The one reading of a time limit, for every subcommand and the Python module: a finite
+/// number of seconds > 0; values above kMaxTimeoutSeconds are clamped to it. NaN,
+/// infinity, zero and negative values are Error(usage) naming `what` (e.g. "--timeout").
+inline double checked_timeout(double seconds, std::string_view what) {
+  if (std::isnan(seconds) || std::isinf(seconds) || seconds <= 0)
+    throw Error(ErrorKind::usage, std::string(what) +
+                                      " must be a finite number of seconds > 0 (values above " +
+                                      "1e9 mean no practical limit)");
+  return seconds > kMaxTimeoutSeconds ? kMaxTimeoutSeconds : seconds;
+}
+
+/// checked_timeout of a decimal number written in `text` (the whole text; "1e10", "0.5").
+inline double parse_timeout(const std::string& text, std::string_view what) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end == text.c_str() || *end != '\0')
+    throw Error(ErrorKind::usage,
+                std::string(what) + " must be a number of seconds, got '" + text + "'");
+  // strtod reads "1e400" as HUGE_VAL (ERANGE): a huge limit, clamped like 1e10.
+  return checked_timeout(v, what);
+}
 
 /// A point in time after which work stops with Error(ErrorKind::time_limit).
 /// Default-constructed = no deadline. Copyable, no shared state.
@@ -17,7 +46,10 @@ class Deadline {
   using Clock = std::chrono::steady_clock;
   Deadline() = default;
   explicit Deadline(Clock::time_point at) : at_(at), set_(true) {}
+  /// `s` is clamped to [0, kMaxTimeoutSeconds] (NaN reads as 0) so the sum cannot overflow.
   static Deadline after_seconds(double s) {
+    if (!(s > 0)) s = 0;
+    if (s > kMaxTimeoutSeconds) s = kMaxTimeoutSeconds;
     return Deadline(Clock::now() +
                     std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)));
   }

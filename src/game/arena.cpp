@@ -100,6 +100,30 @@ std::string describe_rule(const HumanRule& rule) {
   return s.empty() ? "an empty rule" : s;
 }
 
+/// A non-default human rule whose prefix or name matches no action would silently give
+/// every action to the robot (a different game than the user wrote): Error(usage).
+void check_rule_matches(const HumanRule& rule, const std::vector<ActionOwner>& owners) {
+  if (rule.is_default()) return;
+  std::string actions;
+  for (const auto& o : owners) actions += (actions.empty() ? "" : ", ") + o.action;
+  auto fail = [&](const std::string& what) {
+    throw Error(ErrorKind::usage,
+                what + " matches no action of the problem's operators (actions: " + actions + ")");
+  };
+  for (const auto& n : rule.names)
+    if (std::none_of(owners.begin(), owners.end(),
+                     [&](const ActionOwner& o) { return lower(o.action) == lower(n); }))
+      fail("the human action '" + n +
+           "' (--human-action, or the scenario's \"human\": "
+           "{\"names\"})");
+  for (const auto& p : rule.prefixes)
+    if (std::none_of(owners.begin(), owners.end(),
+                     [&](const ActionOwner& o) { return starts_with_ci(o.action, p); }))
+      fail("the human prefix '" + p +
+           "' (--human-prefix, or the scenario's \"human\": "
+           "{\"prefixes\"})");
+}
+
 }  // namespace
 
 Arena make_arena(pddl::Task task, const ArenaOptions& options) {
@@ -144,6 +168,7 @@ Arena make_arena(pddl::Task task, const ArenaOptions& options) {
     }
     if (options.unit_costs) task.operators[i].cost = 1;
   }
+  if (!task.declares_human) check_rule_matches(options.human, arena.owners);
   if (arena.human_ops.empty() && !arena.robot_ops.empty())
     task.warnings.push_back("no action is the human's (" +
                             (task.declares_human ? std::string("the domain's (:human-actions ...)")
@@ -181,6 +206,15 @@ std::pair<std::string, std::string> parse_alias(const std::string& spec) {
 }
 
 void check_alias_name(const std::string& name) {
+  // A formula's unquoted atoms are made of these characters: any other name could only be
+  // written quoted, and "" or "a b" is a typo far more often than intended.
+  const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+  });
+  if (!word)
+    throw Error(ErrorKind::usage, "alias name '" + name +
+                                      "' must be a non-empty word of letters, digits, '_' and "
+                                      "'.' (as a formula's atoms are written)");
   static const char* const keywords[] = {"true", "false", "tt", "ff", "0", "1", "xor",
                                          "U",    "R",     "V",  "W",  "M", "WX"};
   bool is_keyword = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {

@@ -88,7 +88,8 @@ struct ArenaOptions {
 
 /// Splits the task's operators into robot and human ones and records the turn model. When
 /// the domain declares its human actions (Task::declares_human) that declaration decides,
-/// and a non-default options.human is Error(usage). Adds to task.warnings when no operator
+/// and a non-default options.human is Error(usage); otherwise a non-default rule's prefix
+/// or name that matches no action is Error(usage) naming it. Adds to task.warnings when no operator
 /// is the human's and when a human action has a cost (the game never charges the human).
 /// Throws Error(usage) for the alternating model without a bound, and Error(input) when
 /// the task has no robot operator.
@@ -111,7 +112,8 @@ using AliasTable = std::map<std::string, std::string>;
 /// Parses "NAME=ATOM" (as given to --alias); the name is lower-cased (aliases resolve
 /// case-insensitively). Throws Error(usage) when malformed or when NAME is an LTLf keyword.
 std::pair<std::string, std::string> parse_alias(const std::string& spec);
-/// Error(usage) when `name` is an LTLf keyword or operator (true, ff, xor, U, WX, GF, ...):
+/// Error(usage) when `name` is empty, not a word of letters, digits, '_' and '.', or an
+/// LTLf keyword or operator (true, ff, xor, U, WX, GF, ...):
 /// a formula would read it as that, never as the alias.
 void check_alias_name(const std::string& name);
 /// parse_alias(spec) into `table`; Error(usage) when the table already has that name

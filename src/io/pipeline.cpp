@@ -1,6 +1,8 @@
 // The scenario pipeline (see pipeline.hpp).
 #include "io/pipeline.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 
@@ -35,6 +37,15 @@ class Timer {
   std::chrono::steady_clock::time_point start_;
 };
 
+/// Lower case without blanks: "On(b0, l1)" and "on(b0,l1)" name one atom.
+std::string canonical(std::string s) {
+  std::string out;
+  for (char c : s)
+    if (c != ' ' && c != '\t')
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
 }  // namespace
 
 bool RunResult::winning() const {
@@ -51,15 +62,49 @@ double RunResult::total_seconds() const {
 game::AliasTable scenario_aliases(const Scenario& sc, const pddl::Task& task) {
   game::AliasTable al;
   if (sc.alias_pij) al = game::reference_aliases(task);
-  for (const auto& [k, v] : sc.aliases) al[k] = v;
+  for (const auto& [k, v] : sc.aliases) {
+    // Silently redefining one of alias_pij's names would change the task's meaning
+    // without a word: an error (the same definition is harmless).
+    const auto it = al.find(k);
+    if (it != al.end() && canonical(it->second) != canonical(v))
+      throw Error(ErrorKind::usage, "alias '" + k + "=" + v + "' redefines '" + k + "=" +
+                                        it->second +
+                                        "' of alias_pij (--alias-pij); rename the alias or "
+                                        "drop alias_pij");
+    al[k] = v;
+  }
   return al;
+}
+
+namespace {
+
+/// Labels ("labels": {"b0": "A"}) must name objects of the problem: a label for a
+/// misspelt object would silently draw nothing.
+void check_labels(const Scenario& sc, const pddl::Task& task) {
+  for (const auto& [object, label] : sc.labels) {
+    const bool known = std::any_of(task.objects.begin(), task.objects.end(), [&](const auto& o) {
+      return canonical(o.name) == canonical(object);
+    });
+    if (known) continue;
+    std::string names;
+    for (const auto& o : task.objects) names += (names.empty() ? "" : ", ") + o.name;
+    throw Error(
+        ErrorKind::input, SourceLoc{sc.source, 0, 0},
+        "\"labels\": \"" + object + "\" is not an object of the problem (objects: " + names + ")");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> world_warnings(const game::Arena& arena) {
+  return arena.task.warnings;
 }
 
 game::Arena load_world(const Scenario& sc, const Deadline& deadline) {
   game::LoadOptions lo;
   if (sc.weight) {
-    if (*sc.weight < 1 || std::floor(*sc.weight) != *sc.weight)
-      throw Error(ErrorKind::usage, "the weighting factor must be an integer >= 1");
+    if (!valid_weight(*sc.weight))
+      throw Error(ErrorKind::usage, "the weighting factor must be an integer in [1, 2^53]");
     lo.weight = *sc.weight;
   }
   lo.numeric = sc.set;
@@ -70,7 +115,9 @@ game::Arena load_world(const Scenario& sc, const Deadline& deadline) {
   lo.arena.human_bound = sc.human_bound;
   lo.arena.unit_costs = sc.unit_costs;
   lo.translate.deadline = deadline;
-  return game::load_arena(sc.domain, sc.problem, lo);
+  game::Arena arena = game::load_arena(sc.domain, sc.problem, lo);
+  check_labels(sc, arena.task);
+  return arena;
 }
 
 std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& opt) {
@@ -100,6 +147,7 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   if (regret) {
     // Budget options are checked before any work is done.
     rgo.budget.budget = sc.budget;
+    rgo.budget.budget_name = sc.budget_name;
     if (sc.budget && *sc.budget < 0)
       throw Error(ErrorKind::usage, "--budget " + std::to_string(*sc.budget) + " is negative");
     if (!sc.reg_factor.empty()) rgo.budget.factor = synth::parse_reg_factor(sc.reg_factor);

@@ -71,6 +71,11 @@ struct RunResult {
 /// (the pipeline's first phase; `quasar game` uses it alone).
 game::Arena load_world(const Scenario& scenario, const Deadline& deadline = {});
 
+/// The warnings about a world that every subcommand which builds it prints (and puts in
+/// its --json "warnings" list): the translator's (the problem names another domain) and
+/// make_arena's (no action is the human's; a human action has a cost), in order.
+std::vector<std::string> world_warnings(const game::Arena& arena);
+
 /// Runs the whole pipeline. Throws quasar::Error (input/io for bad files or formulas,
 /// time_limit, node_limit, usage for unsupported combinations).
 std::unique_ptr<RunResult> run_pipeline(const Scenario& scenario, const RunOptions& options = {});

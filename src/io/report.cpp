@@ -120,8 +120,9 @@ json regret_result_json(const RunResult& r) {
   return j;
 }
 
-json result_json(const RunResult& r) {
-  if (r.regret) return regret_result_json(r);
+namespace {
+
+json minmax_result_json(const RunResult& r) {
   const synth::Solution& sol = *r.solution;
   const Scenario& sc = r.scenario;
   const bool win = r.winning();
@@ -153,6 +154,14 @@ json result_json(const RunResult& r) {
   json ks = json::object();
   for (const auto& [k, v] : stats) ks[k] = v;
   j["stats"] = ks;
+  return j;
+}
+
+}  // namespace
+
+json result_json(const RunResult& r) {
+  json j = r.regret ? regret_result_json(r) : minmax_result_json(r);
+  j["warnings"] = world_warnings(r.arena);
   return j;
 }
 

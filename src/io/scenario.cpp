@@ -3,18 +3,21 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "common/text.hpp"
 #include "game/arena.hpp"
 #include "io/json_text.hpp"
 #include "synth/regret.hpp"
@@ -143,25 +146,78 @@ namespace {
 
 constexpr int kMaxJsonDepth = 32;
 
-void check_json_depth(const std::string& text, const std::string& source_name) {
-  int depth = 0, line = 1, col = 1;
+/// Where each object key of a JSON text is ("human.prefixes" -> line, column), found by a
+/// scan before the real parse: nlohmann keeps the last of two equal keys and forgets
+/// positions, and a scenario must name file:line:column for a duplicate or unknown key.
+using KeyPositions = std::map<std::string, std::pair<int, int>>;
+
+struct ScanFrame {
+  bool object = false;
+  bool expect_key = false;
+  std::string path;  ///< "" at the top level, "human." inside "human", "x[]." in arrays
+  std::string last_key;
+  std::set<std::string> keys;
+};
+
+/// The key as JSON reads it (escapes decoded); the raw text if it is malformed (the real
+/// parse reports that).
+std::string decode_key(const std::string& raw) {
+  try {
+    return nlohmann::json::parse("\"" + raw + "\"").get<std::string>();
+  } catch (const nlohmann::json::exception&) {
+    return raw;
+  }
+}
+
+KeyPositions scan_json(const std::string& text, const std::string& source_name) {
+  KeyPositions where;
+  std::vector<ScanFrame> stack;
+  int line = 1, col = 1, key_line = 0, key_col = 0;
   bool in_string = false, escaped = false;
+  std::string raw;
   for (char c : text) {
     if (in_string) {
-      if (escaped)
+      if (escaped) {
         escaped = false;
-      else if (c == '\\')
+        raw += c;
+      } else if (c == '\\') {
         escaped = true;
-      else if (c == '"')
+        raw += c;
+      } else if (c == '"') {
         in_string = false;
+        if (!stack.empty() && stack.back().object && stack.back().expect_key) {
+          ScanFrame& f = stack.back();
+          const std::string key = decode_key(raw);
+          if (!f.keys.insert(key).second)
+            throw Error(
+                ErrorKind::input, SourceLoc{source_name, key_line, key_col},
+                "duplicate key \"" + f.path + key + "\" (each key may appear once in an object)");
+          where.emplace(f.path + key, std::make_pair(key_line, key_col));
+          f.last_key = key;
+          f.expect_key = false;
+        }
+      } else {
+        raw += c;
+      }
     } else if (c == '"') {
       in_string = true;
+      raw.clear();
+      key_line = line;
+      key_col = col;
     } else if (c == '[' || c == '{') {
-      if (++depth > kMaxJsonDepth)
+      if (static_cast<int>(stack.size()) + 1 > kMaxJsonDepth)
         throw Error(ErrorKind::input, SourceLoc{source_name, line, col},
                     "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+      ScanFrame f;
+      f.object = c == '{';
+      f.expect_key = f.object;
+      if (!stack.empty())
+        f.path = stack.back().path + (stack.back().object ? stack.back().last_key : "[]") + ".";
+      stack.push_back(std::move(f));
     } else if (c == ']' || c == '}') {
-      --depth;
+      if (!stack.empty()) stack.pop_back();
+    } else if (c == ',' && !stack.empty() && stack.back().object) {
+      stack.back().expect_key = true;
     }
     if (c == '\n') {
       ++line;
@@ -170,6 +226,39 @@ void check_json_depth(const std::string& text, const std::string& source_name) {
       ++col;
     }
   }
+  return where;
+}
+
+/// " (did you mean \"k\"?)" for the closest of `known`, if it is close.
+std::string did_you_mean(const std::string& key, const std::set<std::string>& known) {
+  const std::string* best = nullptr;
+  std::size_t best_d = 0;
+  for (const auto& k : known) {
+    const std::size_t d = edit_distance(key, k);
+    if (!best || d < best_d) {
+      best = &k;
+      best_d = d;
+    }
+  }
+  const std::size_t limit = std::max<std::size_t>(2, key.size() / 3);
+  return best && best_d <= limit ? " (did you mean \"" + *best + "\"?)" : "";
+}
+
+/// Error(input) at the key's position (when the scan found it), else naming the file only.
+[[noreturn]] void bad_key(const std::string& source, const KeyPositions& where,
+                          const std::string& key, const std::string& msg) {
+  const auto it = where.find(key);
+  if (it == where.end()) bad(source, msg);
+  throw Error(ErrorKind::input, SourceLoc{source, it->second.first, it->second.second}, msg);
+}
+
+/// Every key of object `j` (at `path`, "human.") must be one of `known`.
+void check_keys(const json& j, const std::set<std::string>& known, const std::string& path,
+                const std::string& source, const KeyPositions& where) {
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (!known.count(it.key()))
+      bad_key(source, where, path + it.key(),
+              "unknown scenario key \"" + path + it.key() + "\"" + did_you_mean(it.key(), known));
 }
 
 }  // namespace
@@ -202,7 +291,7 @@ std::string default_domain(const std::string& turns) {
 
 Scenario parse_scenario(const std::string& text, const std::string& base_dir,
                         const std::string& source_name) {
-  check_json_depth(text, source_name);
+  const KeyPositions where = scan_json(text, source_name);
   const json j = parse_json_text(text, source_name);
   if (!j.is_object()) bad(source_name, "a scenario must be a JSON object");
   static const std::set<std::string> known = {
@@ -211,8 +300,7 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
       "unit_costs",  "objective",      "engine",      "tr",        "algorithm", "ltlf_backend",
       "product",     "expect",         "comment",     "reference", "budget",    "reg_factor",
       "empty_trace", "explicit_store", "labels"};
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (!known.count(it.key())) bad(source_name, "unknown scenario key \"" + it.key() + "\"");
+  check_keys(j, known, "", source_name, where);
 
   Scenario sc;
   sc.source = source_name;
@@ -220,7 +308,15 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
     if (j.contains("name")) sc.name = get_string(j, "name", source_name);
     for (const char* k : {"problem", "task"})
       if (!j.contains(k)) bad(source_name, std::string("missing \"") + k + "\"");
-    if (j.contains("domain")) sc.domain = resolve(base_dir, get_string(j, "domain", source_name));
+    if (j.contains("domain")) {
+      // "" would resolve to the scenario's folder, or to the default domain: neither is
+      // what an empty value says. Leave the key out for the default.
+      const std::string d = get_string(j, "domain", source_name);
+      if (d.empty())
+        bad_key(source_name, where, "domain",
+                "\"domain\" is empty (leave the key out for the default domain)");
+      sc.domain = resolve(base_dir, d);
+    }
     sc.problem = resolve(base_dir, get_string(j, "problem", source_name));
     sc.task = get_string(j, "task", source_name);
     if (j.contains("aliases")) {
@@ -245,6 +341,7 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
         sc.human_prefixes = {h.get<std::string>()};
       } else {
         if (!h.is_object()) bad(source_name, "\"human\" must be an object or a prefix string");
+        check_keys(h, {"prefixes", "names"}, "human.", source_name, where);
         if (h.contains("prefixes")) sc.human_prefixes = get_strings(h, "prefixes", source_name);
         if (h.contains("names")) sc.human_names = get_strings(h, "names", source_name);
       }
@@ -255,9 +352,10 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
           std::uint32_t(get_int(j["human_bound"], "human_bound", 0, UINT32_MAX, source_name));
     if (j.contains("weight")) {
       sc.weight = get_exact_number(j["weight"], "weight", source_name);
-      if (*sc.weight < 1 || std::floor(*sc.weight) != *sc.weight)
-        bad(source_name, "\"weight\" (the weighting factor) must be an integer >= 1 (got " +
-                             j["weight"].dump() + ")");
+      if (!valid_weight(*sc.weight))
+        bad_key(source_name, where, "weight",
+                "\"weight\" (the weighting factor) must be an integer in [1, 2^53] (got " +
+                    j["weight"].dump() + ")");
     }
     if (j.contains("facts")) sc.facts = get_strings(j, "facts", source_name);
     if (j.contains("set")) {
@@ -295,9 +393,8 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
     if (j.contains("budget") && j.contains("reg_factor"))
       bad(source_name, "give \"budget\" or \"reg_factor\", not both");
     if (j.contains("budget")) {
-      if (!j["budget"].is_number_integer()) bad(source_name, "\"budget\" must be an integer");
-      sc.budget = j["budget"].get<std::int64_t>();
-      if (*sc.budget < 0) bad(source_name, "\"budget\" must be >= 0");
+      sc.budget = get_int(j["budget"], "budget", 0, kMaxBudget, source_name);
+      sc.budget_name = "\"budget\" (" + source_name + ")";
     }
     if (j.contains("reg_factor")) {
       const json& f = j["reg_factor"];
@@ -309,6 +406,7 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
     if (j.contains("expect")) {
       const json& e = j["expect"];
       if (!e.is_object()) bad(source_name, "\"expect\" must be an object");
+      check_keys(e, {"min_budget", "budget", "value", "iterations"}, "expect.", source_name, where);
       if (e.contains("min_budget"))
         sc.expect_min_budget =
             get_int(e["min_budget"], "expect.min_budget", 0, INT64_MAX - 2, source_name);

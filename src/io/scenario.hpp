@@ -50,6 +50,19 @@ namespace quasar::io {
 
 using Algorithm = settings::Algorithm;  // names: common/settings.hpp
 
+/// The largest regret budget B accepted (--budget, "budget", the Python budget=): the fast
+/// engine's limit (the explicit vi one's is 2^32 - 2; the symbolic one's, 2^30 - 1, is its
+/// own error), so that a larger value is an error before any work instead of a saturated
+/// or wrapped number.
+inline constexpr std::int64_t kMaxBudget = (std::int64_t{1} << 31) - 1;
+
+/// A weighting factor must be an integer in [1, 2^53] (docs/modelling.md): larger ones are
+/// not exact in the double that carries them.
+inline bool valid_weight(double w) {
+  return w >= 1 && w <= 9007199254740992.0 &&
+         w == static_cast<double>(static_cast<std::int64_t>(w));
+}
+
 struct Scenario {
   std::string name;
   std::string source;  ///< the scenario file, if any
@@ -74,7 +87,9 @@ struct Scenario {
   std::string empty_trace = "reject";
   std::string product;                 ///< "full" | "reachable" | "" (the algorithm's default)
   std::optional<std::int64_t> budget;  ///< regret budget B (wins over reg_factor)
-  std::string reg_factor;              ///< regret factor as written; "" = 1.25
+  /// Where the budget came from, for messages: "--budget" or "\"budget\" (FILE)".
+  std::string budget_name = "--budget";
+  std::string reg_factor;      ///< regret factor as written; "" = 1.25
   std::string explicit_store;  ///< "compact" | "graph" | "" (compact for vi, graph for dijkstra)
   /// Symbolic state-bit order (command line only): "automatic" | "by-variable" |
   /// "interleaved" | "" (automatic).

@@ -116,6 +116,11 @@ Rollout rollout(const game::ExplicitGame& game, const game::DfaView& dfa,
   ro.initial = cur;
   ro.initial_value = solution.value(values_of(game, cur.game_state), cur.dfa_state);
   std::int64_t total = 0;
+  // The strategy is positional and every policy but random picks by the position alone,
+  // so a position seen twice repeats forever: stop there instead of at max_steps (which
+  // may be 4e9 steps of memory away).
+  const bool deterministic = policy != HumanPolicy::random;
+  std::unordered_map<std::uint64_t, std::size_t> seen;  // position -> the step it began
   while (true) {
     if (st.accepting(cur.dfa_state)) {
       ro.reached = true;
@@ -125,6 +130,17 @@ Rollout rollout(const game::ExplicitGame& game, const game::DfaView& dfa,
     if (ro.steps.size() >= max_steps) {
       ro.end = "stopped after " + std::to_string(max_steps) + " steps";
       break;
+    }
+    if (deterministic) {
+      const std::uint64_t key = (std::uint64_t(cur.game_state) << 32) | cur.dfa_state;
+      const auto [it, fresh] = seen.emplace(key, ro.steps.size());
+      if (!fresh) {
+        ro.end = "the play cycles: step " + std::to_string(ro.steps.size() + 1) +
+                 " is back at the position of step " + std::to_string(it->second + 1) +
+                 " and would repeat forever";
+        ro.cycled = true;
+        break;
+      }
     }
     const auto vals = values_of(game, cur.game_state);
     const std::vector<std::uint32_t> ops = solution.optimal_ops(vals, cur.dfa_state);

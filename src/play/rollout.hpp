@@ -74,6 +74,8 @@ struct Rollout {
   std::vector<RolloutStep> steps;
   bool reached = false;  ///< the task was completed (accepting DFA state)
   std::string end;       ///< why the play stopped
+  /// A deterministic play came back to a position (it would repeat forever): stopped there.
+  bool cycled = false;
 };
 
 Rollout rollout(const game::ExplicitGame& game, const game::DfaView& dfa,

@@ -70,7 +70,12 @@ io::Scenario make_scenario(const Problem& p, const SolveOptions& o) {
   if (o.budget && !o.reg_factor.empty())
     throw Error(ErrorKind::usage, "give a budget or a reg_factor, not both");
   if (o.budget) {
+    if (*o.budget < 0 || *o.budget > io::kMaxBudget)
+      throw Error(ErrorKind::usage, "budget must be an integer from 0 to " +
+                                        std::to_string(io::kMaxBudget) + " (got " +
+                                        std::to_string(*o.budget) + ")");
     sc.budget = o.budget;
+    sc.budget_name = "budget";
     sc.reg_factor.clear();
   }
   if (!o.reg_factor.empty()) {
@@ -187,9 +192,10 @@ std::string version() {
 
 Result solve(const Problem& problem, const SolveOptions& options) {
   const io::Scenario sc = make_scenario(problem, options);
-  if (options.timeout_s < 0) throw Error(ErrorKind::usage, "timeout must not be negative");
   io::RunOptions ro;
-  if (options.timeout_s > 0) ro.deadline = Deadline::after_seconds(options.timeout_s);
+  // 0 = none; anything else is read as every subcommand reads --timeout.
+  if (options.timeout_s != 0)
+    ro.deadline = Deadline::after_seconds(checked_timeout(options.timeout_s, "timeout"));
   ro.node_limit = options.node_limit;
   ro.verify = options.verify;
   ro.need_explicit_game = true;  // strategy queries and rollouts read the game graph
@@ -398,6 +404,10 @@ std::string Result::prism_model() const {
   return io::prism_model(*state_->run);
 }
 
+std::vector<std::string> Result::warnings() const {
+  return io::world_warnings(state_->run->arena);
+}
+
 Dfa dfa(const std::string& formula, const std::string& backend, double timeout_s) {
   dd::Options mo;  // a DFA's guards are small: skip the default big tables
   mo.initial_nodes = std::size_t{1} << 12;
@@ -405,7 +415,7 @@ Dfa dfa(const std::string& formula, const std::string& backend, double timeout_s
   dd::Manager mgr(mo);
   ltlf::TranslateOptions opt;
   opt.backend = ltlf::parse_backend(backend);
-  if (timeout_s > 0) opt.deadline = Deadline::after_seconds(timeout_s);
+  if (timeout_s != 0) opt.deadline = Deadline::after_seconds(checked_timeout(timeout_s, "timeout"));
   ltlf::FormulaStore store;
   ltlf::ParseOptions po;
   po.source_name = "<formula>";  // as `quasar dfa`

@@ -61,9 +61,11 @@ struct SolveOptions {
   std::string tr;         ///< "monolithic" | "partitioned" (symbolic)
   /// explicit "vi" | "dijkstra" (regret: "vi" | "fast"); symbolic "vi" | "cost-layered"
   std::string algorithm;
-  std::string product;                 ///< "full" | "reachable"
-  std::string ltlf_backend;            ///< "native" | "mona"
-  double timeout_s = 0;                ///< 0 = none; Error(time_limit) when it passes
+  std::string product;       ///< "full" | "reachable"
+  std::string ltlf_backend;  ///< "native" | "mona"
+  /// 0 = none; else a finite number of seconds > 0 (above 1e9: no practical limit), NaN,
+  /// infinity and negatives are Error(usage); Error(time_limit) when it passes.
+  double timeout_s = 0;
   std::uint64_t node_limit = 0;        ///< decision-diagram nodes (symbolic); 0 = none
   bool verify = false;                 ///< re-check the strategy with the independent checker
   std::optional<std::int64_t> budget;  ///< regret: the budget B (>= the min budget)
@@ -134,6 +136,9 @@ class Result {
   std::uint32_t iterations() const;
   /// The `quasar solve --json` object (docs/formats.md, "quasar-result/1"), as JSON text.
   std::string json() const;
+  /// The world's warnings (io::world_warnings; the "warnings" list of json()): no action
+  /// is the human's, a human action has a cost, the problem names another domain.
+  std::vector<std::string> warnings() const;
 
   /// Optimal robot actions at a state given by its true atoms (atom spellings or the
   /// problem's aliases; a variable none of whose atoms is listed takes its "none" value).

@@ -74,6 +74,8 @@ RegFactor parse_reg_factor(const std::string& text, const std::string& option = 
 struct BudgetChoice {
   std::optional<std::int64_t> budget;  ///< --budget B; wins when set
   RegFactor factor;                    ///< --reg-factor F otherwise
+  /// How messages name the budget: "--budget", or a scenario file's "\"budget\" (FILE)".
+  std::string budget_name = "--budget";
 };
 
 /// B for a finite min budget. Throws Error(usage) for a negative budget, a budget below the

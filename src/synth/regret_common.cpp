@@ -44,9 +44,10 @@ std::int64_t resolve_budget(dd::Value min_budget, const BudgetChoice& choice) {
     throw Error(ErrorKind::internal, "resolve_budget: no finite min budget");
   if (choice.budget) {
     const std::int64_t b = *choice.budget;
-    if (b < 0) throw Error(ErrorKind::usage, "--budget " + std::to_string(b) + " is negative");
+    const std::string& name = choice.budget_name;
+    if (b < 0) throw Error(ErrorKind::usage, name + " " + std::to_string(b) + " is negative");
     if (b < min_budget)
-      throw Error(ErrorKind::usage, "--budget " + std::to_string(b) + " is below the min budget " +
+      throw Error(ErrorKind::usage, name + " " + std::to_string(b) + " is below the min budget " +
                                         std::to_string(min_budget) +
                                         " (no strategy can always finish the task within it)");
     return b;

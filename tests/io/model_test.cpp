@@ -134,4 +134,40 @@ TEST(Model, OwnersAndWarnings) {
   }
 }
 
+// A user's human rule whose prefix or name matches no action is an error naming it: it
+// used to give every action to the robot in silence (issue 20).
+TEST(Model, HumanRuleThatMatchesNothing) {
+  Scenario sc = door_scenario(door("", "human-open", ""), "nomatch");
+  for (const bool by_name : {true, false}) {
+    quasar::game::LoadOptions lo;
+    if (by_name) {
+      lo.arena.human.prefixes.clear();
+      lo.arena.human.names = {"human-open", "nonexistent"};
+    } else {
+      lo.arena.human.prefixes = {"human", "zzz"};
+    }
+    try {
+      quasar::game::load_arena(sc.domain, sc.problem, lo);
+      ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::usage);
+      const std::string want = by_name ? "the human action 'nonexistent' (--human-action"
+                                       : "the human prefix 'zzz' (--human-prefix";
+      EXPECT_NE(e.message().find(want), std::string::npos) << e.what();
+      EXPECT_NE(e.message().find("(actions: wait, "), std::string::npos) << e.what();
+    }
+  }
+  // Every part of the rule matches: no error, and the owners are as named.
+  quasar::game::LoadOptions lo;
+  lo.arena.human.prefixes.clear();
+  lo.arena.human.names = {"HUMAN-OPEN"};
+  const auto a = quasar::game::load_arena(sc.domain, sc.problem, lo);
+  EXPECT_EQ(a.human_ops.size(), 1u);
+  // The world's warnings are what every subcommand prints (io::world_warnings).
+  Scenario costly = door_scenario(door("", "human-open", "(increase (total-cost) 5)"), "costly");
+  const auto w = quasar::io::world_warnings(quasar::io::load_world(costly));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("human action 'human-open' has a cost"), std::string::npos) << w[0];
+}
+
 }  // namespace

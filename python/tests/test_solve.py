@@ -1,6 +1,7 @@
 """quasar.solve: reference values (REFERENCE-SEMANTICS §8.1, ARIA LAB), the --json keys,
 strategy queries, rollouts, errors with positions, timeout and the released GIL."""
 import json
+import pathlib
 import threading
 
 import pytest
@@ -158,6 +159,60 @@ def test_timeout():
         quasar.solve(example("aria-lab/scenario.json"), timeout=1e-9)
     assert isinstance(e.value, TimeoutError)
     assert e.value.kind == "time_limit"
+
+
+def test_numbers_are_never_truncated():
+    # issue 20: human_bound=2.7 was 2 and budget=5.9 was 5; now a TypeError, as any
+    # non-integer (bool included) is.
+    game = example("tests/games/minmax-2.json")
+    with pytest.raises(TypeError, match="human_bound must be an integer"):
+        quasar.solve(game, human_bound=2.7)
+    with pytest.raises(TypeError, match="budget must be an integer"):
+        quasar.solve(game, objective="regret", budget=5.9)
+    with pytest.raises(TypeError, match="node_limit must be an integer"):
+        quasar.solve(game, node_limit=True)
+    with pytest.raises(quasar.UsageError, match="budget must be an integer from 0 to 2147483647"):
+        quasar.solve(game, objective="regret", budget=2**40)
+    r = quasar.solve(game)
+    with pytest.raises(TypeError, match="seed must be an integer"):
+        r.rollout("random", seed=1.5)
+
+
+def test_a_nul_in_a_path_is_an_error():
+    with pytest.raises(ValueError, match="NUL"):
+        quasar.solve(example("tests/games/minmax-2.json") + "\0ignored")
+    with pytest.raises(ValueError, match="NUL"):
+        quasar.solve(problem=example("tests/games/problem.pddl") + "\0x", task="F(a)")
+
+
+def test_timeout_is_read_as_the_cli_reads_it():
+    game = example("tests/games/minmax-2.json")
+    for bad in (0, -1, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="timeout must be a finite number"):
+            quasar.solve(game, timeout=bad)
+        with pytest.raises(ValueError, match="timeout must be a finite number"):
+            quasar.dfa("F(a)", timeout=bad)
+    # Huge limits mean no practical limit (they overflowed into "time limit reached").
+    assert quasar.solve(game, timeout=1e19).value == 9
+    assert quasar.dfa("F(a)", timeout=1e300).states == 2
+
+
+def test_warnings_reach_python(tmp_path):
+    # A domain whose human action is not named as the default rule expects: the game is
+    # one-player, and the result says so (as `quasar solve` does on stderr and in --json).
+    text = (SOURCE_DIR / "domains" / "franka-hri.pddl").read_text().replace("human-move",
+                                                                           "person-move")
+    dom = tmp_path / "domain.pddl"
+    dom.write_text(text)
+    prob = tmp_path / "problem.pddl"  # naming the shipped domain (the reference's does not)
+    prob.write_text(pathlib.Path(example("tests/games/problem.pddl")).read_text().replace(
+        "dynamic_franka_box_world", "franka-hri"))
+    r = quasar.solve(domain=str(dom), problem=str(prob), task="F(on(b0,l1))")
+    assert len(r.warnings) == 1 and "no action is the human's" in r.warnings[0]
+    assert r.as_dict()["warnings"] == r.warnings
+    assert quasar.solve(domain=DOMAIN, problem=str(prob), task="F(on(b0,l1))").warnings == []
+    with pytest.raises(quasar.UsageError, match="the human action 'nobody'"):
+        quasar.solve(example("tests/games/minmax-2.json"), human_actions=["nobody"])
 
 
 def test_regret_vector_8_2():

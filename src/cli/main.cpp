@@ -14,7 +14,15 @@
 
 namespace {
 
-const char* kind_name(quasar::ErrorKind k) {
+/// How errors are reported: under --json also on stdout; and whether --memory-limit was
+/// given (only then is a memory-kind error "memory limit reached": without it the limit
+/// hit is a state count, a budget or the machine's memory).
+struct Mode {
+  bool json = false;
+  bool memory_limit = false;
+};
+
+const char* kind_name(quasar::ErrorKind k, bool memory_limit_given) {
   switch (k) {
     case quasar::ErrorKind::input:
       return "input error";
@@ -25,7 +33,7 @@ const char* kind_name(quasar::ErrorKind k) {
     case quasar::ErrorKind::time_limit:
       return "time limit reached";
     case quasar::ErrorKind::memory_limit:
-      return "memory limit reached";
+      return memory_limit_given ? "memory limit reached" : "size limit reached";
     case quasar::ErrorKind::io:
       return "i/o error";
     case quasar::ErrorKind::internal:
@@ -38,15 +46,15 @@ const char* kind_name(quasar::ErrorKind k) {
 /// {"error": {"kind", "message", "file", "line", "column"}} on stdout.
 /// kind: the machine-readable name (input, usage, node_limit, time_limit, memory_limit, io,
 /// internal); the stderr line uses the readable one.
-int report(bool json, quasar::ErrorKind kind, const std::string& what, const std::string& message,
+int report(Mode mode, quasar::ErrorKind kind, const std::string& what, const std::string& message,
            const std::optional<quasar::SourceLoc>& loc) {
   // "time limit reached during ..." already says what kind it is: do not say it twice.
-  const std::string_view head = kind_name(kind);
+  const std::string_view head = kind_name(kind, mode.memory_limit);
   if (std::string_view(what).starts_with(head))
     std::cerr << "quasar: " << what << '\n';
   else
     std::cerr << "quasar: " << head << ": " << what << '\n';
-  if (json) {
+  if (mode.json) {
     static const char* const keys[] = {"input",        "usage", "node_limit", "time_limit",
                                        "memory_limit", "io",    "internal"};
     nlohmann::json e{{"kind", keys[static_cast<int>(kind)]},
@@ -88,9 +96,12 @@ int main(int argc, char** argv) {
   commands.push_back(quasar::cli::register_view(app));
 
   // Decided before parsing so that option errors are reported as JSON too.
-  bool json = false;
-  for (int i = 1; i < argc; ++i)
-    if (std::string_view(argv[i]) == "--json") json = true;
+  Mode mode;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg(argv[i]);
+    if (arg == "--json") mode.json = true;
+    if (arg == "--memory-limit" || arg.starts_with("--memory-limit=")) mode.memory_limit = true;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -100,7 +111,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    if (json) return report(true, quasar::ErrorKind::usage, e.what(), e.what(), std::nullopt);
+    if (mode.json) return report(mode, quasar::ErrorKind::usage, e.what(), e.what(), std::nullopt);
     app.exit(e);
     return 1;
   }
@@ -108,12 +119,13 @@ int main(int argc, char** argv) {
     for (auto& cmd : commands)
       if (cmd.app->parsed()) return cmd.run();
   } catch (const quasar::Error& e) {
-    return report(json, e.kind(), e.what(), e.message(), e.location());
+    return report(mode, e.kind(), e.what(), e.message(), e.location());
   } catch (const std::bad_alloc&) {
-    return report(json, quasar::ErrorKind::memory_limit, "out of memory", "out of memory",
-                  std::nullopt);
+    const char* what = mode.memory_limit ? "an allocation failed (--memory-limit)"
+                                         : "out of memory (an allocation failed)";
+    return report(mode, quasar::ErrorKind::memory_limit, what, what, std::nullopt);
   } catch (const std::exception& e) {
-    return report(json, quasar::ErrorKind::internal, e.what(), e.what(), std::nullopt);
+    return report(mode, quasar::ErrorKind::internal, e.what(), e.what(), std::nullopt);
   }
   return 1;
 }

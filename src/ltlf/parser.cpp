@@ -79,6 +79,22 @@ class Parser {
     toks_.push_back(Token{tok, kind, std::move(text), line, col});
   }
 
+  /// For a ',' inside "name(a,b)": the atom with arguments is one proposition, written
+  /// quoted ("on(cup,shelf1)"); say so instead of only "unexpected character ','".
+  std::string atom_hint(std::size_t at) const {
+    if (text_[at] != ',') return "";
+    const std::size_t open = text_.rfind('(', at);
+    if (open == std::string_view::npos || open == 0) return "";
+    std::size_t start = open;
+    while (start > 0 && ident_char(static_cast<unsigned char>(text_[start - 1]))) --start;
+    const std::size_t close = text_.find(')', at);
+    if (start == open || close == std::string_view::npos) return "";
+    const std::string_view inner = text_.substr(open + 1, close - open - 1);
+    if (inner.find_first_of("()") != std::string_view::npos) return "";
+    return " (an atom with arguments is one proposition: quote it, \"" +
+           std::string(text_.substr(start, close + 1 - start)) + "\")";
+  }
+
   void lex() {
     std::size_t i = 0;
     int line = 1;
@@ -250,7 +266,7 @@ class Parser {
         }
         continue;
       }
-      fail(line, col, "unexpected character '" + show(text_.substr(i, 1)) + "'");
+      fail(line, col, "unexpected character '" + show(text_.substr(i, 1)) + "'" + atom_hint(i));
     }
     const int col = static_cast<int>(n - line_start) + 1;
     push(Tok::end, Kind::ff, "end of input", line, col);

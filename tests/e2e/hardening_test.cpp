@@ -74,32 +74,32 @@ TEST(HostileInputs, Table) {
   const Case cases[] = {
       // checked arithmetic
       {"weight 2^62 overflows the value",
-       {"solve", game, "--weight", "4611686018427387904"},
+       {"solve", game, "--set", "weight=4611686018427387904"},
        "",
        1,
        "explicit engine: the value overflows 64-bit integers"},
       {"symbolic overflow is an input error",
-       {"solve", game, "--weight", "4611686018427387904", "--engine", "symbolic"},
+       {"solve", game, "--set", "weight=4611686018427387904", "--engine", "symbolic"},
        "",
        1,
        "input error: symbolic engine: the value overflows"},
       {"weight 3e18 is exact",
-       {"solve", game, "--weight", "3e18", "--json"},
+       {"solve", game, "--set", "weight=3e18", "--json"},
        "",
        0,
        "\"value\":6000000000000000010",
        true},
       {"weight 3e18 symbolic",
-       {"solve", game, "--weight", "3e18", "--json", "--engine", "symbolic"},
+       {"solve", game, "--set", "weight=3e18", "--json", "--engine", "symbolic"},
        "",
        0,
        "\"value\":6000000000000000010",
        true},
-      {"inexact weight",
+      {"weight above 2^53 (docs/modelling.md)",
        {"solve", game, "--weight", "4611686018427387905"},
        "",
        1,
-       "not exactly representable"},
+       "--weight: the weighting factor must be at most 2^53"},
       {"fractional weight", {"solve", game, "--weight", "2.5"}, "", 1, "integer >= 1"},
       // scenario numbers and types
       {"human_bound too big",
@@ -436,11 +436,12 @@ struct TimedRun {
   std::string phase;  ///< from "time limit reached during PHASE"
 };
 
-TimedRun timed_solve(const std::string& scenario_file, const std::string& timeout) {
+TimedRun timed_solve(const std::string& scenario_file, const std::string& timeout,
+                     const std::string& command = "solve") {
   TimedRun t;
   const double cpu0 = children_cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
-  t.r = run({"solve", scenario_file, "--timeout", timeout});
+  t.r = run({command, scenario_file, "--timeout", timeout});
   t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   t.cpu = children_cpu_seconds() - cpu0;
   std::smatch m;
@@ -476,6 +477,13 @@ TEST(Timeout, EndsWithinTheLimitAndNamesThePhase) {
   EXPECT_NE(b.phase.find("PDDL"), std::string::npos) << "not stopped in translation: " << b.r.err;
   EXPECT_LE(b.wall, 1.3) << b.r.err;
   EXPECT_LE(b.cpu, 1.3) << b.r.err;
+  // `quasar game` too (issue 20: it passed no deadline to the translator, and a 40 x 40 x
+  // 40 world ran 12-22 s past a 3 s limit).
+  const TimedRun c = timed_solve(generated_world(dir, "32"), "1", "game");
+  EXPECT_EQ(c.r.code, 1) << c.r.out << c.r.err;
+  EXPECT_NE(c.phase.find("PDDL"), std::string::npos) << "not stopped in translation: " << c.r.err;
+  EXPECT_LE(c.wall, 1.3) << c.r.err;
+  EXPECT_LE(c.cpu, 1.3) << c.r.err;
 }
 
 }  // namespace

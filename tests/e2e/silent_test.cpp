@@ -46,12 +46,26 @@ std::string read(const std::string& path) {
   return ss.str();
 }
 
-/// The shipped domain with `from` replaced by `to` (every occurrence), in `dir`.
+/// Source file `rel` with `from` replaced by `to` (every occurrence), as `name` in `dir`.
+std::string patched(const Scratch& dir, const std::string& rel, const std::string& name,
+                    const std::string& from, const std::string& to) {
+  std::string text = read(src(rel));
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at)) {
+    text.replace(at, from.size(), to);
+    at += to.size();
+  }
+  return dir.file(name, text);
+}
+
 std::string patched_domain(const Scratch& dir, const std::string& from, const std::string& to) {
-  std::string text = read(src("domains/franka-hri.pddl"));
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at))
-    text.replace(at, from.size(), to), at += to.size();
-  return dir.file("domain.pddl", text);
+  return patched(dir, "domains/franka-hri.pddl", "domain.pddl", from, to);
+}
+
+/// The games' problem, naming the shipped domain (the reference's copy names the
+/// reference's domain, which quasar warns about).
+std::string games_problem(const Scratch& dir) {
+  return patched(dir, "examples/tests/games/problem.pddl", "problem.pddl",
+                 "dynamic_franka_box_world", "franka-hri");
 }
 
 /// minmax-2 (value 9) as a scenario file whose text is `body` spliced into its object.
@@ -287,10 +301,18 @@ TEST(HostileSilent, WorldWarningsEverywhere) {
   ASSERT_EQ(j["warnings"].size(), 1u) << j;
   EXPECT_NE(j["warnings"][0].get<std::string>().find("human action 'human-move' has a cost"),
             std::string::npos);
-  // The shipped world has none: an empty list, and nothing on stderr.
-  const Result ok = run({"solve", src("examples/tests/games/minmax-2.json"), "--json"});
+  // The shipped domain with a problem that names it: an empty list, nothing on stderr.
+  const Result ok = run({"solve", "--json", "--domain", src("domains/franka-hri.pddl"), "--problem",
+                         problem, "--task", "F(p01)", "--alias-pij"});
   EXPECT_EQ(json_of(ok)["warnings"], nlohmann::json::array());
   EXPECT_EQ(ok.err.find("warning"), std::string::npos) << ok.err;
+  // The reference's problem names the reference's domain: said by solve as by game.
+  const Result ref = run({"solve", src("examples/tests/games/minmax-2.json"), "--json"});
+  ASSERT_EQ(json_of(ref)["warnings"].size(), 1u);
+  EXPECT_NE(ref.err.find("warning: problem 'dynamic_only_franka_world' names domain "
+                         "'dynamic_franka_box_world', used with domain 'franka-hri'"),
+            std::string::npos)
+      << ref.err;
 }
 
 // A FIFO as an input file is refused before it is opened (opening would block).

@@ -444,7 +444,7 @@ TEST(SolveRegret, BudgetOptions) {
   };
   const std::vector<Bad> bad = {
       {{"--budget", "7"}, "--budget 7 is below the min budget 8"},
-      {{"--budget", "-1"}, "--budget -1 is negative"},
+      {{"--budget", "-1"}, "--budget: an integer from 0..2147483647 is needed, got '-1'"},
       {{"--reg-factor", "0.9"}, "--reg-factor '0.9': must be >= 1"},
       {{"--reg-factor", "-2"}, "--reg-factor '-2'"},
       {{"--reg-factor", "1e3"}, "--reg-factor '1e3'"},

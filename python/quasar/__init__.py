@@ -43,15 +43,23 @@ def _strings(name, value):
     return out
 
 
-def _integer(name, value):
-    """An int (or an object with __index__), never a float truncated: 2.7 is a TypeError."""
+def _integer(name, value, lo=0, hi=2**64 - 1):
+    """An int (or an object with __index__) in [lo, hi], never a float truncated: 2.7 is a
+    TypeError, an int out of range a ValueError naming the range."""
     if isinstance(value, bool):
         raise TypeError(f"{name} must be an integer, not bool")
     try:
-        return _operator.index(value)
+        v = _operator.index(value)
     except TypeError:
         raise TypeError(f"{name} must be an integer, not {type(value).__name__} "
                         f"({value!r})") from None
+    if not lo <= v <= hi:
+        raise ValueError(f"{name} must be an integer from {lo} to {hi}, not {v}")
+    return v
+
+
+def _play_args(policy, seed, max_steps):
+    return str(policy), _integer("seed", seed), _integer("max_steps", max_steps, 0, 2**32 - 1)
 
 
 def _path(name, value):
@@ -115,7 +123,7 @@ def solve(scenario=None, *, domain=None, problem=None, task=None, aliases=None,
     if weight is not None:
         p.weight = float(weight)
     if human_bound is not None:
-        p.human_bound = _integer("human_bound", human_bound)
+        p.human_bound = _integer("human_bound", human_bound, 0, 2**32 - 1)
     if human_prefixes is not None:
         p.human_prefixes = _strings("human_prefixes", human_prefixes)
     if human_actions is not None:
@@ -133,7 +141,7 @@ def solve(scenario=None, *, domain=None, problem=None, task=None, aliases=None,
     o.node_limit = _integer("node_limit", node_limit)
     o.verify = bool(verify)
     if budget is not None:
-        o.budget = _integer("budget", budget)
+        o.budget = _integer("budget", budget, 0, 2**31 - 1)
     if reg_factor is not None:
         o.reg_factor = str(reg_factor)
     o.count_graphs = bool(count_graphs)
@@ -172,7 +180,7 @@ class Result:
     def rollout(self, policy="adversarial", seed=0, max_steps=1000):
         """A play of the strategy against a human policy (one of POLICIES), as a dict in
         the "quasar-rollout/1" format."""
-        return _json.loads(self._core.rollout_json(str(policy), _integer("seed", seed), _integer("max_steps", max_steps)))
+        return _json.loads(self._core.rollout_json(*_play_args(policy, seed, max_steps)))
 
     def rollouts(self, policies=POLICIES, seed=0, max_steps=1000):
         """{policy: rollout} for several human policies."""
@@ -181,16 +189,16 @@ class Result:
     def play(self, policy="adversarial", seed=0, max_steps=1000):
         """The same play in the format the viewer reads ("quasar-play/1": what
         `quasar play --record` writes and `quasar view` turns into a replay page), as a dict."""
-        return _json.loads(self._core.play_json(str(policy), _integer("seed", seed), _integer("max_steps", max_steps)))
+        return _json.loads(self._core.play_json(*_play_args(policy, seed, max_steps)))
 
     def write_play(self, path, policy="adversarial", seed=0, max_steps=1000):
         """Writes that play to `path` as JSON (for `quasar view PATH`), or, when `path` ends
         in .html, its self-contained replay page."""
         path = str(path)
         if path.endswith(".html"):
-            text = self._core.play_html(str(policy), _integer("seed", seed), _integer("max_steps", max_steps))
+            text = self._core.play_html(*_play_args(policy, seed, max_steps))
         else:
-            text = self._core.play_json(str(policy), _integer("seed", seed), _integer("max_steps", max_steps)) + "\n"
+            text = self._core.play_json(*_play_args(policy, seed, max_steps)) + "\n"
         with open(path, "w", encoding="utf-8") as f:
             f.write(text)
 

@@ -171,8 +171,10 @@ def test_numbers_are_never_truncated():
         quasar.solve(game, objective="regret", budget=5.9)
     with pytest.raises(TypeError, match="node_limit must be an integer"):
         quasar.solve(game, node_limit=True)
-    with pytest.raises(quasar.UsageError, match="budget must be an integer from 0 to 2147483647"):
+    with pytest.raises(ValueError, match="budget must be an integer from 0 to 2147483647"):
         quasar.solve(game, objective="regret", budget=2**40)
+    with pytest.raises(ValueError, match="human_bound must be an integer from 0 to 4294967295"):
+        quasar.solve(game, human_bound=-1)
     r = quasar.solve(game)
     with pytest.raises(TypeError, match="seed must be an integer"):
         r.rollout("random", seed=1.5)

@@ -2,6 +2,7 @@
 // loops poll cheaply, and a progress sink the CLI renders on stderr.
 #pragma once
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -31,11 +32,14 @@ inline double checked_timeout(double seconds, std::string_view what) {
 /// checked_timeout of a decimal number written in `text` (the whole text; "1e10", "0.5").
 inline double parse_timeout(const std::string& text, std::string_view what) {
   char* end = nullptr;
+  errno = 0;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end == text.c_str() || *end != '\0')
     throw Error(ErrorKind::usage,
                 std::string(what) + " must be a number of seconds, got '" + text + "'");
-  // strtod reads "1e400" as HUGE_VAL (ERANGE): a huge limit, clamped like 1e10.
+  // strtod reads "1e400" as HUGE_VAL with ERANGE: a huge limit, clamped like 1e10 (the
+  // text "inf" is infinity without ERANGE, and rejected).
+  if (errno == ERANGE && v > 1) return kMaxTimeoutSeconds;
   return checked_timeout(v, what);
 }
 

@@ -23,6 +23,25 @@ std::unique_ptr<quasar::io::RunResult> solve(const std::string& file) {
   return quasar::io::run_pipeline(quasar::io::load_scenario(example(file)), ro);
 }
 
+// A deterministic play that comes back to a position would repeat forever: it stops there
+// (issue 20: with --max-steps 4e9 it ran until memory was gone). The cooperative strategy
+// of coop-2 against the adversarial human: step 9 is back at the position of step 7.
+TEST(Rollout, ADeterministicPlayStopsAtItsFirstRepeatedPosition) {
+  auto r = solve("tests/games/coop-2.json");
+  const auto ro = quasar::play::rollout(*r->game, r->dfa_view, *r->solution,
+                                        HumanPolicy::adversarial, 0, 4'000'000'000u);
+  EXPECT_FALSE(ro.reached);
+  EXPECT_TRUE(ro.cycled);
+  ASSERT_EQ(ro.steps.size(), 8u) << ro.end;
+  EXPECT_EQ(ro.steps.back().after.game_state, ro.steps[5].after.game_state);
+  EXPECT_EQ(ro.steps.back().after.dfa_state, ro.steps[5].after.dfa_state);
+  EXPECT_NE(ro.end.find("step 9 is back at the position of step 7"), std::string::npos) << ro.end;
+  // Random plays may leave a cycle, so they are not cut there (only by max_steps).
+  const auto rnd =
+      quasar::play::rollout(*r->game, r->dfa_view, *r->solution, HumanPolicy::random, 3, 500);
+  EXPECT_FALSE(rnd.cycled);
+}
+
 TEST(Rollout, AdversarialCostsTheMinBudgetAndOthersNoMore) {
   auto r = solve("tests/games/minmax-2.json");  // min budget 9
   const auto adv =

@@ -109,6 +109,9 @@ def solve(scenario=None, *, domain=None, problem=None, task=None, aliases=None,
     for key, val in (("domain", domain), ("problem", problem)):
         if val is not None:
             setattr(p, key, _path(key, val))
+    if task is not None and str(task) == "":
+        # "" used to mean "the scenario's task" in silence.
+        raise ValueError("task is empty (leave it out to use the scenario's task)")
     for key, val in (("task", task), ("turns", turns)):
         if val is not None:
             setattr(p, key, str(val))

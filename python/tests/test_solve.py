@@ -180,6 +180,11 @@ def test_numbers_are_never_truncated():
         r.rollout("random", seed=1.5)
 
 
+def test_an_empty_task_is_an_error():
+    with pytest.raises(ValueError, match="task is empty"):
+        quasar.solve(example("tests/games/minmax-2.json"), task="")
+
+
 def test_a_nul_in_a_path_is_an_error():
     with pytest.raises(ValueError, match="NUL"):
         quasar.solve(example("tests/games/minmax-2.json") + "\0ignored")
@@ -209,10 +214,10 @@ def test_warnings_reach_python(tmp_path):
     prob = tmp_path / "problem.pddl"  # naming the shipped domain (the reference's does not)
     prob.write_text(pathlib.Path(example("tests/games/problem.pddl")).read_text().replace(
         "dynamic_franka_box_world", "franka-hri"))
-    r = quasar.solve(domain=str(dom), problem=str(prob), task="F(on(b0,l1))")
+    r = quasar.solve(domain=str(dom), problem=str(prob), task='F("on(b0,l1)")')
     assert len(r.warnings) == 1 and "no action is the human's" in r.warnings[0]
     assert r.as_dict()["warnings"] == r.warnings
-    assert quasar.solve(domain=DOMAIN, problem=str(prob), task="F(on(b0,l1))").warnings == []
+    assert quasar.solve(domain=DOMAIN, problem=str(prob), task='F("on(b0,l1)")').warnings == []
     with pytest.raises(quasar.UsageError, match="the human action 'nobody'"):
         quasar.solve(example("tests/games/minmax-2.json"), human_actions=["nobody"])
 

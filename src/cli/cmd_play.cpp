@@ -73,7 +73,9 @@ class TextIo : public play::PlayIo {
     for (std::size_t i = 0; i < resp.size(); ++i)
       out_ << "   " << (i + 1) << ") " << op(resp[i].op) << "  [value then "
            << play::value_text(resp[i].value) << "]\n";
-    prompt_ = "human response (1-" + std::to_string(resp.size()) + ", u, q, ?, a)> ";
+    prompt_ = "human response (" +
+              (resp.size() == 1 ? std::string("1") : "1-" + std::to_string(resp.size())) +
+              ", u, q, ?, a)> ";
     n_ = resp.size();
   }
   void notice(Notice kind, std::string_view detail) override {
@@ -144,7 +146,10 @@ int run_play(const PlayArgs& a, CLI::App* app) {
     std::cout << ", value " << play::value_text(r->solution->initial_value()) << "\n";
   }
   if (!r->winning()) {
-    std::cout << "no winning strategy: the human can always prevent the task\n";
+    std::cout << (r->arena.human_ops.empty()
+                      ? "no winning strategy: no play reaches the task (the human has no "
+                        "action here)\n"
+                      : "no winning strategy: the human can always prevent the task\n");
     return 2;
   }
   auto model = io::play_model(*r);

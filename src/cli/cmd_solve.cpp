@@ -288,7 +288,11 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
                                                                   : " (winning)";
       os << "value:       " << sol.initial_value() << what << "\n";
     } else {
-      os << "value:       no winning strategy: the human can always prevent the task\n";
+      os << "value:       no winning strategy: "
+         << (r->arena.human_ops.empty()
+                 ? "no play reaches the task (the human has no action here, so the world "
+                   "itself prevents it)\n"
+                 : "the human can always prevent the task\n");
     }
     for (const auto& [name, v] : r->constant_props)
       os << "note:        the atom '" << name << "' can never "

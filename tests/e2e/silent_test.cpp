@@ -221,10 +221,11 @@ TEST(HostileSilent, Table) {
       {"formula file from /dev/zero", {"dfa", "--file", "/dev/zero"}, "", 1, "not a regular file"},
       // a deterministic play that cycles stops at once (exit 3), whatever --max-steps says
       {"cycling coop rollout",
-       {"solve", game, "--objective", "coop", "--rollout", "pass", "--max-steps", "4000000000"},
+       {"solve", src("examples/tests/games/coop-2.json"), "--rollout", "adversarial", "--max-steps",
+        "4000000000"},
        "",
        3,
-       "the play cycles"},
+       "the play cycles: step 9 is back at the position of step 7"},
   };
   for (const auto& c : cases) {
     Scratch dir;
@@ -235,7 +236,9 @@ TEST(HostileSilent, Table) {
     EXPECT_EQ(r.code, c.code) << c.what << "\nstdout: " << r.out << "\nstderr: " << r.err;
     EXPECT_NE(r.err.find(c.fragment), std::string::npos)
         << c.what << ": expected '" << c.fragment << "' in stderr\nstderr: " << r.err;
-    if (c.code == 1) EXPECT_TRUE(r.out.empty()) << c.what << ": " << r.out;
+    if (c.code == 1) {
+      EXPECT_TRUE(r.out.empty()) << c.what << ": " << r.out;
+    }
     EXPECT_EQ(r.err.find("internal error"), std::string::npos) << c.what << ": " << r.err;
   }
 }
@@ -275,9 +278,9 @@ TEST(HostileSilent, KeyErrorsAreLocated) {
 TEST(HostileSilent, WorldWarningsEverywhere) {
   Scratch dir;
   const std::string nohuman = patched_domain(dir, "human-move", "person-move");
-  const std::vector<std::string> world = {"--domain",  nohuman,
-                                          "--problem", src("examples/tests/games/problem.pddl"),
-                                          "--task",    "F(on(b0,l1))"};
+  const std::string problem = games_problem(dir);
+  const std::vector<std::string> world = {"--domain", nohuman,  "--problem",
+                                          problem,    "--task", "F(\"on(b0,l1)\")"};
   auto with = [&](std::vector<std::string> head) {
     head.insert(head.end(), world.begin(), world.end());
     return head;
@@ -296,12 +299,19 @@ TEST(HostileSilent, WorldWarningsEverywhere) {
     EXPECT_NE(j["warnings"][0].get<std::string>().find("no action is the human's"),
               std::string::npos);
   }
+  // Lost without a human: the world, not the human, prevents the task (two boxes at l1).
+  const Result lost = run({"solve", "--domain", nohuman, "--problem", problem, "--task",
+                           "F(\"on(b0,l1)\" & \"on(b1,l1)\")"});
+  EXPECT_EQ(lost.code, 2) << lost.err;
+  EXPECT_NE(lost.out.find("no play reaches the task (the human has no action here"),
+            std::string::npos)
+      << lost.out;
+  EXPECT_EQ(lost.out.find("the human can always prevent"), std::string::npos) << lost.out;
   // A cost on the human's action: solve says it is ignored.
   const std::string costly = patched_domain(dir, ":effect (and (on ?b ?l2)",
                                             ":effect (and (increase (total-cost) 5) (on ?b ?l2)");
-  const auto j =
-      json_of(run({"solve", "--json", "--domain", costly, "--problem",
-                   src("examples/tests/games/problem.pddl"), "--task", "F(p01)", "--alias-pij"}));
+  const auto j = json_of(run({"solve", "--json", "--domain", costly, "--problem", problem, "--task",
+                              "F(p01)", "--alias-pij"}));
   ASSERT_EQ(j["warnings"].size(), 1u) << j;
   EXPECT_NE(j["warnings"][0].get<std::string>().find("human action 'human-move' has a cost"),
             std::string::npos);

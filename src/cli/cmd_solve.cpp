@@ -395,11 +395,12 @@ Command register_solve(CLI::App& root) {
                   "(default 1.25; not with --budget)");
   app->add_flag("--count-graphs", args->count_graphs,
                 "Regret, --algorithm fast: also count G^u / G^br as the reference does "
-                "(the vi algorithm always counts)");
+                "(the vi algorithm always counts: a warning there; without --objective "
+                "regret an error)");
   app->add_flag("--utility-zero-code", args->utility_zero_code,
                 "Regret, --engine symbolic: reproduce the reference's symbolic cooperative "
                 "iteration count when B + 1 is a power of two (REFERENCE-SEMANTICS 9.4); "
-                "values unchanged");
+                "values unchanged; an error with any other objective or engine");
   add_limit_options(app, args->limits, true);
   return Command{app, [args, app] { return run_solve(*args, app); }};
 }

@@ -291,6 +291,10 @@ TEST(HostileSilent, WorldWarningsEverywhere) {
     const Result r = run(args, "/dev/null");
     EXPECT_NE(r.err.find(warning), std::string::npos) << args[0] << ": " << r.err;
     EXPECT_EQ(r.err.find(warning), r.err.rfind(warning)) << args[0] << ": printed twice";
+    // With one response (pass) the prompt offers "1", not "1-1".
+    if (args[0] == "play") {
+      EXPECT_NE(r.out.find("human response (1, u, q, ?, a)> "), std::string::npos) << r.out;
+    }
   }
   for (const auto& args : {with({"solve", "--json"}), with({"game", "--json"})}) {
     const auto j = json_of(run(args));

@@ -4,15 +4,19 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/subprocess.hpp"
 #include "common/error.hpp"
+#include "common/files.hpp"
 #include "io/json_text.hpp"
 #include "io/play_record.hpp"
 #include "io/strategy_writer.hpp"
@@ -24,6 +28,7 @@ struct ViewArgs {
   std::string input, output;
   std::size_t max_graph = 200;
   bool no_graph = false;
+  double graph_timeout = 60;
 };
 
 /// `dot` on the PATH, or empty.
@@ -40,42 +45,36 @@ std::string find_dot() {
   return "";
 }
 
-/// Runs `dot -Tsvg` on the DOT text; returns the <svg> element ("" and a note on failure).
-std::string dot_to_svg(const std::string& dot_exe, const std::string& dot, std::string& note) {
-  namespace fs = std::filesystem;
-  std::string tmpl = (fs::temp_directory_path() / "quasar-view-XXXXXX").string();
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) {
-    note = "could not create a temporary file for Graphviz; no graph drawn";
+/// Runs `dot -Tsvg` on the DOT text (on its stdin: no temporary file, so TMPDIR plays no
+/// part; no shell) within the time limit; returns the <svg> element ("" and a note on
+/// failure).
+std::string dot_to_svg(const std::string& dot_exe, const std::string& dot, double timeout,
+                       std::string& note) {
+  const ProgramRun run = run_program({dot_exe, "-Tsvg"}, dot, timeout);
+  if (!run.started) {
+    note = "could not run Graphviz (" + dot_exe + ": " + run.error + "); no graph drawn";
     return "";
   }
-  const std::string in = tmpl;
-  {
-    FILE* f = ::fdopen(fd, "w");
-    std::fputs(dot.c_str(), f);
-    std::fclose(f);
+  if (run.timed_out) {
+    std::ostringstream t;
+    t << timeout;
+    note = "Graphviz did not finish within " + t.str() +
+           " s (--graph-timeout) and was stopped; no graph drawn";
+    return "";
   }
-  // Both paths come from mkstemp / the PATH search: no shell metacharacters to escape
-  // beyond the quotes.
-  const std::string cmd = "'" + dot_exe + "' -Tsvg '" + in + "' 2>/dev/null";
-  std::string out;
-  if (FILE* p = ::popen(cmd.c_str(), "r")) {
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-    if (::pclose(p) != 0) out.clear();
-  }
-  std::error_code ec;
-  fs::remove(in, ec);
-  const auto at = out.find("<svg");
-  if (at == std::string::npos) {
+  const auto at = run.output.find("<svg");
+  if (run.exit_code != 0 || at == std::string::npos) {
     note = "Graphviz failed on the strategy graph; no graph drawn";
     return "";
   }
-  return out.substr(at);
+  return run.output.substr(at);
 }
 
 int run_view(const ViewArgs& a) {
+  if (!(a.graph_timeout > 0) || !std::isfinite(a.graph_timeout))
+    throw Error(ErrorKind::usage, "--graph-timeout must be a positive number of seconds");
+  check_output_writable(a.output, "--output");
+  check_distinct_files({{a.output, "--output"}}, {{a.input, "the input file"}});
   const nlohmann::json j = io::read_json_file(a.input, "file");
   std::string page;
   if (io::is_play_json(j)) {
@@ -91,7 +90,7 @@ int run_view(const ViewArgs& a) {
     } else if (const std::string dot = find_dot(); dot.empty()) {
       note = "Graphviz (dot) is not installed: no graph drawn; the table lists every state.";
     } else {
-      svg = dot_to_svg(dot, io::strategy_json_dot(j), note);
+      svg = dot_to_svg(dot, io::strategy_json_dot(j), a.graph_timeout, note);
     }
     if (!note.empty()) std::cerr << "quasar view: " << note << "\n";
     page = io::strategy_html(j, svg, note);
@@ -117,6 +116,9 @@ Command register_view(CLI::App& root) {
   app->add_option("--max-graph", args->max_graph,
                   "Draw the strategy graph (Graphviz) up to this many states (default 200)");
   app->add_flag("--no-graph", args->no_graph, "Do not draw the strategy graph");
+  app->add_option("--graph-timeout", args->graph_timeout,
+                  "Stop Graphviz after this many seconds and write the page without the graph "
+                  "(default 60)");
   return Command{app, [args] { return run_view(*args); }};
 }
 

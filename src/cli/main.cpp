@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "common/error.hpp"
+#include "common/files.hpp"
 
 namespace {
 
@@ -65,6 +66,8 @@ int report(bool json, quasar::ErrorKind kind, const std::string& what, const std
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A run killed while writing an output leaves no temporary file (common/files.hpp).
+  quasar::temp_files::install_signal_cleanup();
   CLI::App app{"quasar — symbolic quantitative reactive synthesis for human-robot manipulation"};
   app.set_version_flag("--version", std::string("quasar ") + QUASAR_VERSION);
   app.require_subcommand(1);

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/error.hpp"
 
@@ -50,5 +52,47 @@ inline void check_output_path(const std::string& path, const std::string& option
     throw Error(ErrorKind::io, option + ": '" + path + "' " + kind +
                                    " (output files must be regular files or absent)");
 }
+
+/// check_output_path, and the folder that will hold the file exists, is a folder and can be
+/// written (checked before any work, so that a long run or an interactive play does not end
+/// in "cannot write"). Error(io) naming `option`.
+void check_output_writable(const std::string& path, const std::string& option);
+
+/// Writes text to path atomically: a new temporary file `<name>.tmp-<random>` in the
+/// target's folder, created with O_CREAT|O_EXCL|O_NOFOLLOW (a planted file or symlink is
+/// never opened; a clash draws another name), fsync'ed, then renamed over the target. The
+/// pending temporary file is listed in the signal registry below while it exists, so a run
+/// killed by SIGINT/SIGTERM/SIGXFSZ leaves nothing behind. check_output_path first.
+/// Throws Error(io) naming the path and the OS's reason.
+void write_file_atomic(const std::string& path, const std::string& text);
+
+/// Outputs that are the same file as each other or as an input are refused: one helper for
+/// every subcommand. Each entry is (path, what) — `what` names the option or input, e.g.
+/// "--html" or "the problem file". Existing files are compared by device and inode (a hard
+/// link or another spelling of the same path is caught); absent ones by their normalized
+/// absolute path. Empty paths and "-" (stdout) are skipped. Error(usage) naming both.
+using NamedPath = std::pair<std::string, std::string>;
+void check_distinct_files(const std::vector<NamedPath>& outputs,
+                          const std::vector<NamedPath>& inputs);
+
+// The pending temporary files, for cleanup on a fatal signal. This is the one piece of
+// global mutable state in the library: a signal handler receives no context, so the paths
+// it must unlink have to live where it can find them. A fixed table of slots with atomic
+// states, so both the writer and the handler stay async-signal-safe (no allocation, no lock).
+namespace temp_files {
+
+/// Lists a pending temporary file; returns its slot, or -1 (table full or path too long: the
+/// file is then not cleaned up on a signal, and nothing else changes).
+int add(const char* path) noexcept;
+/// Removes a slot from the table (the file was renamed or unlinked).
+void remove(int slot) noexcept;
+/// Unlinks every listed file (async-signal-safe; what the handler calls).
+void unlink_all() noexcept;
+/// Installs handlers for SIGINT, SIGTERM, SIGHUP and SIGXFSZ that unlink the pending files
+/// and then die by the same signal (the default action). For programs (the CLI), not for
+/// library users, whose own handlers it would replace.
+void install_signal_cleanup();
+
+}  // namespace temp_files
 
 }  // namespace quasar

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/files.hpp"
 #include "io/scenario.hpp"
 #include "io/strategy_writer.hpp"
 
@@ -151,8 +152,13 @@ void write_world(const GeneratedWorld& world, const std::string& dir) {
   if (ec) throw Error(ErrorKind::io, "cannot create directory '" + dir + "': " + ec.message());
   if (!std::filesystem::is_directory(dir))
     throw Error(ErrorKind::io, "'" + dir + "' is not a directory");
-  write_file_atomic((std::filesystem::path(dir) / "problem.pddl").string(), world.problem_pddl);
-  write_file_atomic((std::filesystem::path(dir) / "scenario.json").string(), world.scenario_json);
+  const std::string problem = (std::filesystem::path(dir) / "problem.pddl").string();
+  const std::string scenario = (std::filesystem::path(dir) / "scenario.json").string();
+  // Every output is checked before the first is written: no half-written world.
+  check_output_writable(problem, "--out");
+  check_output_writable(scenario, "--out");
+  write_file_atomic(problem, world.problem_pddl);
+  write_file_atomic(scenario, world.scenario_json);
 }
 
 }  // namespace quasar::io

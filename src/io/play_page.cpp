@@ -2,6 +2,8 @@
 // embedded as JSON and drawn by inline JS into inline SVG; nothing is fetched.
 #include <string>
 
+#include "common/error.hpp"
+#include "io/dot_text.hpp"
 #include "io/play_record.hpp"
 
 namespace quasar::io {
@@ -339,30 +341,38 @@ std::string play_html(const nlohmann::json& play) {
 }
 
 std::string strategy_json_dot(const nlohmann::json& strategy) {
-  // PDDL names hold no quotes or backslashes; the labels' "\n" are Graphviz line breaks.
-  auto q = [](const std::string& t) {
-    std::string o = "\"";
-    for (char c : t) o += c == '"' ? '\'' : c;
-    return o + "\"";
+  // Every text from the file goes through dot_string (a name ending in '\\' must not end
+  // the literal); node ids must be state numbers, never text spliced into the DOT.
+  auto node = [](const nlohmann::json& id) {
+    if (!id.is_number_unsigned())
+      throw Error(ErrorKind::input,
+                  "strategy file: a state id or successor \"to\" is not a "
+                  "state number (got " +
+                      id.dump() + ")");
+    return "n" + id.dump();
+  };
+  auto text = [](const nlohmann::json& v) {
+    return v.is_string() ? v.get<std::string>() : v.dump();
   };
   std::string d = "digraph strategy {\n  rankdir=LR;\n  node [shape=box, fontsize=10];\n";
   for (const auto& s : strategy["states"]) {
     std::string label;
-    for (auto it = s["vars"].begin(); it != s["vars"].end(); ++it)
-      label += it.value().get<std::string>() + " ";
-    label += "\\ndfa " + s["dfa"].dump() + ", value " +
-             (s["value"].is_null() ? std::string("inf") : s["value"].dump());
-    if (s["action"].is_object()) {
+    if (s.contains("vars") && s["vars"].is_object())
+      for (auto it = s["vars"].begin(); it != s["vars"].end(); ++it) label += text(*it) + " ";
+    label += "\ndfa " + text(s.value("dfa", nlohmann::json())) + ", value " +
+             (s.value("value", nlohmann::json()).is_null() ? std::string("inf") : text(s["value"]));
+    if (s.contains("action") && s["action"].is_object()) {
       std::string args;
-      for (const auto& x : s["action"]["args"])
-        args += (args.empty() ? "" : ",") + x.get<std::string>();
-      label += "\\n" + s["action"]["name"].get<std::string>() + "(" + args + ")";
+      if (s["action"].contains("args") && s["action"]["args"].is_array())
+        for (const auto& x : s["action"]["args"]) args += (args.empty() ? "" : ",") + text(x);
+      label += "\n" + text(s["action"].value("name", nlohmann::json())) + "(" + args + ")";
     }
-    d += "  n" + s["id"].dump() + " [label=" + q(label) + "" +
+    d += "  " + node(s["id"]) + " [label=" + dot_string(label) +
          (s.value("accepting", false) ? ", peripheries=2" : "") + "];\n";
-    for (const auto& e : s["successors"])
-      d += "  n" + s["id"].dump() + " -> n" + e["to"].dump() +
-           " [label=" + q(e["human"].get<std::string>()) + "];\n";
+    if (s.contains("successors") && s["successors"].is_array())
+      for (const auto& e : s["successors"])
+        d += "  " + node(s["id"]) + " -> " + node(e.value("to", nlohmann::json())) +
+             " [label=" + dot_string(text(e.value("human", nlohmann::json()))) + "];\n";
   }
   return d + "}\n";
 }
@@ -384,7 +394,7 @@ std::string strategy_html(const nlohmann::json& strategy, const std::string& svg
        "</b>, tie-break: " + html_escape(strategy.value("tie_break", std::string("-"))) +
        (strategy.value("truncated", false) ? " (outcome truncated)" : "") + "</div>\n";
   if (!note.empty()) h += "<p>" + html_escape(note) + "</p>\n";
-  if (!svg.empty()) h += "<div id=\"graph\">" + svg + "</div>\n";
+  if (!svg.empty()) h += "<div id=\"graph\">" + sanitize_svg(svg) + "</div>\n";
   h += "<p><input id=\"search\" type=\"search\" placeholder=\"search states (words: on(b0 l3 "
        "transit …)\" size=\"50\"> <span id=\"count\"></span> states</p>\n";
   h += "<table id=\"states\"><thead><tr><th>id</th><th>state</th><th>DFA</th><th>accepting</"

@@ -12,6 +12,7 @@
 
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "io/dot_text.hpp"
 #include "io/report.hpp"
 #include "io/scenario.hpp"
 
@@ -43,19 +44,10 @@ json vars_json(const game::Arena& arena, const game::ExplicitGame& game, std::ui
   return assign;
 }
 
-// A DOT string literal: quotes and backslashes escaped, a newline becomes Graphviz's
-// centred line break "\n" (escaping the backslash of a "\n" would print it literally).
+// The inside of a DOT string literal (io::dot_string without its quotes).
 std::string dot_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out;
+  const std::string q = dot_string(s);
+  return q.substr(1, q.size() - 2);
 }
 
 }  // namespace
@@ -183,29 +175,6 @@ std::string regret_strategy_dot(const game::Arena& arena, const game::ExplicitGa
                " (ba " + value_text(n.best_alternative) + ")";
     return label;
   });
-}
-
-void write_file_atomic(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  check_output_path(path, "output");
-  const fs::path target(path);
-  const fs::path tmp =
-      target.parent_path() / (target.filename().string() + ".tmp" + std::to_string(::getpid()));
-  auto fail = [&](const std::string& why) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw Error(ErrorKind::io, "cannot write '" + path + "': " + why);
-  };
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail(std::strerror(errno));
-    out << text;
-    out.flush();
-    if (!out) fail(std::strerror(errno));
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) fail(ec.message());
 }
 
 nlohmann::json counter_strategy_json(const game::Arena& arena, const game::ExplicitGame& game,

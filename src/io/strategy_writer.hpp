@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "common/files.hpp"
 #include "game/arena.hpp"
 #include "play/counter.hpp"
 #include "play/rollout.hpp"
@@ -37,11 +38,9 @@ nlohmann::json regret_strategy_json(const game::Arena& arena, const game::Explic
 std::string regret_strategy_dot(const game::Arena& arena, const game::ExplicitGame& game,
                                 const play::RegretOutcome& outcome, std::size_t max_nodes = 400);
 
-/// Writes text to path atomically (temporary file in the same directory, then rename), so
-/// an interrupted run leaves no half-written file. Throws Error(io).
-/// The path must be absent or a regular file (check_output_path): a device, FIFO, symlink
-/// or directory is refused, not replaced.
-void write_file_atomic(const std::string& path, const std::string& text);
+/// Writes text to path atomically (common/files.hpp: a fresh O_EXCL temporary file, fsync,
+/// rename; cleaned up on a fatal signal). Throws Error(io).
+using ::quasar::write_file_atomic;
 
 /// The human's counter-strategy of a lost game (play::counter_strategy) as JSON / DOT.
 nlohmann::json counter_strategy_json(const game::Arena& arena, const game::ExplicitGame& game,

@@ -111,7 +111,7 @@ std::int64_t check_against_product(const std::string& text,
       EXPECT_TRUE(cmd.update.empty());
     } else {
       EXPECT_EQ(m.owner.at(cmd.label), "human");
-      ASSERT_EQ(cmd.guard.size(), 1u);
+      if (cmd.guard.size() != 1u) throw std::runtime_error("human guard: " + cmd.label);
       const std::int64_t k = cmd.guard[0].n;
       const std::int64_t t = cmd.update.at("s");
       targets.at(std::size_t(k)).insert(t);

@@ -179,15 +179,17 @@ void check_distinct_files(const std::vector<NamedPath>& outputs,
   };
   auto key_of = [](const std::string& p) {
     struct stat st {};
-    if (::stat(p.c_str(), &st) == 0) return Key{true, st.st_dev, st.st_ino, {}};
+    const bool exists = ::stat(p.c_str(), &st) == 0;
     std::error_code ec;
     fs::path abs = fs::absolute(p, ec);
     if (ec) abs = p;
-    return Key{false, 0, 0, fs::weakly_canonical(abs, ec).lexically_normal().string()};
+    fs::path norm = fs::weakly_canonical(abs, ec);
+    if (ec) norm = abs;
+    return Key{exists, exists ? st.st_dev : 0, exists ? st.st_ino : 0,
+               norm.lexically_normal().string()};
   };
   auto same = [](const Key& a, const Key& b) {
-    if (a.exists != b.exists) return false;
-    return a.exists ? a.dev == b.dev && a.ino == b.ino : a.norm == b.norm;
+    return (a.exists && b.exists && a.dev == b.dev && a.ino == b.ino) || a.norm == b.norm;
   };
   std::vector<std::pair<Key, const NamedPath*>> seen;
   auto visit = [&](const NamedPath& np, bool output) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/output_files.hpp"
 #include "cli/world_options.hpp"
 #include "common/error.hpp"
 #include "io/pipeline.hpp"
@@ -27,6 +28,7 @@ int run_export(const ExportArgs& a, CLI::App* app) {
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   // The reachable product, solved by the fastest exact engine so that the model's header
   // can state the min budget PRISM-games should reproduce.
+  check_run_files({{a.out, "--out"}}, scenario_inputs(sc));
   sc.objective = synth::Objective::minmax;
   sc.engine = synth::Engine::explicit_state;
   sc.algorithm = io::Algorithm::dijkstra;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/output_files.hpp"
 #include "cli/progress.hpp"
 #include "cli/world_options.hpp"
 #include "common/error.hpp"
@@ -121,6 +122,13 @@ int run_play(const PlayArgs& a, CLI::App* app) {
   apply_solver_options(a.solver, *app, sc);
   if (app->count("--timeout") && a.timeout <= 0)
     throw Error(ErrorKind::usage, "--timeout must be positive");
+  // Checked before the play: an interactive session must not end in "cannot write".
+  check_run_files({{a.record, "--record"}, {a.html, "--html"}},
+                  [&] {
+                    auto in = scenario_inputs(sc);
+                    in.emplace_back(a.script, "--script");
+                    return in;
+                  }());
   std::ifstream script;
   if (!a.script.empty()) {
     script.open(a.script);

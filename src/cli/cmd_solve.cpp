@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/output_files.hpp"
 #include "cli/progress.hpp"
 #include "cli/resources.hpp"
 #include "cli/solve_outputs.hpp"
@@ -183,6 +184,11 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
                    [](const std::string& p) { return p.size() > 4 && p.ends_with(".dot"); }))
     std::cerr << "quasar: warning: --dot-max-states is ignored without a .dot --strategy-out\n";
   check_outputs(a.out);
+  {
+    std::vector<NamedPath> outs{{a.html, "--html"}};
+    for (const auto& p : a.out.strategy_out) outs.emplace_back(p, "--strategy-out");
+    check_run_files(outs, scenario_inputs(sc));
+  }
   if (a.explain && sc.objective != synth::Objective::minmax)
     throw Error(ErrorKind::usage, "--explain explains min-max values (--objective minmax)");
 

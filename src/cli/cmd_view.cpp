@@ -14,6 +14,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/output_files.hpp"
 #include "cli/subprocess.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
@@ -73,8 +74,7 @@ std::string dot_to_svg(const std::string& dot_exe, const std::string& dot, doubl
 int run_view(const ViewArgs& a) {
   if (!(a.graph_timeout > 0) || !std::isfinite(a.graph_timeout))
     throw Error(ErrorKind::usage, "--graph-timeout must be a positive number of seconds");
-  check_output_writable(a.output, "--output");
-  check_distinct_files({{a.output, "--output"}}, {{a.input, "the input file"}});
+  check_run_files({{a.output, "--output"}}, {{a.input, "the input file"}});
   const nlohmann::json j = io::read_json_file(a.input, "file");
   std::string page;
   if (io::is_play_json(j)) {

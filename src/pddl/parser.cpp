@@ -103,6 +103,15 @@ std::vector<SExpr> read_sexprs(const std::string& text, const std::string& file)
       ++i;
       ++column;
     }
+    // Names reach JSON outputs and terminals: a byte that is not UTF-8 is an input error
+    // here, with its position, rather than a failure far downstream.
+    if (const std::size_t bad = utf8_error_offset(e.text); bad != std::string::npos) {
+      static const char* const hex = "0123456789abcdef";
+      const auto b = static_cast<unsigned char>(e.text[bad]);
+      fail(file, e.line, e.column + static_cast<int>(bad),
+           std::string("invalid UTF-8 in a name (byte 0x") + hex[b >> 4] + hex[b & 15] +
+               "): names must be UTF-8 text");
+    }
     push(std::move(e));
   }
   if (!stack.empty())

@@ -123,12 +123,11 @@ int run_play(const PlayArgs& a, CLI::App* app) {
   if (app->count("--timeout") && a.timeout <= 0)
     throw Error(ErrorKind::usage, "--timeout must be positive");
   // Checked before the play: an interactive session must not end in "cannot write".
-  check_run_files({{a.record, "--record"}, {a.html, "--html"}},
-                  [&] {
-                    auto in = scenario_inputs(sc);
-                    in.emplace_back(a.script, "--script");
-                    return in;
-                  }());
+  check_run_files({{a.record, "--record"}, {a.html, "--html"}}, [&] {
+    auto in = scenario_inputs(sc);
+    in.emplace_back(a.script, "--script");
+    return in;
+  }());
   std::ifstream script;
   if (!a.script.empty()) {
     script.open(a.script);

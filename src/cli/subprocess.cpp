@@ -99,13 +99,13 @@ ProgramRun run_program(const std::vector<std::string>& argv, const std::string& 
   ::fcntl(in_w, F_SETFL, ::fcntl(in_w, F_GETFL) | O_NONBLOCK);
   ::fcntl(out_r, F_SETFL, ::fcntl(out_r, F_GETFL) | O_NONBLOCK);
   // A program that quits before reading all its input must not kill quasar by SIGPIPE.
-  struct sigaction ignore {}, old {};
+  struct sigaction ignore {
+  }, old{};
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &ignore, &old);
-  const auto deadline =
-      std::chrono::steady_clock::now() +
-      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-          std::chrono::duration<double>(std::min(timeout_seconds, 1e7)));
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(std::min(timeout_seconds, 1e7)));
   run.timed_out = !pump(in_w, out_r, input, run.output, deadline);
   close_fd(in_w);
   close_fd(out_r);
@@ -114,8 +114,10 @@ ProgramRun run_program(const std::vector<std::string>& argv, const std::string& 
   while (!run.timed_out) {
     const pid_t w = ::waitpid(pid, &status, WNOHANG);
     if (w == pid || (w < 0 && errno != EINTR)) break;
-    if (std::chrono::steady_clock::now() >= deadline) run.timed_out = true;
-    else ::usleep(5000);
+    if (std::chrono::steady_clock::now() >= deadline)
+      run.timed_out = true;
+    else
+      ::usleep(5000);
   }
   if (run.timed_out) {
     ::kill(pid, SIGKILL);

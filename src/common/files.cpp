@@ -111,8 +111,7 @@ void check_output_writable(const std::string& path, const std::string& option) {
   const std::string head = option + ": cannot write '" + path + "': ";
   if (::stat(dir.c_str(), &st) != 0)
     throw Error(ErrorKind::io, head + "folder '" + dir + "': " + std::strerror(errno));
-  if (!S_ISDIR(st.st_mode))
-    throw Error(ErrorKind::io, head + "'" + dir + "' is not a folder");
+  if (!S_ISDIR(st.st_mode)) throw Error(ErrorKind::io, head + "'" + dir + "' is not a folder");
   if (::access(dir.c_str(), W_OK | X_OK) != 0)
     throw Error(ErrorKind::io, head + "folder '" + dir + "': " + std::strerror(errno));
 }
@@ -197,11 +196,11 @@ void check_distinct_files(const std::vector<NamedPath>& outputs,
     const Key k = key_of(np.first);
     for (const auto& [other, who] : seen)
       if (same(k, other))
-        throw Error(ErrorKind::usage,
-                    np.second + " '" + np.first + "' is the same file as " + who->second + " '" +
-                        who->first + "'" +
-                        (output ? " (an output must not overwrite an input or another output)"
-                                : ""));
+        throw Error(
+            ErrorKind::usage,
+            np.second + " '" + np.first + "' is the same file as " + who->second + " '" +
+                who->first + "'" +
+                (output ? " (an output must not overwrite an input or another output)" : ""));
     seen.emplace_back(k, &np);
   };
   for (const auto& in : inputs) {

@@ -55,8 +55,7 @@ std::string clean_tag(const std::string& tag) {
         const std::size_t ve = tag.find(q, i + 1);
         i = ve == std::string::npos ? tag.size() : ve + 1;
       } else {
-        while (i < tag.size() && !std::isspace(static_cast<unsigned char>(tag[i])) &&
-               tag[i] != '>')
+        while (i < tag.size() && !std::isspace(static_cast<unsigned char>(tag[i])) && tag[i] != '>')
           ++i;
       }
       value = tag.substr(vb, i - vb);

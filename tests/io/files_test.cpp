@@ -1,6 +1,8 @@
 // The atomic writer never follows a planted file or symlink, and leaves no temporary file
 // behind when the process dies by SIGTERM/SIGINT/SIGXFSZ; outputs that are the same file
 // as each other or as an input are refused (common/files.hpp).
+#include "common/files.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -14,7 +16,6 @@
 #include <string>
 
 #include "common/error.hpp"
-#include "common/files.hpp"
 
 namespace {
 
@@ -166,9 +167,9 @@ TEST(DistinctFiles, SameFileByInodeOrByPath) {
   refused({{s / "p.json", "--record"}, {s.dir.string() + "//p.json", "--html"}}, {},
           "--html '" + s.dir.string() + "//p.json' is the same file as --record");
   // Distinct files, stdout and empty options pass.
-  quasar::check_distinct_files({{s / "a.json", "--record"}, {s / "a.html", "--html"}, {"-", "x"},
-                                {"", "y"}, {"", "z"}},
-                               {{in, "the problem file"}, {in, "the domain file"}});
+  quasar::check_distinct_files(
+      {{s / "a.json", "--record"}, {s / "a.html", "--html"}, {"-", "x"}, {"", "y"}, {"", "z"}},
+      {{in, "the problem file"}, {in, "the domain file"}});
 }
 
 TEST(OutputWritable, FolderMustExistAndBeAFolder) {

@@ -216,8 +216,7 @@ inline Solved solve(const Model& m) {
       }
   Solved out;
   out.value.assign(S, std::vector<std::int64_t>(C, kInf));
-  for (std::size_t s = std::size_t(m.goal_from); s < S; ++s)
-    out.value[s].assign(C, 0);
+  for (std::size_t s = std::size_t(m.goal_from); s < S; ++s) out.value[s].assign(C, 0);
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t s = 0; s < std::size_t(m.goal_from) && s < S; ++s)

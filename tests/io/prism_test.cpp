@@ -2,18 +2,19 @@
 // (prism_eval.hpp): every state's value and every reward of the exported model against
 // quasar's product, on adversarial action and scenario names, and on the golden
 // tests/export/tiny.prism (which quasar wrote; re-derived here from the product).
+#include "io/prism.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
-#include <regex>
 #include <string>
 
 #include "game/explicit_game.hpp"
 #include "io/pipeline.hpp"
-#include "io/prism.hpp"
 #include "io/scenario.hpp"
 #include "prism_eval.hpp"
 #include "synth/explicit.hpp"
@@ -128,12 +129,13 @@ std::int64_t check_against_product(const std::string& text,
       }
     }
   }
-  EXPECT_EQ(choices_seen.size(), std::size_t(C) - [&] {
-    std::size_t skipped = 0;  // choices of accepting states are not exported
-    for (std::uint32_t p = 0; p < g.num_states(); ++p)
-      if (product.accepting[p]) skipped += g.choice_begin[p + 1] - g.choice_begin[p];
-    return skipped;
-  }());
+  EXPECT_EQ(
+      choices_seen.size(), std::size_t(C) - [&] {
+        std::size_t skipped = 0;  // choices of accepting states are not exported
+        for (std::uint32_t p = 0; p < g.num_states(); ++p)
+          if (product.accepting[p]) skipped += g.choice_begin[p + 1] - g.choice_begin[p];
+        return skipped;
+      }());
   for (std::int64_t k = 0; k < C; ++k) {
     if (!choices_seen.count(k)) continue;
     std::set<std::int64_t> want;
@@ -146,8 +148,8 @@ std::int64_t check_against_product(const std::string& text,
   const auto values = quasar::synth::solve_product(product, quasar::synth::Objective::minmax);
   for (std::uint32_t p = 0; p < g.num_states(); ++p) {
     const std::int64_t want = values.value[p] == quasar::dd::kInf ? pe::kInf : values.value[p];
-    EXPECT_EQ(solved.value.at(std::size_t(id[p])).at(std::size_t(C)), want) << "product state "
-                                                                               << p;
+    EXPECT_EQ(solved.value.at(std::size_t(id[p])).at(std::size_t(C)), want)
+        << "product state " << p;
   }
   return solved.value.at(std::size_t(m.s_init)).at(std::size_t(C));
 }
@@ -180,7 +182,7 @@ TEST(PrismExport, AdversarialNamesEveryStateAndReward) {
 TEST(PrismExport, LabelsAreInjectiveOnAdversarialNames) {
   const std::vector<std::string> names = {
       "a-b", "a_b", "a_b_1", "a__b", "_a_b", "a_b_", "done", "stuck", "pass", "r_done", "",
-      "_",   "-",   "1",     "x_1",  "x",    "é",    "\xff", "a b",  "a\rb", "a_b_1x1"};
+      "_",   "-",   "1",     "x_1",  "x",    "é",    "\xff", "a b",   "a\rb", "a_b_1x1"};
   std::set<std::string> seen;
   std::uint32_t key = 0;
   for (char player : {'r', 'h'})

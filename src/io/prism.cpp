@@ -6,7 +6,6 @@
 #include <tuple>
 
 #include "common/error.hpp"
-#include "io/scenario.hpp"
 
 namespace quasar::io {
 namespace {
@@ -155,20 +154,6 @@ std::string prism_model(const game::Arena& arena, const game::ProductGame& produ
     if (cost != 0) o << "  [" << l << "] true : " << cost << ";\n";
   o << "endrewards\n";
   return o.str();
-}
-
-std::string prism_model(const RunResult& r) {
-  if (!r.game) throw Error(ErrorKind::usage, "PRISM export needs the explicit game");
-  // Always the reachable product: the run may have solved on every (s, z) pair.
-  const game::ProductGame product = game::build_product(*r.game, r.dfa_view);
-  std::ostringstream h;
-  h << "scenario: " << (r.scenario.name.empty() ? r.scenario.problem : r.scenario.name) << "\n"
-    << "task: " << r.scenario.task << "\n";
-  if (r.scenario.objective == synth::Objective::minmax && r.solution)
-    h << "quasar min budget: "
-      << (r.winning() ? std::to_string(r.solution->initial_value()) : std::string("infinity"))
-      << "\n";
-  return prism_model(r.arena, product, h.str());
 }
 
 }  // namespace quasar::io

@@ -13,11 +13,16 @@ add_executable(fuzz_ltlf fuzz_ltlf.cpp)
 add_executable(fuzz_scenario fuzz_scenario.cpp
   "${CMAKE_SOURCE_DIR}/src/io/scenario.cpp" "${CMAKE_SOURCE_DIR}/src/io/json_text.cpp"
   "${CMAKE_SOURCE_DIR}/src/game/arena.cpp" "${CMAKE_SOURCE_DIR}/src/synth/regret_common.cpp")
-foreach(_t pddl ltlf scenario)
+# The PRISM exporter alone (src/io/prism.cpp needs only the game module), checked by the
+# tests' independent evaluator of the model text (tests/io/prism_eval.hpp).
+add_executable(fuzz_prism fuzz_prism.cpp "${CMAKE_SOURCE_DIR}/src/io/prism.cpp")
+target_include_directories(fuzz_prism PRIVATE "${CMAKE_SOURCE_DIR}/tests/io")
+foreach(_t pddl ltlf scenario prism)
   target_include_directories(fuzz_${_t} PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
   target_link_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_pddl PRIVATE quasar_pddl)
 target_link_libraries(fuzz_ltlf PRIVATE quasar_ltlf)
 target_link_libraries(fuzz_scenario PRIVATE quasar_pddl quasar_dd nlohmann_json::nlohmann_json)
-add_custom_target(fuzz DEPENDS fuzz_pddl fuzz_ltlf fuzz_scenario)
+target_link_libraries(fuzz_prism PRIVATE quasar_game nlohmann_json::nlohmann_json)
+add_custom_target(fuzz DEPENDS fuzz_pddl fuzz_ltlf fuzz_scenario fuzz_prism)

@@ -113,13 +113,13 @@ std::string fake_dot(const Scratch& d, const std::string& body) {
 TEST(TrustView, ActiveSvgFromGraphvizIsStripped) {
   Scratch d;
   const std::string s = strategy_file(d);
-  const std::string bin = fake_dot(
-      d,
-      "cat >/dev/null; cat <<'EOF'\n"
-      "<svg xmlns:xlink=\"http://www.w3.org/1999/xlink\" onload=\"alert(1)\">"
-      "<script>alert(2)</script><g id=\"a_n0\"><a xlink:href=\"javascript:alert(3)\" "
-      "href='javascript:alert(4)'><text ONCLICK=\"alert(5)\">n0</text></a></g>"
-      "<foreignObject><div>x</div></foreignObject><text>keep</text></svg>\nEOF");
+  const std::string bin =
+      fake_dot(d,
+               "cat >/dev/null; cat <<'EOF'\n"
+               "<svg xmlns:xlink=\"http://www.w3.org/1999/xlink\" onload=\"alert(1)\">"
+               "<script>alert(2)</script><g id=\"a_n0\"><a xlink:href=\"javascript:alert(3)\" "
+               "href='javascript:alert(4)'><text ONCLICK=\"alert(5)\">n0</text></a></g>"
+               "<foreignObject><div>x</div></foreignObject><text>keep</text></svg>\nEOF");
   EnvVar path("PATH", bin + ":" + std::string(std::getenv("PATH")));
   const Result r = run({"view", s, "-o", d / "p.html"});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -137,8 +137,7 @@ TEST(TrustView, GraphvizIsStoppedAtTheTimeLimit) {
   EnvVar path("PATH", bin + ":" + std::string(std::getenv("PATH")));
   const Result r = run({"view", s, "-o", d / "p.html", "--graph-timeout", "0.5"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("Graphviz did not finish within 0.5 s (--graph-timeout)"),
-            std::string::npos)
+  EXPECT_NE(r.err.find("Graphviz did not finish within 0.5 s (--graph-timeout)"), std::string::npos)
       << r.err;
   EXPECT_NE(read(d / "p.html").find("id=\"states\""), std::string::npos);  // the table is there
   const Result bad = run({"view", s, "-o", d / "q.html", "--graph-timeout", "0"});

@@ -6,11 +6,12 @@
 // over (s, c): the robot minimises, the human maximises, "goal" states are worth 0.
 #pragma once
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <limits>
 #include <map>
 #include <optional>
-#include <regex>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -65,28 +66,95 @@ inline std::vector<std::string> prism_lines(const std::string& text) {
   throw std::runtime_error("line " + std::to_string(line + 1) + ": " + why + ": '" + text + "'");
 }
 
-inline std::vector<Atom> parse_guard(const std::string& g, std::size_t line) {
-  static const std::regex atom(R"(^\s*(s|c)\s*(=|>=)\s*(\d+)\s*$)");
-  std::vector<Atom> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t amp = g.find('&', start);
-    const std::string part = g.substr(start, amp == std::string::npos ? amp : amp - start);
-    std::smatch m;
-    if (!std::regex_match(part, m, atom)) fail(line, "unsupported guard", g);
-    out.push_back({m[1], m[2] == ">=", std::stoll(m[3])});
-    if (amp == std::string::npos) return out;
-    start = amp + 1;
+/// Hand-written matching (no std::regex: the fuzzer runs this a million times).
+struct Cursor {
+  const std::string& t;
+  std::size_t i = 0;
+  void spaces() {
+    while (i < t.size() && (t[i] == ' ' || t[i] == '\t')) ++i;
   }
+  bool lit(const std::string& s) {
+    if (t.compare(i, s.size(), s) != 0) return false;
+    i += s.size();
+    return true;
+  }
+  bool number(std::int64_t& out) {
+    const std::size_t b = i;
+    out = 0;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9' && i - b < 18)
+      out = out * 10 + (t[i++] - '0');
+    return i > b && !(i < t.size() && t[i] >= '0' && t[i] <= '9');
+  }
+  bool word(std::string& out) {
+    const std::size_t b = i;
+    while (i < t.size() && (std::isalnum(static_cast<unsigned char>(t[i])) || t[i] == '_')) ++i;
+    out = t.substr(b, i - b);
+    return i > b;
+  }
+  bool var(std::string& out) {
+    if (i < t.size() && (t[i] == 's' || t[i] == 'c')) {
+      out = std::string(1, t[i++]);
+      return true;
+    }
+    return false;
+  }
+  bool end() const { return i == t.size(); }
+};
+
+/// Splits on '&'.
+inline std::vector<std::string> conjuncts(const std::string& g) {
+  std::vector<std::string> out(1);
+  for (char ch : g) {
+    if (ch == '&')
+      out.emplace_back();
+    else
+      out.back() += ch;
+  }
+  return out;
+}
+
+inline std::vector<Atom> parse_guard(const std::string& g, std::size_t line) {
+  std::vector<Atom> out;
+  for (const auto& part : conjuncts(g)) {
+    Cursor c{part};
+    Atom a;
+    c.spaces();
+    if (!c.var(a.var)) fail(line, "unsupported guard", g);
+    c.spaces();
+    a.at_least = c.lit(">=");
+    if (!a.at_least && !c.lit("=")) fail(line, "unsupported guard", g);
+    c.spaces();
+    if (!c.number(a.n)) fail(line, "unsupported guard", g);
+    c.spaces();
+    if (!c.end()) fail(line, "unsupported guard", g);
+    out.push_back(a);
+  }
+  return out;
+}
+
+/// "[label]" at the cursor.
+inline bool bracketed(Cursor& c, std::string& label) {
+  return c.lit("[") && c.word(label) && c.lit("]");
+}
+
+inline std::map<std::string, std::int64_t> parse_update(const std::string& u, std::size_t line) {
+  std::map<std::string, std::int64_t> out;
+  if (u == "true") return out;
+  for (const auto& part : conjuncts(u)) {
+    Cursor c{part};
+    std::string v;
+    std::int64_t n = 0;
+    c.spaces();
+    if (!(c.lit("(") && c.var(v) && c.lit("'=") && c.number(n) && c.lit(")")))
+      fail(line, "unsupported update", u);
+    c.spaces();
+    if (!c.end()) fail(line, "unsupported update", u);
+    if (!out.emplace(v, n).second) fail(line, "updated twice", u);
+  }
+  return out;
 }
 
 inline Model parse(const std::string& text) {
-  static const std::regex decl(R"(^(s|c) : \[0\.\.(\d+)\] init (\d+);$)");
-  static const std::regex cmd(R"(^\[(\w+)\] (.+) -> (.+);$)");
-  static const std::regex upd(R"(^\s*\((s|c)'=(\d+)\)\s*$)");
-  static const std::regex rew(R"(^\[(\w+)\] true : (\d+);$)");
-  static const std::regex goal(R"(^label "goal" = s>=(\d+);$)");
-  static const std::regex player_label(R"(^\[(\w+)\]$)");
   Model m;
   enum { top, player, module, rewards } where = top;
   std::string who;
@@ -95,7 +163,9 @@ inline Model parse(const std::string& text) {
   const auto lines = prism_lines(text);
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string& l = lines[i];
-    std::smatch x;
+    Cursor c{l};
+    std::string label, v;
+    std::int64_t a = 0, b = 0;
     if (l.empty()) continue;
     if (where == top) {
       if (l == "smg" && !seen_smg) {
@@ -108,8 +178,9 @@ inline Model parse(const std::string& text) {
         seen_module = true;
       } else if (l == "rewards \"cost\"") {
         where = rewards;
-      } else if (std::regex_match(l, x, goal) && !seen_goal) {
-        m.goal_from = std::stoll(x[1]);
+      } else if (!seen_goal && c.lit("label \"goal\" = s>=") && c.number(a) && c.lit(";") &&
+                 c.end()) {
+        m.goal_from = a;
         seen_goal = true;
       } else {
         fail(i, "unsupported line", l);
@@ -119,46 +190,35 @@ inline Model parse(const std::string& text) {
         where = top;
         continue;
       }
-      std::size_t start = 0;
-      while (start < l.size()) {
-        std::size_t comma = l.find(',', start);
-        std::string item = l.substr(start, comma == std::string::npos ? comma : comma - start);
-        item.erase(0, item.find_first_not_of(' '));
-        if (!std::regex_match(item, x, player_label)) fail(i, "bad player label", item);
-        if (!m.owner.emplace(x[1], who).second) fail(i, "label owned twice", x[1]);
-        start = comma == std::string::npos ? l.size() : comma + 1;
+      while (true) {
+        c.spaces();
+        if (!bracketed(c, label)) fail(i, "bad player label", l);
+        if (!m.owner.emplace(label, who).second) fail(i, "label owned twice", label);
+        if (c.end()) break;
+        if (!c.lit(",")) fail(i, "bad player list", l);
       }
     } else if (where == module) {
       if (l == "endmodule") {
         where = top;
-      } else if (std::regex_match(l, x, decl)) {
-        if (!decls.insert(x[1]).second) fail(i, "variable declared twice", l);
-        (x[1] == "s" ? m.s_max : m.c_max) = std::stoll(x[2]);
-        (x[1] == "s" ? m.s_init : m.c_init) = std::stoll(x[3]);
-      } else if (std::regex_match(l, x, cmd)) {
-        Command c{x[1], parse_guard(x[2], i), {}, i};
-        const std::string u = x[3];
-        if (u != "true") {
-          std::size_t start = 0;
-          while (true) {
-            const std::size_t amp = u.find('&', start);
-            const std::string part = u.substr(start, amp == std::string::npos ? amp : amp - start);
-            std::smatch y;
-            if (!std::regex_match(part, y, upd)) fail(i, "unsupported update", u);
-            if (!c.update.emplace(y[1], std::stoll(y[2])).second) fail(i, "updated twice", u);
-            if (amp == std::string::npos) break;
-            start = amp + 1;
-          }
-        }
-        m.commands.push_back(std::move(c));
+      } else if (c.var(v) && c.lit(" : [0..") && c.number(a) && c.lit("] init ") && c.number(b) &&
+                 c.lit(";") && c.end()) {
+        if (!decls.insert(v).second) fail(i, "variable declared twice", l);
+        (v == "s" ? m.s_max : m.c_max) = a;
+        (v == "s" ? m.s_init : m.c_init) = b;
+      } else if (Cursor d{l}; bracketed(d, label) && d.lit(" ")) {
+        const std::size_t arrow = l.find(" -> ", d.i);
+        if (arrow == std::string::npos || l.back() != ';') fail(i, "unsupported command", l);
+        Command cmd{label, parse_guard(l.substr(d.i, arrow - d.i), i), {}, i};
+        cmd.update = parse_update(l.substr(arrow + 4, l.size() - arrow - 5), i);
+        m.commands.push_back(std::move(cmd));
       } else {
         fail(i, "unsupported module line", l);
       }
     } else {
       if (l == "endrewards") {
         where = top;
-      } else if (std::regex_match(l, x, rew)) {
-        if (!m.reward.emplace(x[1], std::stoll(x[2])).second) fail(i, "reward given twice", l);
+      } else if (bracketed(c, label) && c.lit(" true : ") && c.number(a) && c.lit(";") && c.end()) {
+        if (!m.reward.emplace(label, a).second) fail(i, "reward given twice", l);
       } else {
         fail(i, "unsupported rewards line", l);
       }
@@ -166,8 +226,8 @@ inline Model parse(const std::string& text) {
   }
   if (!seen_smg || !seen_module || !seen_goal || decls.size() != 2 || where != top)
     throw std::runtime_error("incomplete model");
-  for (const auto& c : m.commands)
-    if (!m.owner.count(c.label)) fail(c.line, "label of no player", c.label);
+  for (const auto& cmd : m.commands)
+    if (!m.owner.count(cmd.label)) fail(cmd.line, "label of no player", cmd.label);
   for (const auto& [l, _] : m.reward)
     if (!m.owner.count(l)) throw std::runtime_error("reward on an unknown label " + l);
   return m;
@@ -196,10 +256,18 @@ inline Solved solve(const Model& m) {
   };
   std::vector<std::vector<std::vector<Move>>> moves(S, std::vector<std::vector<Move>>(C));
   std::vector<std::vector<int>> owner(S, std::vector<int>(C, -1));  // 0 robot, 1 human
-  for (std::size_t s = 0; s < S; ++s)
-    for (std::size_t c = 0; c < C; ++c)
-      for (const auto& cmd : m.commands) {
-        if (!holds(cmd.guard, std::int64_t(s), std::int64_t(c))) continue;
+  for (const auto& cmd : m.commands) {
+    // The guard's box (v = n or v >= n per variable), then `holds` on each state of it.
+    std::int64_t lo[2] = {0, 0}, hi[2] = {m.s_max, m.c_max};
+    for (const auto& a : cmd.guard) {
+      const int k = a.var == "s" ? 0 : 1;
+      lo[k] = std::max(lo[k], a.n);
+      if (!a.at_least) hi[k] = std::min(hi[k], a.n);
+    }
+    for (std::int64_t si = lo[0]; si <= hi[0]; ++si)
+      for (std::int64_t ci = lo[1]; ci <= hi[1]; ++ci) {
+        const auto s = std::size_t(si), c = std::size_t(ci);
+        if (!holds(cmd.guard, si, ci)) continue;
         const int who = m.owner.at(cmd.label) == "robot" ? 0 : 1;
         if (owner[s][c] >= 0 && owner[s][c] != who)
           throw std::runtime_error("state (" + std::to_string(s) + "," + std::to_string(c) +
@@ -214,6 +282,7 @@ inline Solved solve(const Model& m) {
           throw std::runtime_error("update out of range at line " + std::to_string(cmd.line));
         moves[s][c].push_back({rw, ns, nc});
       }
+  }
   Solved out;
   out.value.assign(S, std::vector<std::int64_t>(C, kInf));
   for (std::size_t s = std::size_t(m.goal_from); s < S; ++s) out.value[s].assign(C, 0);

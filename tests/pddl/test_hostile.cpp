@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/text.hpp"
 #include "pddl/pddl.hpp"
 
 namespace {
@@ -290,6 +291,42 @@ std::vector<Case> cases() {
                "is not a ground atom",
                "",
                {}});
+  // Names must be UTF-8 (issue 20: a Latin-1 byte ended `play` in a JSON type_error):
+  // the error points at the offending byte.
+  {
+    const std::string p = problem("(:objects b0 b1 - box l0 caf\xe9 - location)");
+    Where w = where_of(p, "caf\xe9");
+    w.column += 3;
+    c.push_back({"name_latin1",
+                 kDomain,
+                 p,
+                 {},
+                 ErrorKind::input,
+                 "invalid UTF-8 in a name (byte 0xe9)",
+                 "p.pddl",
+                 w});
+  }
+  {
+    const std::string p = problem("(:objects b0 b1 - box l0 l\xed\xa0\x80 - location)");
+    Where w = where_of(p, "l\xed");
+    w.column += 1;
+    c.push_back({"name_surrogate",
+                 kDomain,
+                 p,
+                 {},
+                 ErrorKind::input,
+                 "invalid UTF-8 in a name (byte 0xed)",
+                 "p.pddl",
+                 w});
+  }
+  c.push_back({"name_truncated",
+               replaced(kDomain, "(domain h)", "(domain h\xc3)"),
+               problem(),
+               {},
+               ErrorKind::input,
+               "invalid UTF-8 in a name (byte 0xc3)",
+               "d.pddl",
+               where_of(kDomain, ")\n (:requirements")});
   c.push_back({"fact_variable",
                kDomain,
                problem(),
@@ -322,6 +359,20 @@ TEST(PddlHostile, EveryRowFailsAsStated) {
       }
     }
   }
+}
+
+TEST(PddlHostile, Utf8NamesAreAccepted) {
+  quasar::pddl::TranslateOptions o;
+  const auto t = quasar::pddl::translate_text(
+      kDomain, problem("(:objects b0 b1 - box l0 caf\xc3\xa9 - location)"), o, "d.pddl", "p.pddl");
+  bool found = false;
+  for (const auto& op : t.operators)
+    for (const auto& a : op.args) found |= a == "caf\xc3\xa9";
+  (void)found;  // the object need not appear in an operator; no error is the point
+  EXPECT_EQ(quasar::utf8_error_offset("ok \xe2\x82\xac \xf0\x9f\x98\x80"), std::string::npos);
+  EXPECT_EQ(quasar::utf8_error_offset("ab\xc0\xaf"), 2u);        // overlong
+  EXPECT_EQ(quasar::utf8_error_offset("\xf4\x90\x80\x80"), 0u);  // above U+10FFFF
+  EXPECT_EQ(quasar::utf8_error_offset("x\xe2\x82"), 1u);         // truncated
 }
 
 // The rows' valid neighbours translate: the checks reject only what they should.

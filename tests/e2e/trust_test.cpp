@@ -76,6 +76,10 @@ std::string strategy_file(const Scratch& dir) {
   return out;
 }
 
+bool has_dot() {
+  return std::system("command -v dot >/dev/null 2>&1") == 0;
+}
+
 /// The <div id="graph"> part of a strategy page ("" if none).
 std::string graph_part(const std::string& page) {
   const auto a = page.find("<div id=\"graph\">");
@@ -84,6 +88,7 @@ std::string graph_part(const std::string& page) {
 }
 
 TEST(TrustView, BackslashAtTheEndOfALabelStaysALabel) {
+  if (!has_dot()) GTEST_SKIP() << "needs Graphviz (dot)";
   Scratch d;
   auto j = nlohmann::json::parse(read(strategy_file(d)));
   // The successor label ends in a backslash; the next label carries DOT that would become
@@ -147,6 +152,7 @@ TEST(TrustView, GraphvizIsStoppedAtTheTimeLimit) {
 }
 
 TEST(TrustView, TmpdirWithShellCodeIsInert) {
+  if (!has_dot()) GTEST_SKIP() << "needs Graphviz (dot)";
   Scratch d;
   const std::string s = strategy_file(d);
   const std::string marker = d / "PWNED";

@@ -116,22 +116,27 @@ std::string sanitize_svg(const std::string& svg) {
       i = stop;
       continue;
     }
+    const std::size_t e = tag_end(svg, i);
+    if (e == std::string::npos) break;  // an unterminated tag: dropped with the rest
     bool skipped = false;
-    for (const char* element : {"script", "foreignobject", "iframe", "object", "embed"}) {
+    for (const char* element : {"script", "foreignobject", "iframe", "object", "embed", "set",
+                                "animate", "animatemotion", "animatetransform", "handler"}) {
       const std::string open = std::string("<") + element;
       if (low.compare(i, open.size(), open) == 0 &&
           (i + open.size() >= svg.size() || !name_char(svg[i + open.size()]))) {
-        const std::string close = "</" + std::string(element);
-        const std::size_t e = low.find(close, i);
-        const std::size_t gt = e == std::string::npos ? std::string::npos : low.find('>', e);
-        i = gt == std::string::npos ? svg.size() : gt + 1;
+        // The whole element: to its end tag, or just the tag when it closes itself.
+        std::size_t stop = e + 1;
+        if (svg[e - 1] != '/') {
+          const std::size_t close = low.find("</" + std::string(element), e);
+          const std::size_t gt = close == std::string::npos ? close : low.find('>', close);
+          stop = gt == std::string::npos ? svg.size() : gt + 1;
+        }
+        i = stop;
         skipped = true;
         break;
       }
     }
     if (skipped) continue;
-    const std::size_t e = tag_end(svg, i);
-    if (e == std::string::npos) break;  // an unterminated tag: dropped with the rest
     const std::string tag = svg.substr(i, e - i + 1);
     out += tag.size() > 1 && (tag[1] == '!' || tag[1] == '?') ? tag : clean_tag(tag);
     i = e + 1;

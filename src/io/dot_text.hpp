@@ -11,8 +11,9 @@ namespace quasar::io {
 /// dropped. Whatever the text, the literal ends where it should (no DOT injection).
 std::string dot_string(const std::string& text);
 
-/// The SVG with everything active removed, for inlining in an HTML page: <script> and
-/// <foreignObject> elements, <a> tags (their content stays), href / xlink:href and every
+/// The SVG with everything active removed, for inlining in an HTML page: <script>,
+/// <foreignObject>, <iframe>, <object>, <embed> and the animation elements (which can set
+/// an href), <a> tags (their content stays), href / xlink:href and every
 /// on*= event attribute, and any "javascript:" left in the text. Graphviz never needs
 /// them for quasar's graphs (quasar's DOT has no URL attributes).
 std::string sanitize_svg(const std::string& svg);

@@ -344,7 +344,7 @@ std::string strategy_json_dot(const nlohmann::json& strategy) {
   // Every text from the file goes through dot_string (a name ending in '\\' must not end
   // the literal); node ids must be state numbers, never text spliced into the DOT.
   auto node = [](const nlohmann::json& id) {
-    if (!id.is_number_unsigned())
+    if (!id.is_number_integer() || id.get<std::int64_t>() < 0)
       throw Error(ErrorKind::input,
                   "strategy file: a state id or successor \"to\" is not a "
                   "state number (got " +

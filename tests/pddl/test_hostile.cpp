@@ -363,12 +363,12 @@ TEST(PddlHostile, EveryRowFailsAsStated) {
 
 TEST(PddlHostile, Utf8NamesAreAccepted) {
   quasar::pddl::TranslateOptions o;
+  // A two-byte name (U+00E9) translates; the validator accepts 3- and 4-byte forms and
+  // rejects overlong, out-of-range and truncated ones.
   const auto t = quasar::pddl::translate_text(
-      kDomain, problem("(:objects b0 b1 - box l0 caf\xc3\xa9 - location)"), o, "d.pddl", "p.pddl");
-  bool found = false;
-  for (const auto& op : t.operators)
-    for (const auto& a : op.args) found |= a == "caf\xc3\xa9";
-  (void)found;  // the object need not appear in an operator; no error is the point
+      kDomain, problem("(:objects b0 b1 - box l0 l1 caf\xc3\xa9 - location)"), o, "d.pddl",
+      "p.pddl");
+  EXPECT_FALSE(t.operators.empty());
   EXPECT_EQ(quasar::utf8_error_offset("ok \xe2\x82\xac \xf0\x9f\x98\x80"), std::string::npos);
   EXPECT_EQ(quasar::utf8_error_offset("ab\xc0\xaf"), 2u);        // overlong
   EXPECT_EQ(quasar::utf8_error_offset("\xf4\x90\x80\x80"), 0u);  // above U+10FFFF

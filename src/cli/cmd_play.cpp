@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/output_files.hpp"
 #include "cli/progress.hpp"
 #include "cli/resources.hpp"
 #include "cli/world_options.hpp"
@@ -135,6 +136,12 @@ class TextIo : public play::PlayIo {
 int run_play(const PlayArgs& a, CLI::App* app) {
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   apply_solver_options(a.solver, *app, sc);
+  // Checked before the play: an interactive session must not end in "cannot write".
+  check_run_files({{a.record, "--record"}, {a.html, "--html"}}, [&] {
+    auto in = scenario_inputs(sc);
+    in.emplace_back(a.script, "--script");
+    return in;
+  }());
   std::ifstream script;
   if (!a.script.empty()) {
     script.open(a.script);

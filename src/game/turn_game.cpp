@@ -1,0 +1,94 @@
+// Turn-based graph games (see turn_game.hpp).
+#include "game/turn_game.hpp"
+
+#include "common/error.hpp"
+
+namespace quasar::game {
+
+TurnGame make_turn_game(std::vector<std::string> names, std::vector<std::uint8_t> eve,
+                        std::vector<std::uint8_t> accepting, std::uint32_t initial,
+                        const std::vector<TurnEdge>& edges) {
+  TurnGame g;
+  const std::uint32_t n = std::uint32_t(names.size());
+  if (eve.size() != n || accepting.size() != n || initial >= n)
+    throw Error(ErrorKind::usage, "make_turn_game: inconsistent state arrays");
+  g.names = std::move(names);
+  g.eve = std::move(eve);
+  g.accepting = std::move(accepting);
+  g.initial = initial;
+  g.edge_begin.assign(n + 1, 0);
+  for (const auto& e : edges) {
+    if (e.src >= n || e.dst >= n) throw Error(ErrorKind::input, "edge state out of range");
+    if (e.weight < 0) throw Error(ErrorKind::input, "negative edge weight");
+    ++g.edge_begin[e.src + 1];
+  }
+  for (std::uint32_t s = 0; s < n; ++s) g.edge_begin[s + 1] += g.edge_begin[s];
+  g.edge_dst.resize(edges.size());
+  g.edge_weight.resize(edges.size());
+  std::vector<std::uint32_t> fill(g.edge_begin.begin(), g.edge_begin.end() - 1);
+  for (const auto& e : edges) {
+    const std::uint32_t i = fill[e.src]++;
+    g.edge_dst[i] = e.dst;
+    g.edge_weight[i] = e.weight;
+  }
+  return g;
+}
+
+ProductGame to_product_game(const TurnGame& game) {
+  ProductGame p;
+  const std::uint32_t n = game.num_states();
+  // Extra robot states for the costly human edges, numbered after the game's states.
+  std::vector<std::uint32_t> via(game.num_edges(), kNoMove);
+  std::uint32_t next = n;
+  for (std::uint32_t s = 0; s < n; ++s)
+    if (!game.eve[s])
+      for (std::uint32_t e = game.edge_begin[s]; e < game.edge_begin[s + 1]; ++e)
+        if (game.edge_weight[e] > 0) via[e] = next++;
+  auto& g = p.graph;
+  g.initial = game.initial;
+  g.choice_begin.push_back(0);
+  g.resp_begin.push_back(0);
+  auto add_choice = [&](std::uint32_t op, std::int64_t cost) {
+    g.choice_op.push_back(op);
+    g.choice_cost.push_back(cost);
+  };
+  auto add_response = [&](std::uint32_t target) {
+    g.resp_target.push_back(target);
+    g.resp_op.push_back(kNoMove);
+  };
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (game.target(s)) {
+      // accepting product states have no choices
+    } else if (game.eve[s]) {
+      for (std::uint32_t e = game.edge_begin[s]; e < game.edge_begin[s + 1]; ++e) {
+        add_choice(e, game.edge_weight[e]);
+        add_response(game.edge_dst[e]);
+        g.resp_begin.push_back(std::uint32_t(g.resp_target.size()));
+      }
+    } else if (game.edge_begin[s] < game.edge_begin[s + 1]) {
+      add_choice(kNoMove, 0);
+      for (std::uint32_t e = game.edge_begin[s]; e < game.edge_begin[s + 1]; ++e)
+        add_response(via[e] == kNoMove ? game.edge_dst[e] : via[e]);
+      g.resp_begin.push_back(std::uint32_t(g.resp_target.size()));
+    }
+    g.choice_begin.push_back(std::uint32_t(g.choice_op.size()));
+  }
+  for (std::uint32_t s = 0; s < n; ++s)
+    if (!game.eve[s])
+      for (std::uint32_t e = game.edge_begin[s]; e < game.edge_begin[s + 1]; ++e)
+        if (via[e] != kNoMove) {
+          add_choice(kNoMove, game.edge_weight[e]);
+          add_response(game.edge_dst[e]);
+          g.resp_begin.push_back(std::uint32_t(g.resp_target.size()));
+          g.choice_begin.push_back(std::uint32_t(g.choice_op.size()));
+        }
+  const std::uint32_t total = std::uint32_t(g.choice_begin.size() - 1);
+  p.game_state.resize(total);
+  p.dfa_state.assign(total, 0);
+  p.accepting.assign(total, 0);
+  for (std::uint32_t i = 0; i < total; ++i) p.game_state[i] = i;
+  for (std::uint32_t s = 0; s < n; ++s) p.accepting[s] = game.target(s);
+  return p;
+}
+
+}  // namespace quasar::game

@@ -1,0 +1,262 @@
+// Admissible, admissible-winning and best-effort permissive strategies (admissible.hpp);
+// the rules are those of docs/semantics.md "Admissible and best-effort strategies".
+#include "synth/admissible.hpp"
+
+#include <algorithm>
+#include <deque>
+#include <unordered_map>
+
+#include "common/error.hpp"
+#include "synth/admissible_values.hpp"
+
+namespace quasar::synth {
+namespace {
+
+using admissible_detail::BudgetValues;
+using game::TurnGame;
+
+struct PositionHash {
+  std::size_t operator()(const Position& p) const {
+    std::size_t h = p.state;
+    h = h * 1000003u ^ std::size_t(p.cost);
+    h = h * 1000003u ^ std::size_t(p.promise);
+    return h * 2u + (p.lock ? 1u : 0u);
+  }
+};
+
+class Builder {
+ public:
+  Builder(const TurnGame& g, const BudgetValues& val, const AdmissibleOptions& o)
+      : g_(g), val_(val), o_(o), b_(o.budget), none_(o.budget + 2) {}
+
+  PermissiveStrategy run() {
+    intern({g_.initial, 0, none_, false});
+    std::uint64_t steps = 0;
+    while (!work_.empty()) {
+      if ((++steps & 1023u) == 0) o_.deadline.check("admissible strategy");
+      const std::uint32_t i = work_.front();
+      work_.pop_front();
+      expand(i);
+    }
+    return std::move(out_);
+  }
+
+ private:
+  std::int64_t next_cost(std::int64_t k, std::uint32_t e) const {
+    const std::int64_t w = g_.edge_weight[e];
+    return w > b_ - k ? b_ + 1 : k + w;
+  }
+
+  /// Adds position p (if within the budget) to `succ`.
+  void add(std::vector<std::uint32_t>& succ, Position p) {
+    if (p.cost > b_) return;
+    if (p.lock) p.promise = 0;
+    const std::uint32_t i = intern(p);
+    if (std::find(succ.begin(), succ.end(), i) == succ.end()) succ.push_back(i);
+  }
+
+  std::uint32_t intern(const Position& p) {
+    auto [it, fresh] = index_.emplace(p, std::uint32_t(out_.positions.size()));
+    if (fresh) {
+      out_.positions.push_back(p);
+      out_.moves.emplace_back();
+      work_.push_back(it->second);
+    }
+    return it->second;
+  }
+
+  void expand(std::uint32_t i) {
+    const Position p = out_.positions[i];
+    const std::uint32_t v = p.state;
+    if (g_.target(v) || p.cost > b_) return;
+    std::vector<AllowedMove> moves;
+    if (o_.objective == AdmissibleObjective::best_effort)
+      moves = best_effort_moves(p);
+    else if (g_.eve[v])
+      moves = robot_moves(p);
+    else
+      moves = human_moves(p);
+    out_.moves[i] = std::move(moves);
+  }
+
+  // A robot move is allowed if it keeps a promise — the play can still finish
+  // cooperatively below every open promise and below this position's adversarial value —
+  // or, where every worst-case optimal strategy gets exactly the adversarial value,
+  // if it is worst-case optimal (then the strategy is locked to it).
+  std::vector<AllowedMove> robot_moves(const Position& p) {
+    const std::uint32_t v = p.state;
+    const std::int64_t k = p.cost, a = val_.aval(v, k);
+    const bool may_lock = !p.lock && val_.exact(v, k) && a < p.promise;
+    const std::int64_t t = std::min(p.promise, a);
+    std::vector<AllowedMove> moves;
+    for (std::uint32_t e = g_.edge_begin[v]; e < g_.edge_begin[v + 1]; ++e) {
+      const std::uint32_t d = g_.edge_dst[e];
+      const std::int64_t k2 = next_cost(k, e);
+      bool ok = false;
+      AllowedMove m{e, {}};
+      if (p.lock) {
+        if (val_.aval(d, k2) == a) ok = true, add(m.successors, {d, k2, 0, true});
+      } else {
+        if (val_.cval(d, k2) < t) ok = true, add(m.successors, {d, k2, t, false});
+        if (may_lock && val_.aval(d, k2) == a) ok = true, add(m.successors, {d, k2, 0, true});
+      }
+      if (ok) moves.push_back(std::move(m));
+    }
+    return moves;
+  }
+
+  // Every human move; its successor keeps the open promise unless another human move
+  // could finish cooperatively below it (the strategy keeps the promise there instead).
+  std::vector<AllowedMove> human_moves(const Position& p) {
+    const std::uint32_t v = p.state;
+    const std::int64_t k = p.cost, a = val_.aval(v, k);
+    const bool may_lock = !p.lock && val_.exact(v, k) && a < p.promise;
+    const std::int64_t t = std::min(p.promise, a);
+    // The two least cooperative values among the successors: the least over the others.
+    std::int64_t best = b_ + 1, second = b_ + 1;
+    std::uint32_t best_edge = g_.edge_begin[v + 1];
+    for (std::uint32_t e = g_.edge_begin[v]; e < g_.edge_begin[v + 1]; ++e) {
+      const std::int64_t c = val_.cval(g_.edge_dst[e], next_cost(k, e));
+      if (c < best) {
+        second = best, best = c, best_edge = e;
+      } else if (c < second) {
+        second = c;
+      }
+    }
+    std::vector<AllowedMove> moves;
+    for (std::uint32_t e = g_.edge_begin[v]; e < g_.edge_begin[v + 1]; ++e) {
+      const std::uint32_t d = g_.edge_dst[e];
+      const std::int64_t k2 = next_cost(k, e);
+      AllowedMove m{e, {}};
+      if (p.lock) {
+        add(m.successors, {d, k2, 0, true});
+      } else {
+        const std::int64_t others = e == best_edge ? second : best;
+        if (others < t)
+          add(m.successors, {d, k2, none_, false});
+        else if (val_.cval(d, k2) < t)
+          add(m.successors, {d, k2, t, false});
+        if (may_lock) add(m.successors, {d, k2, 0, true});
+      }
+      moves.push_back(std::move(m));
+    }
+    return moves;
+  }
+
+  // Best effort (memoryless over (state, cost)): where the task can be forced, the moves
+  // that keep it forced (quantitative: at the least worst-case cost); where it can only
+  // be finished with help, the moves that keep that possible (quantitative: at the least
+  // cooperative cost); anywhere else, every move.
+  std::vector<AllowedMove> best_effort_moves(const Position& p) {
+    const std::uint32_t v = p.state;
+    const std::int64_t k = p.cost, a = val_.aval(v, k), c = val_.cval(v, k);
+    std::vector<AllowedMove> moves;
+    for (std::uint32_t e = g_.edge_begin[v]; e < g_.edge_begin[v + 1]; ++e) {
+      const std::uint32_t d = g_.edge_dst[e];
+      const std::int64_t k2 = next_cost(k, e);
+      bool ok = true;
+      if (g_.eve[v] && a <= b_)
+        ok = o_.qualitative ? val_.aval(d, k2) <= b_ : val_.aval(d, k2) == a;
+      else if (g_.eve[v] && c <= b_)
+        ok = o_.qualitative ? val_.cval(d, k2) <= b_ : val_.cval(d, k2) == c;
+      if (!ok) continue;
+      AllowedMove m{e, {}};
+      add(m.successors, {d, k2, none_, false});
+      moves.push_back(std::move(m));
+    }
+    return moves;
+  }
+
+  const TurnGame& g_;
+  const BudgetValues& val_;
+  const AdmissibleOptions& o_;
+  std::int64_t b_, none_;
+  PermissiveStrategy out_;
+  std::unordered_map<Position, std::uint32_t, PositionHash> index_;
+  std::deque<std::uint32_t> work_;
+};
+
+/// The budget-unrolled graph reachable from (initial, 0): positions and edges within B.
+void count_unrolled(const TurnGame& g, std::int64_t b, AdmissibleResult& r) {
+  std::unordered_map<std::uint64_t, char> seen;
+  std::vector<std::pair<std::uint32_t, std::int64_t>> stack{{g.initial, 0}};
+  const std::uint64_t width = std::uint64_t(b) + 1;
+  seen[g.initial * width] = 1;
+  while (!stack.empty()) {
+    const auto [v, k] = stack.back();
+    stack.pop_back();
+    if (g.target(v)) continue;
+    for (std::uint32_t e = g.edge_begin[v]; e < g.edge_begin[v + 1]; ++e) {
+      if (g.edge_weight[e] > b - k) continue;
+      ++r.unrolled_edges;
+      const std::int64_t k2 = k + g.edge_weight[e];
+      if (seen.emplace(g.edge_dst[e] * width + std::uint64_t(k2), 1).second)
+        stack.push_back({g.edge_dst[e], k2});
+    }
+  }
+  r.unrolled_states = seen.size();
+}
+
+}  // namespace
+
+std::uint64_t PermissiveStrategy::num_allowed() const {
+  std::uint64_t n = 0;
+  for (const auto& m : moves) n += m.size();
+  return n;
+}
+
+std::optional<std::int64_t> min_budget(const game::TurnGame& game) {
+  const auto a = admissible_detail::minmax_values(game, nullptr);
+  if (a[game.initial] == admissible_detail::kNoValue) return std::nullopt;
+  return a[game.initial];
+}
+
+std::optional<std::int64_t> cooperative_value(const game::TurnGame& game) {
+  const auto c = admissible_detail::coop_values(game, nullptr);
+  if (c[game.initial] == admissible_detail::kNoValue) return std::nullopt;
+  return c[game.initial];
+}
+
+AdmissibleResult solve_admissible(const game::TurnGame& game, const AdmissibleOptions& options) {
+  if (options.budget < 0) throw Error(ErrorKind::usage, "the budget must be >= 0");
+  if (options.budget > (std::int64_t(1) << 40))
+    throw Error(ErrorKind::usage, "the budget must be <= 2^40");
+  const bool winning = options.objective == AdmissibleObjective::admissible_winning;
+  const auto values =
+      options.backend == AdmissibleBackend::fast
+          ? admissible_detail::fast_values(game, options.budget, winning, options.deadline)
+          : admissible_detail::unrolled_values(game, options.budget, winning, options.deadline);
+  AdmissibleResult r;
+  r.objective = options.objective;
+  r.budget = options.budget;
+  r.iterations_adversarial = values->iterations_adversarial;
+  r.iterations_cooperative = values->iterations_cooperative;
+  const std::int64_t b = options.budget;
+  if (const auto a = values->aval(game.initial, 0); a <= b) r.value = a;
+  // The reported cooperative value is the unrestricted one (for admissible-winning too).
+  if (const auto c = cooperative_value(game); c && *c <= b) r.coop_value = *c;
+  count_unrolled(game, b, r);
+  if (winning && !r.value) {
+    r.exists = false;
+    return r;
+  }
+  r.strategy = Builder(game, *values, options).run();
+  return r;
+}
+
+std::vector<std::vector<std::uint32_t>> allowed_by_state(const game::TurnGame& game,
+                                                         const PermissiveStrategy& strategy) {
+  std::vector<std::vector<std::uint32_t>> out(game.num_states());
+  for (std::size_t i = 0; i < strategy.positions.size(); ++i) {
+    const std::uint32_t v = strategy.positions[i].state;
+    if (!game.eve[v]) continue;
+    for (const auto& m : strategy.moves[i]) out[v].push_back(game.edge_dst[m.edge]);
+  }
+  for (auto& s : out) {
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+  }
+  return out;
+}
+
+}  // namespace quasar::synth

@@ -1,0 +1,110 @@
+// quasar::synth admissible, admissible-winning and best-effort strategies on turn-based
+// graph games (game::TurnGame) with a budget B (docs/semantics.md "Admissible and
+// best-effort strategies" states the definitions and the characterisation used here).
+//
+// The result is a permissive strategy over positions = (state, cost so far, memory):
+// at each position the robot actions (edges) it allows and, per action, the successor
+// positions. This header is the strategy contract the code-shape issue (issue 19: solver
+// registry + strategy contract) has not landed yet; it is written so that a registry can
+// hold one row per backend below.
+//
+// What the permissive strategy promises (tested against brute force in
+// tests/synth/admissible_test.cpp): for every history h of the budget-unrolled game, the
+// robot actions allowed at the positions h can be in (a history can be in several: the
+// memory update is a choice, see Position) are exactly the actions σ(h) of the admissible
+// strategies σ consistent with h (admissible-winning: of the admissible-winning ones).
+// A strategy that only follows allowed actions need not be admissible (it may keep a
+// promise open forever); the union of the admissible strategies' actions is what is exact.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "common/limits.hpp"
+#include "game/turn_game.hpp"
+
+namespace quasar::synth {
+
+enum class AdmissibleObjective { admissible, admissible_winning, best_effort };
+/// unrolled: the reference oracle — values by value iteration on the budget-unrolled
+/// graph (state, cost so far), following the definitions. fast: min-max and cooperative
+/// values by Dijkstra on the game itself (value at (v, k) = k + value(v), capped at B),
+/// the exactness test by one backward search; admissible-winning still unrolls its
+/// budget-restricted cooperative value.
+enum class AdmissibleBackend { unrolled, fast };
+
+struct AdmissibleOptions {
+  AdmissibleObjective objective = AdmissibleObjective::admissible;
+  AdmissibleBackend backend = AdmissibleBackend::fast;
+  std::int64_t budget = 0;  ///< B >= 0
+  /// best_effort: true = qualitative (any move keeping the region's promise), false =
+  /// quantitative (the least-cost such moves).
+  bool qualitative = false;
+  Deadline deadline;
+};
+
+/// A position of the permissive strategy. Values are totals (cost so far included);
+/// B + 1 stands for a loss. Memory (admissible objectives only; best-effort is memoryless
+/// over (state, cost)):
+/// - lock = false: `promise` is the least adversarial value seen along the history whose
+///   promise is still open — the play must stay able to finish cooperatively below it
+///   (B + 2 = no open promise);
+/// - lock = true: the strategy has committed to a worst-case optimal play whose every
+///   outcome is exactly the adversarial value of the position.
+struct Position {
+  std::uint32_t state = 0;
+  std::int64_t cost = 0;
+  std::int64_t promise = 0;
+  bool lock = false;
+  bool operator==(const Position&) const = default;
+};
+
+struct AllowedMove {
+  std::uint32_t edge = 0;  ///< index into game.edge_dst
+  /// Successor positions (indices into PermissiveStrategy::positions); empty when the move
+  /// ends the play past the budget.
+  std::vector<std::uint32_t> successors;
+};
+
+/// Positions reachable from the initial one (index 0) along allowed moves and every human
+/// move. Robot positions list their allowed moves; human positions list every edge.
+/// Positions at a target or past the budget have no moves.
+struct PermissiveStrategy {
+  std::vector<Position> positions;
+  std::vector<std::vector<AllowedMove>> moves;  ///< per position
+  std::uint64_t num_allowed() const;            ///< Σ moves over robot positions
+};
+
+struct AdmissibleResult {
+  AdmissibleObjective objective{};
+  std::int64_t budget = 0;
+  std::optional<std::int64_t> value;       ///< adversarial value at the start, if <= B
+  std::optional<std::int64_t> coop_value;  ///< cooperative value at the start, if <= B
+  /// admissible_winning: false when no strategy wins within B (then the strategy is empty).
+  bool exists = true;
+  PermissiveStrategy strategy;
+  /// Sizes of the budget-unrolled graph (state, cost <= B) reachable from the start.
+  std::uint64_t unrolled_states = 0, unrolled_edges = 0;
+  /// Value sweeps (unrolled) or settled states (fast) of the adversarial and cooperative
+  /// computations.
+  std::uint64_t iterations_adversarial = 0, iterations_cooperative = 0;
+};
+
+/// Min-max value of the initial state without a budget (the least budget within which
+/// the robot can always finish), or nullopt if it cannot.
+std::optional<std::int64_t> min_budget(const game::TurnGame& game);
+/// Cooperative value of the initial state (no budget), or nullopt.
+std::optional<std::int64_t> cooperative_value(const game::TurnGame& game);
+
+/// Error(usage) for a negative budget; Error(time_limit) on the deadline; Error(internal)
+/// if a value would overflow.
+AdmissibleResult solve_admissible(const game::TurnGame& game, const AdmissibleOptions& options);
+
+/// For each state: the successor states allowed at some reachable robot position of it
+/// (memory projected away), ascending, without duplicates; empty for human states.
+std::vector<std::vector<std::uint32_t>> allowed_by_state(const game::TurnGame& game,
+                                                         const PermissiveStrategy& strategy);
+
+}  // namespace quasar::synth

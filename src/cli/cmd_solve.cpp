@@ -16,9 +16,11 @@
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
 #include "cli/resources.hpp"
+#include "cli/solve_game.hpp"
 #include "cli/solve_outputs.hpp"
 #include "cli/world_options.hpp"
 #include "common/error.hpp"
+#include "io/game_file.hpp"
 #include "io/pipeline.hpp"
 #include "io/play_record.hpp"
 #include "io/report.hpp"
@@ -151,6 +153,13 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
 
 int run_solve(const SolveArgs& a, CLI::App* app) {
   auto given = [&](const char* name) { return app->count(name) > 0; };
+  if (!a.world.scenario_file.empty() && io::is_game_file(a.world.scenario_file)) {
+    if (given("--budget") && given("--reg-factor"))
+      throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
+    GameSolveArgs g{a.solver.objective, std::nullopt, a.reg_factor, a.json, a.verify, a.timeout};
+    if (given("--budget")) g.budget = a.budget;
+    return solve_game_file(a.world.scenario_file, g, *app);
+  }
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   apply_solver_options(a.solver, *app, sc);
   if (given("--budget") && given("--reg-factor"))
@@ -200,6 +209,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   ro.progress = &progress;
   std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
   if (r->regret) return report_regret(a, sc, *r, policy, ro.deadline);
+  if (r->admissible) return report_admissible_run(*r, a.json, a.verify);
   const synth::Solution& sol = *r->solution;
   const bool win = r->winning();
   const auto stats = sol.stats();
@@ -360,10 +370,11 @@ Command register_solve(CLI::App& root) {
   app->add_option("--node-limit", args->node_limit,
                   "Decision-diagram node limit (symbolic engine)");
   app->add_option("--budget", args->budget,
-                  "Regret: the budget B every play must stay within (>= the min budget)");
+                  "Regret: the budget B every play must stay within (>= the min budget); admissible "
+                  "objectives: plays costing more than B are losses (any B >= 0)");
   app->add_option("--reg-factor", args->reg_factor,
-                  "Regret: B = ceil(F x min budget), F a decimal >= 1 computed exactly "
-                  "(default 1.25; not with --budget)");
+                  "Regret and admissible objectives: B = ceil(F x min budget), F a decimal >= 1 "
+                  "computed exactly (default 1.25; not with --budget)");
   app->add_flag("--count-graphs", args->count_graphs,
                 "Regret, --algorithm fast: also count G^u / G^br as the reference does "
                 "(the vi algorithm always counts)");

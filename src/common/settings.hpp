@@ -16,7 +16,13 @@
 namespace quasar::settings {
 
 /// regret: see synth/regret.hpp (its engines return a RegretSolution, not a Solution).
-enum class Objective { minmax, coop, qual, regret };
+/// admissible, admissible_winning, best_effort: see synth/admissible.hpp (permissive
+/// strategies on an explicit game with a budget).
+enum class Objective { minmax, coop, qual, regret, admissible, admissible_winning, best_effort };
+inline bool is_admissible(Objective o) {
+  return o == Objective::admissible || o == Objective::admissible_winning ||
+         o == Objective::best_effort;
+}
 enum class Engine { explicit_state, symbolic };
 /// The symbolic engine's robot transition relation: one relation per ground robot operator
 /// (partitioned) or one per distinct cost (monolithic). A performance choice only.
@@ -43,11 +49,14 @@ struct Table;
 template <>
 struct Table<Objective> {
   static constexpr const char* what = "objective";
-  static constexpr std::array<Entry<Objective>, 4> entries{
+  static constexpr std::array<Entry<Objective>, 7> entries{
       {{Objective::minmax, "minmax", "min-max"},
        {Objective::coop, "coop", "cooperative"},
        {Objective::qual, "qual", "qualitative"},
-       {Objective::regret, "regret"}}};
+       {Objective::regret, "regret"},
+       {Objective::admissible, "admissible"},
+       {Objective::admissible_winning, "admissible-winning", "admissible_winning"},
+       {Objective::best_effort, "best-effort", "best_effort"}}};
 };
 template <>
 struct Table<Engine> {

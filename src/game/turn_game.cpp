@@ -91,4 +91,33 @@ ProductGame to_product_game(const TurnGame& game) {
   return p;
 }
 
+TurnGame product_turn_game(const ProductGame& product) {
+  const GameGraph& g = product.graph;
+  const std::uint32_t n = g.num_states();
+  std::vector<std::string> names;
+  std::vector<std::uint8_t> eve(n, 1), acc(n, 0);
+  for (std::uint32_t p = 0; p < n; ++p) {
+    names.push_back("p" + std::to_string(p));
+    acc[p] = product.accepting[p];
+  }
+  std::vector<TurnEdge> edges;
+  for (std::uint32_t p = 0; p < n; ++p) {
+    if (acc[p]) continue;
+    for (std::uint32_t c = g.choice_begin[p]; c < g.choice_begin[p + 1]; ++c) {
+      const std::uint32_t r0 = g.resp_begin[c], r1 = g.resp_begin[c + 1];
+      if (r1 - r0 == 1) {
+        edges.push_back({p, g.resp_target[r0], g.choice_cost[c]});
+        continue;
+      }
+      const auto h = std::uint32_t(names.size());
+      names.push_back(names[p] + "c" + std::to_string(c));
+      eve.push_back(0);
+      acc.push_back(0);
+      edges.push_back({p, h, g.choice_cost[c]});
+      for (std::uint32_t r = r0; r < r1; ++r) edges.push_back({h, g.resp_target[r], 0});
+    }
+  }
+  return make_turn_game(std::move(names), std::move(eve), std::move(acc), g.initial, edges);
+}
+
 }  // namespace quasar::game

@@ -51,4 +51,10 @@ TurnGame make_turn_game(std::vector<std::string> names, std::vector<std::uint8_t
 /// (robot states) and kNoMove (human states and the extra states).
 ProductGame to_product_game(const TurnGame& game);
 
+/// A product game as a turn-based game: product state p is robot state "p<p>" (a target
+/// when accepting); a robot choice with one response is an edge to it at the choice's
+/// cost, one with several responses an edge to human state "p<p>c<c>" whose edges (cost
+/// 0) are the responses.
+TurnGame product_turn_game(const ProductGame& product);
+
 }  // namespace quasar::game

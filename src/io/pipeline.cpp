@@ -10,6 +10,7 @@
 #include "game/load.hpp"
 #include "ltlf/parser.hpp"
 #include "ltlf/translate.hpp"
+#include "io/game_file.hpp"
 #include "synth/compact.hpp"
 #include "synth/explicit.hpp"
 #include "synth/full_product.hpp"
@@ -73,6 +74,29 @@ game::Arena load_world(const Scenario& sc, const Deadline& deadline) {
   return game::load_arena(sc.domain, sc.problem, lo);
 }
 
+namespace {
+
+/// Admissible objectives: the reachable product as a turn-based game, solved within the
+/// scenario's budget (or ceil(reg_factor x min budget)).
+void solve_admissible_run(RunResult& r, const game::ExploreOptions& eo, const RunOptions& opt) {
+  {
+    Timer t(r, "product", nullptr);
+    r.product = std::make_shared<game::ProductGame>(game::build_product(*r.game, r.dfa_view, eo));
+    r.turn_game = std::make_shared<game::TurnGame>(game::product_turn_game(*r.product));
+  }
+  Timer t(r, "solve", opt.progress);
+  GameSolveOptions go;
+  go.budget = r.scenario.budget;
+  go.reg_factor = r.scenario.reg_factor;
+  synth::AdmissibleOptions ao;
+  ao.objective = admissible_objective(r.scenario.objective);
+  ao.budget = game_budget(*r.turn_game, go);
+  ao.deadline = opt.deadline;
+  r.admissible = synth::solve_admissible(*r.turn_game, ao);
+}
+
+}  // namespace
+
 std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& opt) {
   auto r = std::make_unique<RunResult>();
   r->scenario = sc;
@@ -94,8 +118,14 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     throw Error(ErrorKind::usage, "the fast regret algorithm is explicit only");
   if (sc.budget && !sc.reg_factor.empty())
     throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
-  if (!regret && (sc.budget || !sc.reg_factor.empty()))
-    throw Error(ErrorKind::usage, "--budget / --reg-factor need --objective regret");
+  const bool admissible = settings::is_admissible(sc.objective);
+  if (admissible && symbolic)
+    throw Error(ErrorKind::usage, "--objective " + std::string(settings::name(sc.objective)) +
+                                      " runs on the explicit engine only");
+  if (!regret && !admissible && (sc.budget || !sc.reg_factor.empty()))
+    throw Error(ErrorKind::usage,
+                "--budget / --reg-factor need --objective regret, admissible, "
+                "admissible-winning or best-effort");
   synth::RegretOptions rgo;
   if (regret) {
     // Budget options are checked before any work is done.
@@ -160,13 +190,17 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     if (!fixed.empty()) r->dfa = ltlf::fix_propositions(r->dfa, fixed);
     r->dfa_view = game::dfa_view(r->dfa, r->arena.task, aliases);
   }
-  const bool need_game = (!symbolic && !compact) || regret || opt.verify || opt.need_explicit_game;
+  const bool need_game = (!symbolic && !compact) || regret || admissible || opt.verify || opt.need_explicit_game;
   game::ExploreOptions eo;
   eo.deadline = opt.deadline;
   eo.progress = opt.progress;
   if (need_game) {
     Timer t(*r, "explore", nullptr);  // game::explore reports its own phase
     r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, eo));
+  }
+  if (admissible) {
+    solve_admissible_run(*r, eo, opt);
+    return r;
   }
   if (regret) {
     Timer t(*r, "solve", opt.progress);

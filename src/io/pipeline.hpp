@@ -18,6 +18,8 @@
 #include "io/scenario.hpp"
 #include "ltlf/dfa.hpp"
 #include "synth/checker.hpp"
+#include "game/turn_game.hpp"
+#include "synth/admissible.hpp"
 #include "synth/regret.hpp"
 #include "synth/regret_checker.hpp"
 #include "synth/solution.hpp"
@@ -53,6 +55,9 @@ struct RunResult {
   std::unique_ptr<synth::Solution> solution;      ///< minmax / coop / qual
   std::unique_ptr<synth::RegretSolution> regret;  ///< regret objective
   std::optional<synth::RegretCheckResult> regret_check;
+  /// Admissible objectives: the product as a turn-based game, and the permissive strategy.
+  std::shared_ptr<game::TurnGame> turn_game;
+  std::optional<synth::AdmissibleResult> admissible;
   std::optional<synth::CheckResult> check;
   std::vector<std::pair<std::string, double>> times;  ///< phase -> seconds, in order
   std::uint64_t bool_vars = 0;  ///< bits of one product state (symbolic: its own count)

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "synth/admissible.hpp"
+#include "synth/admissible_check.hpp"
 #include "admissible_brute.hpp"
 
 namespace quasar::synth {
@@ -91,6 +92,8 @@ BruteForceRun brute_force_random(std::uint64_t seed, int games, std::uint32_t mi
       EXPECT_EQ(diff, "") << "seed " << seed << " attempt " << attempts << ", budget " << b
                           << (winning ? ", admissible-winning" : ", admissible");
       if (!diff.empty()) return run;
+      const auto check = check_admissible(g, o, b, false, fast.strategy);
+      EXPECT_TRUE(check.ok) << check.message;
       run.admissible_winning += winning;
       run.restricted += adm.size() < bf.size();
     }
@@ -127,6 +130,76 @@ TEST(Admissible, BackendsAgreeWithZeroCostCycles) {
       ASSERT_EQ(fast.coop_value, unrolled.coop_value) << i;
     }
   }
+}
+
+// The memory matters: r can finish at 5 for sure, or go to the human state u, who either
+// ends the play (z is a dead end) or lets the robot decide at g: finish at 3 if the human
+// helps (a1), or surely at 10, or at 7 with help (a2). Reached through u, the promise made
+// at r (finish below 5) is still open at g — only a1 keeps it; g's own adversarial value
+// (10) would also allow a2 and the sure 10, which are dominated by r's sure 5.
+TEST(Admissible, OpenPromiseRestrictsLaterChoices) {
+  // 0 r, 1 T, 2 u, 3 z, 4 g, 5 a1, 6 a2
+  const TurnGame g = game::make_turn_game(
+      {"r", "T", "u", "z", "g", "a1", "a2"}, {1, 1, 0, 1, 1, 0, 0}, {0, 1, 0, 0, 0, 0, 0}, 0,
+      {{0, 1, 5}, {0, 2, 0}, {2, 3, 0}, {2, 4, 0}, {4, 5, 0}, {4, 1, 10}, {4, 6, 0},
+       {5, 1, 3}, {5, 3, 0}, {6, 1, 7}, {6, 3, 0}});
+  const std::int64_t b = 12;
+  const auto r = solve(g, AdmissibleObjective::admissible, b, AdmissibleBackend::fast);
+  const auto by = allowed_by_state(g, r.strategy);
+  EXPECT_EQ(by[0], (std::vector<std::uint32_t>{1, 2}));  // r: the sure 5, or the gamble
+  EXPECT_EQ(by[4], (std::vector<std::uint32_t>{5}));     // g: only a1
+  const auto tree = testing::history_tree(g, b, 1000);
+  ASSERT_TRUE(tree);
+  testing::BruteForce bf(*tree, b);
+  ASSERT_TRUE(bf.enumerate(1000));
+  EXPECT_EQ(testing::compare_with_engine(g, *tree, bf, bf.admissible(false), r.strategy), "");
+  EXPECT_EQ(bf.admissible(false).size(), 2u);
+}
+
+// The checker certifies every emitted strategy and rejects one that allows a single
+// dominated move, or that misses an admissible one.
+TEST(AdmissibleChecker, RejectsOneDominatedMove) {
+  std::mt19937_64 rng(99);
+  int rejected = 0, removed = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const TurnGame g = random_game(rng, i % 3 == 0);
+    const std::int64_t b = std::int64_t(rng() % 8);
+    for (auto o : {AdmissibleObjective::admissible, AdmissibleObjective::admissible_winning,
+                   AdmissibleObjective::best_effort}) {
+      const auto r = solve(g, o, b, AdmissibleBackend::fast);
+      const auto ok = check_admissible(g, o, b, false, r.strategy);
+      ASSERT_TRUE(ok.ok) << i << ": " << ok.message;
+      // Add one move the strategy does not allow at a robot position.
+      bool mutated = false;
+      for (std::size_t p = 0; p < r.strategy.positions.size() && !mutated; ++p) {
+        const auto v = r.strategy.positions[p].state;
+        if (!g.eve[v] || g.target(v) || r.strategy.positions[p].cost > b) continue;
+        for (std::uint32_t e = g.edge_begin[v]; e < g.edge_begin[v + 1] && !mutated; ++e) {
+          const auto& ms = r.strategy.moves[p];
+          if (std::any_of(ms.begin(), ms.end(), [&](const AllowedMove& m) { return m.edge == e; }))
+            continue;
+          PermissiveStrategy bad = r.strategy;
+          bad.moves[p].push_back({e, {}});
+          const auto c = check_admissible(g, o, b, false, bad);
+          EXPECT_FALSE(c.ok) << i;
+          EXPECT_NE(c.message.find("no admissible strategy takes there"), std::string::npos)
+              << c.message;
+          mutated = true;
+          ++rejected;
+        }
+      }
+      for (std::size_t p = 0; p < r.strategy.positions.size(); ++p)
+        if (g.eve[r.strategy.positions[p].state] && !r.strategy.moves[p].empty()) {
+          PermissiveStrategy bad = r.strategy;
+          bad.moves[p].pop_back();
+          EXPECT_FALSE(check_admissible(g, o, b, false, bad).ok) << i;
+          ++removed;
+          break;
+        }
+    }
+  }
+  EXPECT_GT(rejected, 500);
+  EXPECT_GT(removed, 500);
 }
 
 }  // namespace

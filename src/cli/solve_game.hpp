@@ -1,0 +1,29 @@
+// `quasar solve` on an explicit game file (quasar-game/1) and the report of the
+// admissible objectives (game files and PDDL worlds alike).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "io/pipeline.hpp"
+
+namespace quasar::cli {
+
+struct GameSolveArgs {
+  std::string objective;  ///< empty = minmax
+  std::optional<std::int64_t> budget;
+  std::string reg_factor;
+  bool json = false, verify = false;
+  double timeout = 0;
+};
+
+/// Solves the game file at `path`; options of `app` that only apply to PDDL worlds are
+/// usage errors. Exit: 0 a (winning / permissive) strategy, 2 none, 1 error.
+int solve_game_file(const std::string& path, const GameSolveArgs& args, const CLI::App& app);
+
+/// Prints the result of a PDDL run with an admissible objective (counts only: the
+/// positions of a product game are too many to list). Exit as solve_game_file.
+int report_admissible_run(const io::RunResult& run, bool json, bool verify);
+
+}  // namespace quasar::cli

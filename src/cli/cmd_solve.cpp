@@ -377,7 +377,8 @@ Command register_solve(CLI::App& root) {
                   "computed exactly (default 1.25; not with --budget)");
   app->add_flag("--count-graphs", args->count_graphs,
                 "Regret, --algorithm fast: also count G^u / G^br as the reference does "
-                "(the vi algorithm always counts)");
+                "(the vi algorithm always counts); admissible objectives on a world: count "
+                "the budget-unrolled graph (game files always count it)");
   app->add_flag("--utility-zero-code", args->utility_zero_code,
                 "Regret, --engine symbolic: reproduce the reference's symbolic cooperative "
                 "iteration count when B + 1 is a power of two (REFERENCE-SEMANTICS 9.4); "

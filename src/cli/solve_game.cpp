@@ -31,8 +31,11 @@ std::string admissible_text(const json& j, bool by_state) {
   }
   os << "positions:   " << j["admissible"]["positions"] << ", allowed moves "
      << j["admissible"]["allowed"] << "\n";
-  os << "unrolled:    " << j["graph_of_utility"]["states"] << " states, "
-     << j["graph_of_utility"]["edges"] << " edges (state, cost so far <= budget)\n";
+  if (j["graph_of_utility"]["states"].is_null())
+    os << "unrolled:    not counted (--count-graphs)\n";
+  else
+    os << "unrolled:    " << j["graph_of_utility"]["states"] << " states, "
+       << j["graph_of_utility"]["edges"] << " edges (state, cost so far <= budget)\n";
   if (by_state)
     for (const auto& [state, to] : j["admissible_by_state"].items()) {
       os << "  " << state << " ->";

@@ -103,7 +103,8 @@ json admissible_json(const game::TurnGame& game, const synth::AdmissibleResult& 
     by_state[game.names[s]] = to;
   }
   j["admissible_by_state"] = by_state;
-  j["graph_of_utility"] = {{"states", r.unrolled_states}, {"edges", r.unrolled_edges}};
+  auto count = [](const std::optional<std::uint64_t>& c) { return c ? json(*c) : json(nullptr); };
+  j["graph_of_utility"] = {{"states", count(r.unrolled_states)}, {"edges", count(r.unrolled_edges)}};
   j["iterations"] = {{"adversarial", r.iterations_adversarial},
                      {"cooperative", r.iterations_cooperative}};
   return j;

@@ -91,6 +91,7 @@ void solve_admissible_run(RunResult& r, const game::ExploreOptions& eo, const Ru
   synth::AdmissibleOptions ao;
   ao.objective = admissible_objective(r.scenario.objective);
   ao.budget = game_budget(*r.turn_game, go);
+  ao.count_unrolled = opt.count_graphs;
   ao.deadline = opt.deadline;
   r.admissible = synth::solve_admissible(*r.turn_game, ao);
 }

@@ -177,24 +177,37 @@ class Builder {
 };
 
 /// The budget-unrolled graph reachable from (initial, 0): positions and edges within B.
+/// A dense bit table while |S| x (B + 1) is small, a hash set beyond.
 void count_unrolled(const TurnGame& g, std::int64_t b, AdmissibleResult& r) {
-  std::unordered_map<std::uint64_t, char> seen;
-  std::vector<std::pair<std::uint32_t, std::int64_t>> stack{{g.initial, 0}};
   const std::uint64_t width = std::uint64_t(b) + 1;
-  seen[g.initial * width] = 1;
+  const bool dense = width <= (std::uint64_t(1) << 32) / std::max<std::uint64_t>(1, g.num_states());
+  std::vector<bool> table(dense ? width * g.num_states() : 0);
+  std::unordered_map<std::uint64_t, char> sparse;
+  auto first_visit = [&](std::uint64_t key) {
+    if (!dense) return sparse.emplace(key, 1).second;
+    if (table[key]) return false;
+    table[key] = true;
+    return true;
+  };
+  std::vector<std::pair<std::uint32_t, std::int64_t>> stack{{g.initial, 0}};
+  first_visit(g.initial * width);
+  std::uint64_t states = 1, edges = 0;
   while (!stack.empty()) {
     const auto [v, k] = stack.back();
     stack.pop_back();
     if (g.target(v)) continue;
     for (std::uint32_t e = g.edge_begin[v]; e < g.edge_begin[v + 1]; ++e) {
       if (g.edge_weight[e] > b - k) continue;
-      ++r.unrolled_edges;
+      ++edges;
       const std::int64_t k2 = k + g.edge_weight[e];
-      if (seen.emplace(g.edge_dst[e] * width + std::uint64_t(k2), 1).second)
+      if (first_visit(g.edge_dst[e] * width + std::uint64_t(k2))) {
+        ++states;
         stack.push_back({g.edge_dst[e], k2});
+      }
     }
   }
-  r.unrolled_states = seen.size();
+  r.unrolled_states = states;
+  r.unrolled_edges = edges;
 }
 
 }  // namespace
@@ -235,7 +248,7 @@ AdmissibleResult solve_admissible(const game::TurnGame& game, const AdmissibleOp
   if (const auto a = values->aval(game.initial, 0); a <= b) r.value = a;
   // The reported cooperative value is the unrestricted one (for admissible-winning too).
   if (const auto c = cooperative_value(game); c && *c <= b) r.coop_value = *c;
-  count_unrolled(game, b, r);
+  if (options.count_unrolled) count_unrolled(game, b, r);
   if (winning && !r.value) {
     r.exists = false;
     return r;

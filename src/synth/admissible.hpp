@@ -42,6 +42,9 @@ struct AdmissibleOptions {
   /// best_effort: true = qualitative (any move keeping the region's promise), false =
   /// quantitative (the least-cost such moves).
   bool qualitative = false;
+  /// Count the budget-unrolled graph (unrolled_states / unrolled_edges): a search over
+  /// every (state, cost <= B), which the engines themselves do not need.
+  bool count_unrolled = true;
   Deadline deadline;
 };
 
@@ -85,8 +88,9 @@ struct AdmissibleResult {
   /// admissible_winning: false when no strategy wins within B (then the strategy is empty).
   bool exists = true;
   PermissiveStrategy strategy;
-  /// Sizes of the budget-unrolled graph (state, cost <= B) reachable from the start.
-  std::uint64_t unrolled_states = 0, unrolled_edges = 0;
+  /// Sizes of the budget-unrolled graph (state, cost <= B) reachable from the start
+  /// (when options.count_unrolled).
+  std::optional<std::uint64_t> unrolled_states, unrolled_edges;
   /// Value sweeps (unrolled) or settled states (fast) of the adversarial and cooperative
   /// computations.
   std::uint64_t iterations_adversarial = 0, iterations_cooperative = 0;

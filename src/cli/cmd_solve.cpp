@@ -205,6 +205,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
       policy.has_value() || !a.out.strategy_out.empty() || a.explain || !a.html.empty();
   ro.count_graphs = a.count_graphs;
   ro.utility_zero_code = a.utility_zero_code;
+  ro.allow_admissible = true;
   StderrProgress progress;
   ro.progress = &progress;
   std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
@@ -369,9 +370,10 @@ Command register_solve(CLI::App& root) {
   app->add_option("--timeout", args->timeout, "Time limit in seconds");
   app->add_option("--node-limit", args->node_limit,
                   "Decision-diagram node limit (symbolic engine)");
-  app->add_option("--budget", args->budget,
-                  "Regret: the budget B every play must stay within (>= the min budget); admissible "
-                  "objectives: plays costing more than B are losses (any B >= 0)");
+  app->add_option(
+      "--budget", args->budget,
+      "Regret: the budget B every play must stay within (>= the min budget); admissible "
+      "objectives: plays costing more than B are losses (any B >= 0)");
   app->add_option("--reg-factor", args->reg_factor,
                   "Regret and admissible objectives: B = ceil(F x min budget), F a decimal >= 1 "
                   "computed exactly (default 1.25; not with --budget)");

@@ -16,7 +16,9 @@ namespace {
 
 using nlohmann::json;
 
-std::string opt_text(const json& v) { return v.is_null() ? "none within the budget" : v.dump(); }
+std::string opt_text(const json& v) {
+  return v.is_null() ? "none within the budget" : v.dump();
+}
 
 /// Human-readable lines of an admissible result JSON (admissible_json).
 std::string admissible_text(const json& j, bool by_state) {
@@ -48,10 +50,10 @@ std::string admissible_text(const json& j, bool by_state) {
 }  // namespace
 
 int solve_game_file(const std::string& path, const GameSolveArgs& args, const CLI::App& app) {
-  for (const char* opt : {"--domain", "--problem", "--task", "--alias", "--set", "--fact",
-                          "--turns", "--human-bound", "--engine", "--tr", "--algorithm",
-                          "--rollout", "--html", "--strategy-out", "--explain", "--all-optimal",
-                          "--product", "--explicit-store"})
+  for (const char* opt :
+       {"--domain", "--problem", "--task", "--alias", "--set", "--fact", "--turns", "--human-bound",
+        "--engine", "--tr", "--algorithm", "--rollout", "--html", "--strategy-out", "--explain",
+        "--all-optimal", "--product", "--explicit-store"})
     if (app.count(opt) > 0)
       throw Error(ErrorKind::usage, std::string(opt) + " does not apply to a game file (" + path +
                                         " is " + io::kGameFormat + ")");
@@ -87,7 +89,8 @@ int solve_game_file(const std::string& path, const GameSolveArgs& args, const CL
     std::cout << "game:        " << path << " (" << game.num_states() << " states, "
               << game.num_edges() << " edges)\n"
               << admissible_text(j, true);
-    if (check) std::cout << "verified:    " << (check->ok ? "yes" : "NO") << " (" << check->message << ")\n";
+    if (check)
+      std::cout << "verified:    " << (check->ok ? "yes" : "NO") << " (" << check->message << ")\n";
   } else {
     std::cout << "game:        " << path << " (" << game.num_states() << " states, "
               << game.num_edges() << " edges)\n"
@@ -130,7 +133,8 @@ int report_admissible_run(const io::RunResult& run, bool json_out, bool verify) 
               << " states (turn game " << j["product"]["turn_game_states"] << " states)\n"
               << "time:        total " << std::fixed << std::setprecision(3) << run.total_seconds()
               << "s\n";
-    if (check) std::cout << "verified:    " << (check->ok ? "yes" : "NO") << " (" << check->message << ")\n";
+    if (check)
+      std::cout << "verified:    " << (check->ok ? "yes" : "NO") << " (" << check->message << ")\n";
   }
   if (check && !check->ok) {
     std::cerr << "quasar: internal error: strategy verification failed: " << check->message << "\n";

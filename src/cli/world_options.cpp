@@ -73,7 +73,9 @@ void add_world_options(CLI::App* app, WorldArgs& a, TaskUse task) {
 }
 
 void add_solver_options(CLI::App* app, SolverArgs& a) {
-  app->add_option("--objective", a.objective, "minmax | coop | qual | regret | admissible | admissible-winning | best-effort (default minmax)");
+  app->add_option("--objective", a.objective,
+                  "minmax | coop | qual | regret | admissible | admissible-winning | best-effort "
+                  "(default minmax)");
   app->add_option("--engine", a.engine, "explicit | symbolic (default explicit)");
   app->add_option("--tr", a.tr,
                   "Symbolic transition relation: monolithic | partitioned (default partitioned)");

@@ -93,8 +93,8 @@ bool is_game_file(const std::string& path) {
 
 game::TurnGame parse_game_json(const json& j, const std::string& source) {
   if (!j.is_object()) fail(source, "(top level)", "a game file is a JSON object");
-  only_keys(j, {"format", "description", "name", "states", "edges", "initial", "accepting"},
-            source, "");
+  only_keys(j, {"format", "description", "name", "states", "edges", "initial", "accepting"}, source,
+            "");
   if (j.contains("format") && !(j["format"].is_string() && j["format"] == kGameFormat))
     fail(source, "format", "expected \"" + std::string(kGameFormat) + "\"");
   const json& states = member(j, "states", source, "");
@@ -113,7 +113,8 @@ game::TurnGame parse_game_json(const json& j, const std::string& source) {
       fail(source, at + ".name", "duplicate state name '" + name + "'");
     const std::string player = string_of(member(s, "player", source, at), source, at + ".player");
     if (player != "eve" && player != "adam")
-      fail(source, at + ".player", "must be \"eve\" (robot) or \"adam\" (human), got \"" + player + "\"");
+      fail(source, at + ".player",
+           "must be \"eve\" (robot) or \"adam\" (human), got \"" + player + "\"");
     names.push_back(name);
     eve.push_back(player == "eve");
     acc.push_back(s.contains("accepting") && bool_of(s["accepting"], source, at + ".accepting"));
@@ -136,7 +137,8 @@ game::TurnGame parse_game_json(const json& j, const std::string& source) {
       if (it == id.end()) fail(source, k, "unknown state '" + name + "'");
       ends[x] = it->second;
     }
-    edges.push_back({ends[0], ends[1], weight_of(member(e, "weight", source, at), source, at + ".weight")});
+    edges.push_back(
+        {ends[0], ends[1], weight_of(member(e, "weight", source, at), source, at + ".weight")});
   }
   // The initial state: the "initial" list and the states' init flags must agree.
   std::vector<std::uint32_t> initial;
@@ -144,11 +146,13 @@ game::TurnGame parse_game_json(const json& j, const std::string& source) {
     if (init[s]) initial.push_back(s);
   if (j.contains("initial")) {
     const auto listed = name_list(j["initial"], id, source, "initial");
-    if (!initial.empty() && std::set(listed.begin(), listed.end()) != std::set(initial.begin(), initial.end()))
+    if (!initial.empty() &&
+        std::set(listed.begin(), listed.end()) != std::set(initial.begin(), initial.end()))
       fail(source, "initial", "disagrees with the states' \"init\" flags");
     initial = listed;
   }
-  if (initial.empty()) fail(source, "initial", "no initial state (give \"initial\" or a state with \"init\": true)");
+  if (initial.empty())
+    fail(source, "initial", "no initial state (give \"initial\" or a state with \"init\": true)");
   if (std::set(initial.begin(), initial.end()).size() > 1)
     fail(source, "initial", "several initial states; a game has one");
   if (j.contains("accepting")) {
@@ -157,8 +161,8 @@ game::TurnGame parse_game_json(const json& j, const std::string& source) {
     for (auto s : listed) from_list[s] = 1;
     for (std::uint32_t s = 0; s < names.size(); ++s)
       if (states[s].contains("accepting") && from_list[s] != acc[s])
-        fail(source, "accepting", "disagrees with states[" + std::to_string(s) + "].accepting ('" +
-                                      names[s] + "')");
+        fail(source, "accepting",
+             "disagrees with states[" + std::to_string(s) + "].accepting ('" + names[s] + "')");
     acc = from_list;
   }
   return game::make_turn_game(std::move(names), std::move(eve), std::move(acc), initial[0], edges);

@@ -10,7 +10,9 @@ namespace {
 
 using nlohmann::json;
 
-json optional_json(const std::optional<std::int64_t>& v) { return v ? json(*v) : json(nullptr); }
+json optional_json(const std::optional<std::int64_t>& v) {
+  return v ? json(*v) : json(nullptr);
+}
 
 /// minmax / coop / qual through the product-game engines.
 json classic_json(const game::TurnGame& game, settings::Objective objective,
@@ -104,7 +106,8 @@ json admissible_json(const game::TurnGame& game, const synth::AdmissibleResult& 
   }
   j["admissible_by_state"] = by_state;
   auto count = [](const std::optional<std::uint64_t>& c) { return c ? json(*c) : json(nullptr); };
-  j["graph_of_utility"] = {{"states", count(r.unrolled_states)}, {"edges", count(r.unrolled_edges)}};
+  j["graph_of_utility"] = {{"states", count(r.unrolled_states)},
+                           {"edges", count(r.unrolled_edges)}};
   j["iterations"] = {{"adversarial", r.iterations_adversarial},
                      {"cooperative", r.iterations_cooperative}};
   return j;

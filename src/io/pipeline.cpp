@@ -8,9 +8,9 @@
 #include "common/checked.hpp"
 #include "common/error.hpp"
 #include "game/load.hpp"
+#include "io/game_file.hpp"
 #include "ltlf/parser.hpp"
 #include "ltlf/translate.hpp"
-#include "io/game_file.hpp"
 #include "synth/compact.hpp"
 #include "synth/explicit.hpp"
 #include "synth/full_product.hpp"
@@ -120,6 +120,9 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   if (sc.budget && !sc.reg_factor.empty())
     throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
   const bool admissible = settings::is_admissible(sc.objective);
+  if (admissible && !opt.allow_admissible)
+    throw Error(ErrorKind::usage, "--objective " + std::string(settings::name(sc.objective)) +
+                                      " is available on `quasar solve` only");
   if (admissible && symbolic)
     throw Error(ErrorKind::usage, "--objective " + std::string(settings::name(sc.objective)) +
                                       " runs on the explicit engine only");
@@ -191,7 +194,8 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     if (!fixed.empty()) r->dfa = ltlf::fix_propositions(r->dfa, fixed);
     r->dfa_view = game::dfa_view(r->dfa, r->arena.task, aliases);
   }
-  const bool need_game = (!symbolic && !compact) || regret || admissible || opt.verify || opt.need_explicit_game;
+  const bool need_game =
+      (!symbolic && !compact) || regret || admissible || opt.verify || opt.need_explicit_game;
   game::ExploreOptions eo;
   eo.deadline = opt.deadline;
   eo.progress = opt.progress;

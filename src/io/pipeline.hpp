@@ -15,11 +15,11 @@
 #include "game/arena.hpp"
 #include "game/compact_game.hpp"
 #include "game/explicit_game.hpp"
+#include "game/turn_game.hpp"
 #include "io/scenario.hpp"
 #include "ltlf/dfa.hpp"
-#include "synth/checker.hpp"
-#include "game/turn_game.hpp"
 #include "synth/admissible.hpp"
+#include "synth/checker.hpp"
 #include "synth/regret.hpp"
 #include "synth/regret_checker.hpp"
 #include "synth/solution.hpp"
@@ -39,6 +39,9 @@ struct RunOptions {
   bool count_graphs = false;
   /// Regret, symbolic engine: reproduce the reference's §9.4 cooperative iteration count.
   bool utility_zero_code = false;
+  /// Accept the admissible objectives (the caller reads RunResult::admissible; `quasar
+  /// solve` does, play / export / the façade do not yet).
+  bool allow_admissible = false;
 };
 
 /// Everything a run produced. Not movable (the DFA view refers to the DFA); members are

@@ -65,24 +65,33 @@ class LayeredTable {
 };
 
 using Key = std::tuple<std::uint32_t, std::int64_t, std::int64_t, bool>;
-Key key(const Position& p) { return {p.state, p.cost, p.lock ? 0 : p.promise, p.lock}; }
+Key key(const Position& p) {
+  return {p.state, p.cost, p.lock ? 0 : p.promise, p.lock};
+}
 
 class Checker {
  public:
   Checker(const TurnGame& g, AdmissibleObjective o, std::int64_t b, bool qual, const Deadline& d)
-      : g_(g), o_(o), b_(b), qual_(qual), d_(d),
-        a_(g, b, true, [](std::uint32_t, std::int64_t) { return true; }, d),
+      : g_(g),
+        o_(o),
+        b_(b),
+        qual_(qual),
+        d_(d),
+        a_(
+            g, b, true, [](std::uint32_t, std::int64_t) { return true; }, d),
         c_(g, b, false, coop_region(), d) {}
 
   std::string check(const PermissiveStrategy& s) {
     if (o_ == AdmissibleObjective::admissible_winning && a_.at(g_.initial, 0) > b_)
-      return s.positions.empty() ? "" : "no strategy wins within the budget, yet positions are given";
+      return s.positions.empty() ? ""
+                                 : "no strategy wins within the budget, yet positions are given";
     if (s.positions.empty() || s.moves.size() != s.positions.size()) return "no positions";
     if (key(s.positions[0]) != Key{g_.initial, 0, b_ + 2, false})
       return "position 0 is not the initial position";
     std::map<Key, std::uint32_t> index;
     for (std::uint32_t i = 0; i < s.positions.size(); ++i)
-      if (!index.emplace(key(s.positions[i]), i).second) return "duplicate position " + std::to_string(i);
+      if (!index.emplace(key(s.positions[i]), i).second)
+        return "duplicate position " + std::to_string(i);
     for (std::uint32_t i = 0; i < s.positions.size(); ++i) {
       const auto expected = moves_of(s.positions[i]);
       std::map<std::uint32_t, std::set<Key>> given;
@@ -128,10 +137,11 @@ class Checker {
     auto it = restricted_.find(s);
     if (it == restricted_.end())
       it = restricted_
-               .emplace(s, LayeredTable(
-                               g_, b_, false,
-                               [this, s](std::uint32_t u, std::int64_t c) { return a_.at(u, c) <= s; },
-                               d_))
+               .emplace(
+                   s,
+                   LayeredTable(
+                       g_, b_, false,
+                       [this, s](std::uint32_t u, std::int64_t c) { return a_.at(u, c) <= s; }, d_))
                .first;
     return it->second.at(v, k) >= s;
   }
@@ -155,8 +165,10 @@ class Checker {
         const std::uint32_t d = g_.edge_dst[e];
         const std::int64_t k2 = next_cost(k, e);
         bool ok = true;
-        if (g_.eve[v] && a <= b_) ok = qual_ ? a_.at(d, k2) <= b_ : a_.at(d, k2) == a;
-        else if (g_.eve[v] && c <= b_) ok = qual_ ? c_.at(d, k2) <= b_ : c_.at(d, k2) == c;
+        if (g_.eve[v] && a <= b_)
+          ok = qual_ ? a_.at(d, k2) <= b_ : a_.at(d, k2) == a;
+        else if (g_.eve[v] && c <= b_)
+          ok = qual_ ? c_.at(d, k2) <= b_ : c_.at(d, k2) == c;
         if (ok) put(e, {d, k2, none, false});
       }
       return out;
@@ -181,8 +193,10 @@ class Checker {
       for (std::uint32_t f = e0; f < e1; ++f)
         if (f != e && c_.at(g_.edge_dst[f], next_cost(k, f)) < t) kept_elsewhere = true;
       out[e];
-      if (kept_elsewhere) put(e, {d, k2, none, false});
-      else if (c_.at(d, k2) < t) put(e, {d, k2, t, false});
+      if (kept_elsewhere)
+        put(e, {d, k2, none, false});
+      else if (c_.at(d, k2) < t)
+        put(e, {d, k2, t, false});
       if (lock_ok) put(e, {d, k2, 0, true});
     }
     return out;

@@ -186,14 +186,15 @@ class UnrolledValues : public BudgetValues {
     const std::uint32_t n = g.num_states();
     if (n && width_ > (std::size_t(1) << 26) / n)
       throw Error(ErrorKind::memory_limit, "admissible (unrolled): budget too large to unroll");
-    a_ = iterate(true, [](std::uint32_t, std::int64_t) { return true; }, &iterations_adversarial);
+    a_ = iterate(
+        true, [](std::uint32_t, std::int64_t) { return true; }, &iterations_adversarial);
     if (winning_coop)
       c_ = iterate(
           false, [&](std::uint32_t v, std::int64_t k) { return aval(v, k) <= b_; },
           &iterations_cooperative);
     else
-      c_ = iterate(false, [](std::uint32_t, std::int64_t) { return true; },
-                   &iterations_cooperative);
+      c_ = iterate(
+          false, [](std::uint32_t, std::int64_t) { return true; }, &iterations_cooperative);
   }
   std::int64_t aval(std::uint32_t v, std::int64_t k) const override { return at(a_, v, k); }
   std::int64_t cval(std::uint32_t v, std::int64_t k) const override { return at(c_, v, k); }
@@ -206,9 +207,10 @@ class UnrolledValues : public BudgetValues {
     if (it == restricted_.end()) {
       std::uint64_t unused = 0;
       it = restricted_
-               .emplace(s, iterate(
-                               false, [&](std::uint32_t u, std::int64_t c) { return aval(u, c) <= s; },
-                               &unused))
+               .emplace(s,
+                        iterate(
+                            false, [&](std::uint32_t u, std::int64_t c) { return aval(u, c) <= s; },
+                            &unused))
                .first;
     }
     return at(it->second, v, k) == s;

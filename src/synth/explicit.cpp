@@ -304,7 +304,8 @@ ProductValues solve_product(const game::ProductGame& product, Objective objectiv
   if (objective == Objective::regret)
     throw Error(ErrorKind::usage, "synth: regret games are solved by synth/regret.hpp");
   if (settings::is_admissible(objective))
-    throw Error(ErrorKind::usage, "synth: admissible objectives are solved by synth/admissible.hpp");
+    throw Error(ErrorKind::usage,
+                "synth: admissible objectives are solved by synth/admissible.hpp");
   if (objective == Objective::qual) return attractor(product, options);
   const bool adversarial = objective == Objective::minmax;
   ProductValues out = options.algorithm == ExplicitAlgorithm::dijkstra

@@ -413,7 +413,8 @@ std::unique_ptr<Solution> solve_symbolic(const game::Arena& arena, const ltlf::D
   if (options.objective == Objective::regret)
     throw Error(ErrorKind::usage, "synth: regret games are solved by synth/regret.hpp");
   if (settings::is_admissible(options.objective))
-    throw Error(ErrorKind::usage, "synth: admissible objectives are solved by synth/admissible.hpp");
+    throw Error(ErrorKind::usage,
+                "synth: admissible objectives are solved by synth/admissible.hpp");
   using Clock = std::chrono::steady_clock;
   dd::Manager& m = dfa.manager();
   LimitGuard guard(m, options);

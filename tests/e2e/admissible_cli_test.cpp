@@ -27,8 +27,8 @@ TEST(AdmissibleCli, GameFileMinmaxAndCoop) {
 }
 
 TEST(AdmissibleCli, AdmissibleJsonKeys) {
-  const Result r = run({"solve", kToys + "example-1.json", "--objective", "admissible",
-                        "--budget", "10", "--json", "--verify"});
+  const Result r = run({"solve", kToys + "example-1.json", "--objective", "admissible", "--budget",
+                        "10", "--json", "--verify"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = json_of(r);
   for (const char* k : {"value", "coop_value", "budget", "admissible", "admissible_by_state",
@@ -56,8 +56,8 @@ TEST(AdmissibleCli, BudgetFromRegFactorAndNoWinningStrategy) {
                         "admissible-winning", "--budget", "5", "--json"});
   EXPECT_EQ(w.code, 2);
   EXPECT_EQ(json_of(w)["exists"], false);
-  const Result f = run({"solve", kToys + "best-effort-four-state.json", "--objective",
-                        "admissible"});
+  const Result f =
+      run({"solve", kToys + "best-effort-four-state.json", "--objective", "admissible"});
   EXPECT_EQ(f.code, 1);
   EXPECT_NE(f.err.find("give --budget"), std::string::npos) << f.err;
 }

@@ -43,6 +43,14 @@ std::string by_state_text(const game::TurnGame& g, const synth::PermissiveStrate
   return out.empty() ? "(no choice)" : out;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::size_t kMaxNodes = 1000, kMaxStrategies = 500;  // docs/testing.md
+constexpr int kMinBruteForced = 25;
+#else
+constexpr std::size_t kMaxNodes = 4000, kMaxStrategies = 3000;
+constexpr int kMinBruteForced = 40;
+#endif
+
 TEST(AdmissibleGames, ToyGamesMatchBruteForce) {
   int brute_forced = 0, total = 0;
   for (const auto& entry : fs::directory_iterator(kDir)) {
@@ -63,11 +71,11 @@ TEST(AdmissibleGames, ToyGamesMatchBruteForce) {
         EXPECT_EQ(r.strategy.positions, u.strategy.positions);
         const auto check = synth::check_admissible(g, o, b, false, r.strategy);
         EXPECT_TRUE(check.ok) << check.message;
-        const auto tree = synth::testing::history_tree(g, b, 4000);
+        const auto tree = synth::testing::history_tree(g, b, kMaxNodes);
         std::string status = "engine only (history tree too large)";
         if (tree) {
           synth::testing::BruteForce bf(*tree, b);
-          if (bf.enumerate(3000)) {
+          if (bf.enumerate(kMaxStrategies)) {
             const auto adm = bf.admissible(winning);
             EXPECT_EQ(r.exists, !winning || !adm.empty());
             if (r.exists) {
@@ -86,7 +94,7 @@ TEST(AdmissibleGames, ToyGamesMatchBruteForce) {
                   << r.strategy.positions.size() << " | " << status << "\n";
       }
   }
-  EXPECT_GT(brute_forced, 40);
+  EXPECT_GT(brute_forced, kMinBruteForced);
   EXPECT_GT(total, 80);
 }
 

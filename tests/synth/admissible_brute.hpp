@@ -124,7 +124,8 @@ class BruteForce {
         lo_[i][m] = lo_[i][c], hi_[i][m] = hi_[i][c];
       } else {
         std::int64_t lo = INT64_MAX, hi = INT64_MIN;
-        for (std::uint32_t c : t_.child[m]) lo = std::min(lo, lo_[i][c]), hi = std::max(hi, hi_[i][c]);
+        for (std::uint32_t c : t_.child[m])
+          lo = std::min(lo, lo_[i][c]), hi = std::max(hi, hi_[i][c]);
         lo_[i][m] = lo, hi_[i][m] = hi;
       }
     }
@@ -172,7 +173,8 @@ inline std::string compare_with_engine(const game::TurnGame& g, const HistoryTre
   std::vector<std::set<std::uint32_t>> brute(n), engine(n);
   for (std::size_t i : admissible)
     for (std::size_t m = 0; m < n; ++m)
-      if (bf.strategy(i)[m] >= 0) brute[m].insert(g.edge_begin[t.state[m]] + std::uint32_t(bf.strategy(i)[m]));
+      if (bf.strategy(i)[m] >= 0)
+        brute[m].insert(g.edge_begin[t.state[m]] + std::uint32_t(bf.strategy(i)[m]));
   std::vector<std::set<std::uint32_t>> at(n);  // engine positions per node
   if (!ps.positions.empty()) at[0].insert(0);
   for (std::size_t m = 0; m < n; ++m) {

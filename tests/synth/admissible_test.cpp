@@ -1,13 +1,14 @@
 // Admissible / admissible-winning / best-effort engines on small games: both backends
 // agree, and on games whose unrolled tree is small the permissive strategy equals the
 // brute-force union of the admissible strategies' actions at every history.
+#include "synth/admissible.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "synth/admissible.hpp"
-#include "synth/admissible_check.hpp"
 #include "admissible_brute.hpp"
+#include "synth/admissible_check.hpp"
 
 namespace quasar::synth {
 namespace {
@@ -82,7 +83,8 @@ BruteForceRun brute_force_random(std::uint64_t seed, int games, std::uint32_t mi
       const bool winning = o == AdmissibleObjective::admissible_winning;
       const auto fast = solve(g, o, b, AdmissibleBackend::fast);
       const auto unrolled = solve(g, o, b, AdmissibleBackend::unrolled);
-      EXPECT_TRUE(same(fast.strategy, unrolled.strategy)) << "seed " << seed << " attempt " << attempts;
+      EXPECT_TRUE(same(fast.strategy, unrolled.strategy))
+          << "seed " << seed << " attempt " << attempts;
       EXPECT_EQ(fast.value, unrolled.value);
       const auto adm = bf.admissible(winning);
       EXPECT_EQ(fast.exists, !winning || !adm.empty());
@@ -102,16 +104,24 @@ BruteForceRun brute_force_random(std::uint64_t seed, int games, std::uint32_t mi
   return run;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kScale = 1;  // about 10x slower under ASan+UBSan: fewer games (docs/testing.md)
+#else
+constexpr int kScale = 0;
+#endif
+
 TEST(Admissible, RandomGamesMatchBruteForce) {
-  const auto run = brute_force_random(23, 1000, 3, 3, 6, 80, 300);
-  EXPECT_EQ(run.games, 1000);
-  EXPECT_GT(run.admissible_winning, 200);
-  EXPECT_GT(run.restricted, 300);  // games where some strategy is dominated
+  const int games = kScale ? 150 : 1000;
+  const auto run = brute_force_random(23, games, 3, 3, 6, 80, 300);
+  EXPECT_EQ(run.games, games);
+  EXPECT_GT(run.admissible_winning, games / 5);
+  EXPECT_GT(run.restricted, games * 3 / 10);  // games where some strategy is dominated
 }
 
 TEST(Admissible, LargerRandomGamesMatchBruteForce) {
-  const auto run = brute_force_random(41, 300, 4, 4, 9, 400, 3000);
-  EXPECT_EQ(run.games, 300);
+  const int games = kScale ? 30 : 300;
+  const auto run = brute_force_random(41, games, 4, 4, 9, 400, 3000);
+  EXPECT_EQ(run.games, games);
 }
 
 // Zero-cost cycles make the history tree infinite (no brute force); the backends must
@@ -139,10 +149,19 @@ TEST(Admissible, BackendsAgreeWithZeroCostCycles) {
 // (10) would also allow a2 and the sure 10, which are dominated by r's sure 5.
 TEST(Admissible, OpenPromiseRestrictsLaterChoices) {
   // 0 r, 1 T, 2 u, 3 z, 4 g, 5 a1, 6 a2
-  const TurnGame g = game::make_turn_game(
-      {"r", "T", "u", "z", "g", "a1", "a2"}, {1, 1, 0, 1, 1, 0, 0}, {0, 1, 0, 0, 0, 0, 0}, 0,
-      {{0, 1, 5}, {0, 2, 0}, {2, 3, 0}, {2, 4, 0}, {4, 5, 0}, {4, 1, 10}, {4, 6, 0},
-       {5, 1, 3}, {5, 3, 0}, {6, 1, 7}, {6, 3, 0}});
+  const TurnGame g = game::make_turn_game({"r", "T", "u", "z", "g", "a1", "a2"},
+                                          {1, 1, 0, 1, 1, 0, 0}, {0, 1, 0, 0, 0, 0, 0}, 0,
+                                          {{0, 1, 5},
+                                           {0, 2, 0},
+                                           {2, 3, 0},
+                                           {2, 4, 0},
+                                           {4, 5, 0},
+                                           {4, 1, 10},
+                                           {4, 6, 0},
+                                           {5, 1, 3},
+                                           {5, 3, 0},
+                                           {6, 1, 7},
+                                           {6, 3, 0}});
   const std::int64_t b = 12;
   const auto r = solve(g, AdmissibleObjective::admissible, b, AdmissibleBackend::fast);
   const auto by = allowed_by_state(g, r.strategy);

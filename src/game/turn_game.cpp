@@ -95,12 +95,14 @@ TurnGame product_turn_game(const ProductGame& product) {
   const GameGraph& g = product.graph;
   const std::uint32_t n = g.num_states();
   std::vector<std::string> names;
+  names.reserve(std::size_t(n) + g.num_choices());
   std::vector<std::uint8_t> eve(n, 1), acc(n, 0);
   for (std::uint32_t p = 0; p < n; ++p) {
     names.push_back("p" + std::to_string(p));
     acc[p] = product.accepting[p];
   }
   std::vector<TurnEdge> edges;
+  edges.reserve(g.num_choices() + g.num_edges());
   for (std::uint32_t p = 0; p < n; ++p) {
     if (acc[p]) continue;
     for (std::uint32_t c = g.choice_begin[p]; c < g.choice_begin[p + 1]; ++c) {

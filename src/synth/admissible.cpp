@@ -247,7 +247,11 @@ AdmissibleResult solve_admissible(const game::TurnGame& game, const AdmissibleOp
   const std::int64_t b = options.budget;
   if (const auto a = values->aval(game.initial, 0); a <= b) r.value = a;
   // The reported cooperative value is the unrestricted one (for admissible-winning too).
-  if (const auto c = cooperative_value(game); c && *c <= b) r.coop_value = *c;
+  if (!winning) {
+    if (const auto c = values->cval(game.initial, 0); c <= b) r.coop_value = c;
+  } else if (const auto c = cooperative_value(game); c && *c <= b) {
+    r.coop_value = *c;
+  }
   if (options.count_unrolled) count_unrolled(game, b, r);
   if (winning && !r.value) {
     r.exists = false;

@@ -43,9 +43,9 @@ Reverse reverse_of(const TurnGame& g) {
 
 /// Dijkstra from the targets; `adversarial`: a human state is settled when all its
 /// successors are, at the largest of their values (plus the edge cost).
-std::vector<std::int64_t> dijkstra(const TurnGame& g, bool adversarial, std::uint64_t* settled) {
+std::vector<std::int64_t> dijkstra(const TurnGame& g, const Reverse& r, bool adversarial,
+                                   std::uint64_t* settled) {
   const std::uint32_t n = g.num_states();
-  const Reverse r = reverse_of(g);
   std::vector<std::int64_t> value(n, kNoValue), worst(n, 0);
   std::vector<std::uint32_t> pending(n);
   std::vector<std::uint8_t> done(n, 0);
@@ -81,9 +81,9 @@ std::vector<std::int64_t> dijkstra(const TurnGame& g, bool adversarial, std::uin
 class FastValues : public BudgetValues {
  public:
   FastValues(const TurnGame& g, std::int64_t budget, bool winning_coop, const Deadline& deadline)
-      : g_(g), b_(budget), winning_coop_(winning_coop) {
-    a_ = dijkstra(g, true, &iterations_adversarial);
-    c_ = dijkstra(g, false, &iterations_cooperative);
+      : g_(g), b_(budget), winning_coop_(winning_coop), reverse_(reverse_of(g)) {
+    a_ = dijkstra(g, reverse_, true, &iterations_adversarial);
+    c_ = dijkstra(g, reverse_, false, &iterations_cooperative);
     not_exact_ = not_exact_set();
     if (winning_coop) winning_coop_table(deadline);
   }
@@ -108,7 +108,7 @@ class FastValues : public BudgetValues {
   // human edges that do, up to a human edge that lowers it (A(u) > w + A(u'')).
   std::vector<std::uint8_t> not_exact_set() const {
     const std::uint32_t n = g_.num_states();
-    const Reverse r = reverse_of(g_);
+    const Reverse& r = reverse_;
     std::vector<std::uint8_t> in(n, 0);
     std::vector<std::uint32_t> stack;
     for (std::uint32_t u = 0; u < n; ++u) {
@@ -143,7 +143,7 @@ class FastValues : public BudgetValues {
     if (n && width > (std::size_t(1) << 28) / n)
       throw Error(ErrorKind::memory_limit, "admissible-winning: budget too large to unroll");
     cw_.assign(n * width, b_ + 1);
-    const Reverse r = reverse_of(g_);
+    const Reverse& r = reverse_;
     std::vector<std::pair<std::uint32_t, std::int64_t>> stack;
     for (std::int64_t c = 0; c <= b_; ++c) {
       deadline.check("admissible-winning");
@@ -171,6 +171,7 @@ class FastValues : public BudgetValues {
   const TurnGame& g_;
   std::int64_t b_;
   bool winning_coop_;
+  Reverse reverse_;
   std::vector<std::int64_t> a_, c_, cw_;
   std::vector<std::uint8_t> not_exact_;
 };
@@ -270,10 +271,10 @@ class UnrolledValues : public BudgetValues {
 }  // namespace
 
 std::vector<std::int64_t> minmax_values(const TurnGame& game, std::uint64_t* settled) {
-  return dijkstra(game, true, settled);
+  return dijkstra(game, reverse_of(game), true, settled);
 }
 std::vector<std::int64_t> coop_values(const TurnGame& game, std::uint64_t* settled) {
-  return dijkstra(game, false, settled);
+  return dijkstra(game, reverse_of(game), false, settled);
 }
 
 std::unique_ptr<BudgetValues> fast_values(const TurnGame& game, std::int64_t budget,

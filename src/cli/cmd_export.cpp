@@ -7,8 +7,8 @@
 #include <string>
 
 #include "cli/commands.hpp"
-#include "cli/resources.hpp"
 #include "cli/output_files.hpp"
+#include "cli/resources.hpp"
 #include "cli/world_options.hpp"
 #include "common/error.hpp"
 #include "io/pipeline.hpp"

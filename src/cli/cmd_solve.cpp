@@ -17,10 +17,12 @@
 #include "cli/output_files.hpp"
 #include "cli/progress.hpp"
 #include "cli/resources.hpp"
+#include "cli/solve_game.hpp"
 #include "cli/solve_outputs.hpp"
 #include "cli/world_options.hpp"
 #include "common/error.hpp"
 #include "io/explain.hpp"
+#include "io/game_file.hpp"
 #include "io/pipeline.hpp"
 #include "io/play_record.hpp"
 #include "io/report.hpp"
@@ -170,9 +172,11 @@ void check_regret_flags(const SolveArgs& a, const CLI::App& app, const io::Scena
                         std::vector<std::string>& notes) {
   const bool regret = sc.objective == synth::Objective::regret;
   if (app.count("--count-graphs") > 0) {
-    if (!regret)
-      throw Error(ErrorKind::usage, "--count-graphs counts the regret graphs (--objective regret)");
-    if (sc.algorithm != io::Algorithm::fast)
+    if (!regret && !settings::is_admissible(sc.objective))
+      throw Error(ErrorKind::usage,
+                  "--count-graphs counts the regret graphs (--objective regret) or the "
+                  "budget-unrolled graph (admissible objectives)");
+    if (regret && sc.algorithm != io::Algorithm::fast)
       notes.push_back("--count-graphs is redundant with --algorithm " +
                       std::string(io::to_string(sc.algorithm)) + " (it always counts G^u / G^br)");
   }
@@ -187,6 +191,14 @@ void check_regret_flags(const SolveArgs& a, const CLI::App& app, const io::Scena
 
 int run_solve(const SolveArgs& a, CLI::App* app) {
   auto given = [&](const char* name) { return app->count(name) > 0; };
+  if (!a.world.scenario_file.empty() && io::is_game_file(a.world.scenario_file)) {
+    if (given("--budget") && given("--reg-factor"))
+      throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
+    GameSolveArgs g{a.solver.objective,          std::nullopt, a.reg_factor, a.json, a.verify,
+                    apply_limits(a.limits, *app)};
+    if (given("--budget")) g.budget = a.budget;
+    return solve_game_file(a.world.scenario_file, g, *app);
+  }
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   apply_solver_options(a.solver, *app, sc);
   if (given("--budget") && given("--reg-factor"))
@@ -237,11 +249,13 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
       policy.has_value() || !a.out.strategy_out.empty() || a.explain || !a.html.empty();
   ro.count_graphs = a.count_graphs;
   ro.utility_zero_code = a.utility_zero_code;
+  ro.allow_admissible = true;
   StderrProgress progress;
   ro.progress = &progress;
   std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
   print_warnings(io::world_warnings(r->arena));
   if (r->regret) return report_regret(a, sc, *r, policy, ro.deadline, notes);
+  if (r->admissible) return report_admissible_run(*r, a.json, a.verify);
   const synth::Solution& sol = *r->solution;
   const bool win = r->winning();
   const auto stats = sol.stats();
@@ -411,16 +425,18 @@ Command register_solve(CLI::App& root) {
   app->add_flag("--all-optimal", args->all_optimal,
                 "Verify every optimal action, not only the chosen one");
   app->add_option("--budget", args->budget,
-                  "Regret: the budget B every play must stay within (>= the min budget; at "
-                  "most 2^31-1, the largest any regret engine represents)")
+                  "Regret: the budget B every play must stay within (>= the min budget); "
+                  "admissible objectives: plays costing more than B are losses (any B >= 0). "
+                  "At most 2^31-1, the largest any regret engine represents")
       ->check(integer_range(0, io::kMaxBudget));
   app->add_option("--reg-factor", args->reg_factor,
-                  "Regret: B = ceil(F x min budget), F a decimal >= 1 computed exactly "
-                  "(default 1.25; not with --budget)");
+                  "Regret and admissible objectives: B = ceil(F x min budget), F a decimal >= 1 "
+                  "computed exactly (default 1.25; not with --budget)");
   app->add_flag("--count-graphs", args->count_graphs,
                 "Regret, --algorithm fast: also count G^u / G^br as the reference does "
                 "(the vi algorithm always counts: a warning there; without --objective "
-                "regret an error)");
+                "regret or an admissible objective an error); admissible objectives on a "
+                "world: count the budget-unrolled graph (game files always count it)");
   app->add_flag("--utility-zero-code", args->utility_zero_code,
                 "Regret, --engine symbolic: reproduce the reference's symbolic cooperative "
                 "iteration count when B + 1 is a power of two (REFERENCE-SEMANTICS 9.4); "

@@ -15,8 +15,10 @@
 #include "game/arena.hpp"
 #include "game/compact_game.hpp"
 #include "game/explicit_game.hpp"
+#include "game/turn_game.hpp"
 #include "io/scenario.hpp"
 #include "ltlf/dfa.hpp"
+#include "synth/admissible.hpp"
 #include "synth/checker.hpp"
 #include "synth/regret.hpp"
 #include "synth/regret_checker.hpp"
@@ -37,6 +39,9 @@ struct RunOptions {
   bool count_graphs = false;
   /// Regret, symbolic engine: reproduce the reference's §9.4 cooperative iteration count.
   bool utility_zero_code = false;
+  /// Accept the admissible objectives (the caller reads RunResult::admissible; `quasar
+  /// solve` does, play / export / the façade do not yet).
+  bool allow_admissible = false;
 };
 
 /// Everything a run produced. Not movable (the DFA view refers to the DFA); members are
@@ -53,6 +58,9 @@ struct RunResult {
   std::unique_ptr<synth::Solution> solution;      ///< minmax / coop / qual
   std::unique_ptr<synth::RegretSolution> regret;  ///< regret objective
   std::optional<synth::RegretCheckResult> regret_check;
+  /// Admissible objectives: the product as a turn-based game, and the permissive strategy.
+  std::shared_ptr<game::TurnGame> turn_game;
+  std::optional<synth::AdmissibleResult> admissible;
   std::optional<synth::CheckResult> check;
   std::vector<std::pair<std::string, double>> times;  ///< phase -> seconds, in order
   std::uint64_t bool_vars = 0;  ///< bits of one product state (symbolic: its own count)

@@ -20,6 +20,8 @@ namespace quasar::test {
 inline constexpr bool kSanitized = QUASAR_TEST_SANITIZED != 0;
 
 /// `release` in the release build, `sanitized` under the sanitizers.
-constexpr int workload(int release, int sanitized) { return kSanitized ? sanitized : release; }
+constexpr int workload(int release, int sanitized) {
+  return kSanitized ? sanitized : release;
+}
 
 }  // namespace quasar::test

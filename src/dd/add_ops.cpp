@@ -206,6 +206,64 @@ std::uint32_t Manager::Impl::add_restrict_rec(std::uint32_t f, std::uint32_t v, 
   return r;
 }
 
+// abstract(op, ite(c, f, none), cube) for op = min / max without building the ite (the
+// relational product of ADDs): none is the constant (inf for min, 0 for max) fixed by op,
+// so (op, c, f, cube) is the cache key.
+std::uint32_t Manager::Impl::add_and_abstract_rec(AddOp op, std::uint32_t c, std::uint32_t f,
+                                                  std::uint32_t cube, std::uint32_t none) {
+  if (c == kFalse || f == none) return none;
+  if (c == kTrue) return add_abstract_rec(op, f, cube);
+  const std::uint32_t lf = is_aterm(f) ? kTermLevel : alevel(f);
+  const std::uint32_t v = std::min(level(c), lf);
+  while (level(cube) < v) cube = nodes[cube >> 1].hi;  // min / max over an unused variable
+  if (cube == kTrue) return add_ite_rec(c, f, none);
+  const std::uint32_t tag = op_add_and_abstract + std::uint32_t(op);
+  std::uint32_t r;
+  if (cache_get(tag, c, f, cube, r)) return r;
+  std::uint32_t c0, c1, f0, f1;
+  cof(c, v, c0, c1);
+  acof(f, v, f0, f1);
+  if (level(cube) == v) {
+    const std::uint32_t rest = nodes[cube >> 1].hi;
+    const std::uint32_t lo = add_and_abstract_rec(op, c0, f0, rest, none);
+    const std::uint32_t hi = add_and_abstract_rec(op, c1, f1, rest, none);
+    r = add_apply_rec(op, lo, hi);
+  } else {
+    const std::uint32_t lo = add_and_abstract_rec(op, c0, f0, cube, none);
+    const std::uint32_t hi = add_and_abstract_rec(op, c1, f1, cube, none);
+    r = make_add(v, lo, hi);
+  }
+  cache_put(tag, c, f, cube, r);
+  return r;
+}
+
+// restrict (see simplify_rec) for an ADD under a BDD care set.
+std::uint32_t Manager::Impl::add_simplify_rec(std::uint32_t f, std::uint32_t care) {
+  if (care == kTrue || care == kFalse || is_aterm(f)) return f;
+  std::uint32_t r;
+  if (cache_get(op_add_simplify, f, care, 0, r)) return r;
+  const std::uint32_t lf = alevel(f), lc = level(care);
+  std::uint32_t c0, c1;
+  if (lc < lf) {
+    cof(care, lc, c0, c1);
+    r = add_simplify_rec(f, or_rec(c0, c1));
+  } else {
+    const std::uint32_t f0 = nodes[f].lo, f1 = nodes[f].hi;
+    cof(care, lf, c0, c1);
+    if (c0 == kFalse) {
+      r = add_simplify_rec(f1, c1);
+    } else if (c1 == kFalse) {
+      r = add_simplify_rec(f0, c0);
+    } else {
+      const std::uint32_t lo = add_simplify_rec(f0, c0);
+      const std::uint32_t hi = add_simplify_rec(f1, c1);
+      r = make_add(lf, lo, hi);
+    }
+  }
+  cache_put(op_add_simplify, f, care, 0, r);
+  return r;
+}
+
 std::uint32_t Manager::Impl::add_vcompose_rec(std::uint32_t f, std::uint32_t sid) {
   const std::uint32_t lf = alevel(f);
   if (lf >= substs[sid].max_var) return f;  // terminals too

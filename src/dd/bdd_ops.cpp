@@ -244,6 +244,42 @@ std::uint32_t Manager::Impl::permute_rec(std::uint32_t f, std::uint32_t pid) {
   return r ^ cf;
 }
 
+// Coudert and Madre's restrict: a function equal to f on `care`, chosen freely elsewhere —
+// where care does not depend on f's top variable the two cofactors of care are merged, and a
+// branch that care excludes is replaced by the other one, so the result is never larger in
+// support than f and usually smaller in nodes.
+std::uint32_t Manager::Impl::simplify_rec(std::uint32_t f, std::uint32_t care) {
+  if (care == kTrue || f <= 1u) return f;
+  if (care == kFalse) return kFalse;
+  if (f == care) return kTrue;
+  if (f == (care ^ 1u)) return kFalse;
+  const std::uint32_t cf = f & 1u;  // restrict commutes with negation
+  f ^= cf;
+  std::uint32_t r;
+  if (cache_get(op_simplify, f, care, 0, r)) return r ^ cf;
+  const std::uint32_t lf = level(f), lc = level(care);
+  std::uint32_t c0, c1;
+  if (lc < lf) {
+    cof(care, lc, c0, c1);
+    r = simplify_rec(f, or_rec(c0, c1));
+  } else {
+    std::uint32_t f0, f1;
+    cof(f, lf, f0, f1);
+    cof(care, lf, c0, c1);
+    if (c0 == kFalse) {
+      r = simplify_rec(f1, c1);
+    } else if (c1 == kFalse) {
+      r = simplify_rec(f0, c0);
+    } else {
+      const std::uint32_t lo = simplify_rec(f0, c0);
+      const std::uint32_t hi = simplify_rec(f1, c1);
+      r = make_bdd(lf, lo, hi);
+    }
+  }
+  cache_put(op_simplify, f, care, 0, r);
+  return r ^ cf;
+}
+
 std::uint32_t Manager::Impl::positive_cube(const std::vector<Var>& vars) {
   std::vector<std::uint32_t> levels;
   levels.reserve(vars.size());

@@ -244,6 +244,9 @@ class Manager {
 
   // --- cofactors, composition, renaming
   Bdd restrict(const Bdd& f, Var v, bool value);
+  /// A function equal to f wherever `care` holds and free elsewhere (Coudert–Madre
+  /// restrict), usually with fewer nodes: for sets only ever read inside `care`.
+  Bdd simplify(const Bdd& f, const Bdd& care);
   /// Cofactor by a cube (a conjunction of literals).
   Bdd cofactor(const Bdd& f, const Bdd& cube);
   Bdd compose(const Bdd& f, Var v, const Bdd& g);
@@ -292,11 +295,16 @@ class Manager {
   Add ite(const Bdd& c, const Add& t, const Add& e);
   /// Abstract vs with min, max or plus (plus: inf absorbs).
   Add abstract(AddOp op, const Add& f, const VarSet& vs);
+  /// abstract(op, ite(c, f, none), vs) with none = inf for min and 0 for max, without
+  /// building the ite (the ADD counterpart of and_exists). op must be min or max.
+  Add and_abstract(AddOp op, const Bdd& c, const Add& f, const VarSet& vs);
   /// {x : f(x) cmp k}; infinity compares above every finite k.
   Bdd threshold(const Add& f, Cmp cmp, Value k);
   /// {x : f(x) < inf}.
   Bdd finite(const Add& f) { return threshold(f, Cmp::lt, kInf); }
   Add restrict(const Add& f, Var v, bool value);
+  /// An ADD equal to f wherever `care` holds and free elsewhere (see the BDD simplify).
+  Add simplify(const Add& f, const Bdd& care);
   Add vector_compose(const Add& f, const Substitution& s);
   Add permute(const Add& f, const Permutation& p);
   /// The distinct leaf values of f, sorted ascending (kInf last if present).

@@ -99,7 +99,10 @@ enum Op : std::uint32_t {
   op_add_restrict = op_threshold + 6,  // a = ADD, b = var (raw), c = value (raw)
   op_add_vcompose,                     // a = ADD, b = id (raw)
   op_add_permute,                      // a = ADD, b = id (raw)
-  op_count
+  op_simplify,                         // a = BDD, b = BDD care set
+  op_add_simplify,                     // a = ADD, b = BDD care set
+  op_add_and_abstract,                 // + AddOp (min, max); a = BDD, b = ADD, c = cube
+  op_count = op_add_and_abstract + 5
 };
 
 // Field kinds for the GC cache sweep: 0 raw, 1 BDD edge, 2 ADD node; fields a, b, c, res.
@@ -490,6 +493,7 @@ struct Manager::Impl {
   std::uint32_t compose_rec(std::uint32_t f, std::uint32_t v, std::uint32_t g);
   std::uint32_t vcompose_rec(std::uint32_t f, std::uint32_t sid);
   std::uint32_t permute_rec(std::uint32_t f, std::uint32_t pid);
+  std::uint32_t simplify_rec(std::uint32_t f, std::uint32_t care);
   /// ite(var v, hi, lo) for arbitrary hi/lo (makes the node directly when both are below v).
   std::uint32_t ite_var(std::uint32_t v, std::uint32_t hi, std::uint32_t lo) {
     if (level(hi) > v && level(lo) > v) return make_bdd(v, lo, hi);
@@ -504,6 +508,9 @@ struct Manager::Impl {
   std::uint32_t add_restrict_rec(std::uint32_t f, std::uint32_t v, std::uint32_t val);
   std::uint32_t add_vcompose_rec(std::uint32_t f, std::uint32_t sid);
   std::uint32_t add_permute_rec(std::uint32_t f, std::uint32_t pid);
+  std::uint32_t add_simplify_rec(std::uint32_t f, std::uint32_t care);
+  std::uint32_t add_and_abstract_rec(AddOp op, std::uint32_t c, std::uint32_t f, std::uint32_t cube,
+                                     std::uint32_t none);
 
   // ---------------------------------------------------------------- helpers
   /// The conjunction of `vars` (any order; built along the current levels).

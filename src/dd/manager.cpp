@@ -347,6 +347,12 @@ Bdd Manager::restrict(const Bdd& f, Var v, bool value) {
   }));
 }
 
+Bdd Manager::simplify(const Bdd& f, const Bdd& care) {
+  Impl& m = *impl_;
+  const std::uint32_t a = m.bdd_arg(f), c = m.bdd_arg(care);
+  return Bdd(this, m.run([&] { return m.simplify_rec(a, c); }));
+}
+
 Bdd Manager::cofactor(const Bdd& f, const Bdd& cube) {
   Impl& m = *impl_;
   const std::uint32_t a = m.bdd_arg(f), c = m.bdd_arg(cube);
@@ -730,6 +736,21 @@ Add Manager::restrict(const Add& f, Var v, bool value) {
   const std::uint32_t a = m.add_arg(f);
   m.check_var(v);
   return Add(this, m.run([&] { return m.add_restrict_rec(a, m.var2level[v], value ? 1u : 0u); }));
+}
+
+Add Manager::and_abstract(AddOp op, const Bdd& c, const Add& f, const VarSet& vs) {
+  Impl& m = *impl_;
+  if (op != AddOp::min && op != AddOp::max) usage("and_abstract: the operator must be min or max");
+  const std::uint32_t b = m.bdd_arg(c), a = m.add_arg(f), cube = m.cube_arg(vs.cube_);
+  return Add(this, m.run([&] {
+    return m.add_and_abstract_rec(op, b, a, cube, m.aconst(op == AddOp::min ? kInf : 0));
+  }));
+}
+
+Add Manager::simplify(const Add& f, const Bdd& care) {
+  Impl& m = *impl_;
+  const std::uint32_t a = m.add_arg(f), c = m.bdd_arg(care);
+  return Add(this, m.run([&] { return m.add_simplify_rec(a, c); }));
 }
 
 Add Manager::vector_compose(const Add& f, const Substitution& s) {

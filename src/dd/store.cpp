@@ -25,6 +25,7 @@ FieldKinds field_kinds(std::uint32_t op) {
   if (op == op_add_ite) return {{1, 2, 2, 2}};
   if (op >= op_add_abstract && op < op_add_abstract + 5) return {{2, 1, 0, 2}};
   if (op >= op_threshold && op < op_threshold + 6) return {{2, 2, 0, 1}};
+  if (op >= op_add_and_abstract && op < op_add_and_abstract + 5) return {{1, 2, 1, 2}};
   if (op == op_add_restrict || op == op_add_vcompose || op == op_add_permute) return {{2, 0, 0, 2}};
   switch (op) {
     case op_and:
@@ -32,6 +33,10 @@ FieldKinds field_kinds(std::uint32_t op) {
     case op_exists:
     case op_cofactor:
       return {{1, 1, 0, 1}};
+    case op_simplify:
+      return {{1, 1, 0, 1}};
+    case op_add_simplify:
+      return {{2, 1, 0, 2}};
     case op_ite:
     case op_and_exists:
       return {{1, 1, 1, 1}};

@@ -138,7 +138,7 @@ struct Encoding {
 /// Successor values through the utility relation: f(x, z, u, …) at u + c (∞ if over B).
 Add shift(const Encoding& e, const Add& f, const Bdd& uc) {
   dd::Manager& m = *e.m;
-  return m.abstract(AddOp::min, m.ite(uc, m.permute(f, e.u.swap), m.add_inf()), e.u.nxt_set);
+  return m.and_abstract(AddOp::min, uc, m.permute(f, e.u.swap), e.u.nxt_set);
 }
 
 /// V(x, t, z, …) from S(x, z, …) (the successor's value with the DFA step already read):
@@ -150,9 +150,9 @@ Add responses(const Encoding& e, const Add& s, bool adversarial) {
   const Add sy = m.permute(s, g.swap_xy());
   if (adversarial) {
     // Values are ≥ 0: 0 is neutral where the human has no move.
-    return dd::max(st, m.abstract(AddOp::max, m.ite(g.human(), sy, m.add_const(0)), g.y_set()));
+    return dd::max(st, m.and_abstract(AddOp::max, g.human(), sy, g.y_set()));
   }
-  return dd::min(st, m.abstract(AddOp::min, m.ite(g.human(), sy, m.add_inf()), g.y_set()));
+  return dd::min(st, m.and_abstract(AddOp::min, g.human(), sy, g.y_set()));
 }
 
 /// Forward image of the expandable set `exp` (over x, z, u[, b]). `rels` are the robot
@@ -469,8 +469,7 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
     for (const auto& [c, uc] : e.util_coop) coop_v[c] = responses(e, shift(e, w1, uc), false);
     Add best = m.add_inf();
     for (const auto& r : g.robot_relations())
-      best = dd::min(
-          best, m.abstract(AddOp::min, m.ite(r.rel, coop_v.at(r.cost), m.add_inf()), g.t_set()));
+      best = dd::min(best, m.and_abstract(AddOp::min, r.rel, coop_v.at(r.cost), g.t_set()));
     return best;
   };
   const auto [w_coop, coop_iters] = iterate(m, coop_step, norm_u, options, "cooperative values");
@@ -621,8 +620,7 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
       br_v[c] = responses(e, m.permute(shift(e, w1, uc), e.b.swap), true);
     Add best = m.add_inf();
     for (const auto& [rel, cost] : br_rels)
-      best =
-          dd::min(best, m.abstract(AddOp::min, m.ite(rel, br_v.at(cost), m.add_inf()), e.tbn_set));
+      best = dd::min(best, m.and_abstract(AddOp::min, rel, br_v.at(cost), e.tbn_set));
     return best;
   };
   const auto [w_br, br_iters] = iterate(m, br_step, norm_br, options, "the regret game");

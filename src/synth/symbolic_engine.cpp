@@ -60,12 +60,31 @@ class LimitGuard {
   bool deadline_ = false;
 };
 
+/// Adds the CPU time of its scope to a counter.
+class Tick {
+ public:
+  explicit Tick(std::uint64_t& acc) : acc_(acc), start_(process_cpu_us()) {}
+  ~Tick() { acc_ += process_cpu_us() - start_; }
+  Tick(const Tick&) = delete;
+  Tick& operator=(const Tick&) = delete;
+
+ private:
+  std::uint64_t& acc_;
+  std::uint64_t start_;
+};
+
 /// The symbolic operators of one solve: the game's relations (either form) plus the
 /// objective's human quantifier. "Groups" are the robot write sets of the framed form (one
 /// group, the full t, in the full form): the human step and the per-layer sets over
 /// (x, t_W, z) are computed once per group.
 class Ops {
  public:
+  /// CPU microseconds per kind of step (engine statistics: where a solve spends its time).
+  struct Timers {
+    std::uint64_t response = 0, robot = 0, normalize = 0, compose = 0;
+  };
+  mutable Timers timers;
+
   Ops(const game::SymbolicGame& g, Objective obj, const Bdd& domain)
       : g_(g),
         m_(g.manager()),
@@ -100,7 +119,15 @@ class Ops {
   /// Per group: V(x, t, z) from W(x, z), the value after the robot reached t from x, over
   /// the human's responses {t} ∪ {y : H(x, t, y)}, each successor read through the DFA step.
   std::vector<Add> response_values(const Add& w) const {
-    const Add u = m_.vector_compose(w, g_.dfa_step());
+    const Tick tick(timers.response);
+    Add u;
+    {
+      const Tick t2(timers.compose);
+      // Only successors of domain states are read, and they are domain states (the domain
+      // is closed under successors of its non-accepting states; accepting ones are pinned
+      // by the target), so w may be anything outside it: the smaller diagram.
+      u = m_.vector_compose(m_.simplify(w, domain_), g_.dfa_step());
+    }
     std::vector<Add> out;
     if (!framed_) {
       const Add ut = m_.permute(u, g_.swap_xt());
@@ -120,12 +147,13 @@ class Ops {
   /// c_i + min_t [R_i(x, t)] V(x, t, z) of relation i.
   Add robot_value(std::size_t i, const std::vector<Add>& v) const {
     const Rel& r = rels_[i];
-    const Add q = m_.abstract(AddOp::min, m_.ite(r.rel, v[r.group], inf_), t_bits(r.group));
+    const Add q = m_.and_abstract(AddOp::min, r.rel, v[r.group], t_bits(r.group));
     return plus_saturating(q, r.cost);
   }
 
   /// min over all relations.
   Add robot_value(const std::vector<Add>& v) const {
+    const Tick tick(timers.robot);
     Add best = inf_;
     for (std::size_t i = 0; i < rels_.size(); ++i) best = dd::min(best, robot_value(i, v));
     return best;
@@ -145,11 +173,20 @@ class Ops {
   }
 
   /// Restricts to the domain and pins the target at 0.
-  Add normalize(const Add& w) const { return m_.ite(target_, zero_, m_.ite(domain_, w, inf_)); }
+  Add normalize(const Add& w) const {
+    const Tick tick(timers.normalize);
+    return m_.ite(target_, zero_, m_.ite(domain_, w, inf_));
+  }
 
   /// Per group: (x, t, z) such that every successor of (x, t) is in S (coop: some successor).
   std::vector<Bdd> good(const Bdd& s) const {
-    const Bdd su = m_.vector_compose(s, g_.dfa_step());
+    const Tick tick(timers.response);
+    Bdd su;
+    {
+      const Tick t2(timers.compose);
+      // As in response_values: s is read only inside the domain.
+      su = m_.vector_compose(m_.simplify(s, domain_), g_.dfa_step());
+    }
     std::vector<Bdd> out;
     if (!framed_) {
       const Bdd st = m_.permute(su, g_.swap_xt());
@@ -169,6 +206,7 @@ class Ops {
   }
 
   /// Controllable predecessors through relation i of the sets good(S).
+  /// (Not timed here: a timer per relation costs a system call each; callers time the loop.)
   Bdd cpre(std::size_t i, const std::vector<Bdd>& good_s) const {
     const Rel& r = rels_[i];
     return m_.and_exists(r.rel, good_s[r.group], t_bits(r.group));
@@ -190,8 +228,8 @@ class Ops {
   }
   Add human_value(const Bdd& h, const Add& u_succ, const dd::VarSet& ys) const {
     // Values are ≥ 0, so 0 is neutral for the max where no human move exists (inf for min).
-    if (adversarial_) return m_.abstract(AddOp::max, m_.ite(h, u_succ, zero_), ys);
-    return m_.abstract(AddOp::min, m_.ite(h, u_succ, inf_), ys);
+    if (adversarial_) return m_.and_abstract(AddOp::max, h, u_succ, ys);
+    return m_.and_abstract(AddOp::min, h, u_succ, ys);
   }
   /// acc (pass, or earlier parts) combined with one human part: all / some responses in S.
   Bdd human_good(const Bdd& acc, const Bdd& h, const Bdd& s_succ, const dd::VarSet& ys) const {
@@ -304,7 +342,10 @@ Solved solve_attractor(const game::SymbolicGame& g, const Ops& ops, const Symbol
     if (initial_in(g, win)) break;
     const std::vector<Bdd> good = ops.good(win);
     Bdd next = win;
-    for (std::size_t i = 0; i < ops.num_relations(); ++i) next |= ops.cpre(i, good);
+    {
+      const Tick tick(ops.timers.robot);
+      for (std::size_t i = 0; i < ops.num_relations(); ++i) next |= ops.cpre(i, good);
+    }
     next &= ops.domain();
     ++j;
     if (o.progress) o.progress->step(j, 0);
@@ -352,10 +393,13 @@ Solved solve_cost_layered(const game::SymbolicGame& g, const Ops& ops, const Sym
     o.deadline.check("symbolic cost-layered attractor");
     ++v_idx;
     Bdd next = last;
-    for (std::size_t i = 0; i < ops.num_relations(); ++i) {
-      const std::int64_t back = ops.cost(i);  // L_{v - c}
-      if (back > std::int64_t(goods.size())) continue;
-      next |= ops.cpre(i, goods[goods.size() - std::size_t(back)]);
+    {
+      const Tick tick(ops.timers.robot);
+      for (std::size_t i = 0; i < ops.num_relations(); ++i) {
+        const std::int64_t back = ops.cost(i);  // L_{v - c}
+        if (back > std::int64_t(goods.size())) continue;
+        next |= ops.cpre(i, goods[goods.size() - std::size_t(back)]);
+      }
     }
     next = (next | ops.target()) & ops.domain();
     if (o.progress) o.progress->step(v_idx, 0);
@@ -429,6 +473,7 @@ std::unique_ptr<Solution> solve_symbolic(const game::Arena& arena, const ltlf::D
   const Bdd domain = options.domain == ProductDomain::reachable
                          ? g->reachable()
                          : g->reference_domain(options.deadline);
+  const std::uint64_t domain_cpu = process_cpu_us() - c1;
   const Ops ops(*g, options.objective, domain);
   const bool attractor = options.objective == Objective::qual;
   if (options.progress) options.progress->phase(attractor ? "attractor" : "value iteration");
@@ -441,6 +486,11 @@ std::unique_ptr<Solution> solve_symbolic(const game::Arena& arena, const ltlf::D
 
   EngineStats stats = collect_stats(m, *g, ops, domain, solved, t1 - t0, t2 - t1);
   stats.extra["cpu_solve_us"] = solve_cpu;
+  stats.extra["cpu_solve_domain_us"] = domain_cpu;
+  stats.extra["cpu_solve_response_us"] = ops.timers.response;
+  stats.extra["cpu_solve_compose_us"] = ops.timers.compose;
+  stats.extra["cpu_solve_robot_us"] = ops.timers.robot;
+  stats.extra["cpu_solve_normalize_us"] = ops.timers.normalize;
   return std::make_unique<SymbolicSolution>(std::move(g), options.objective, domain,
                                             std::move(solved), std::move(stats));
 }

@@ -173,6 +173,59 @@ TEST_F(AddTables, AbstractMinMaxPlus) {
   EXPECT_THROW(m_.abstract(AddOp::minus, build(random_table(false)), m_.var_set(vars_)), Error);
 }
 
+// and_abstract(op, c, f, vs) = abstract(op, ite(c, f, none), vs), none = inf (min) / 0 (max),
+// by truth table; simplify(f, care) agrees with f on care (ADD and BDD).
+TEST_F(AddTables, AndAbstractAndSimplify) {
+  for (int round = 0; round < 300; ++round) {
+    const Table t = random_table(round % 3 == 0);
+    const std::vector<bool> c = random_bools();
+    const Bdd bc = round % 7 == 0 ? m_.bdd_true() : round % 11 == 0 ? m_.bdd_false() : build_bdd(c);
+    std::vector<Var> qs;
+    int mask = 0;
+    for (int v = 0; v < kN; ++v)
+      if (rng_() % 2) {
+        qs.push_back(Var(v));
+        mask |= 1 << v;
+      }
+    const VarSet vs = m_.var_set(qs);
+    for (AddOp op : {AddOp::min, AddOp::max}) {
+      const Value none = op == AddOp::min ? kInf : 0;
+      Table want(kRows);
+      for (int r = 0; r < kRows; ++r) {
+        bool first = true;
+        Value acc = 0;
+        for (int s = 0; s < kRows; ++s) {
+          if ((s & ~mask) != (r & ~mask)) continue;
+          const bool in = round % 7 == 0 || (round % 11 != 0 && c[s]);
+          const Value x = in ? t[s] : none;
+          acc = first ? x : op == AddOp::min ? std::min(acc, x) : std::max(acc, x);
+          first = false;
+        }
+        want[r] = acc;
+      }
+      expect_table(m_.and_abstract(op, bc, build(t), vs), want);
+      expect_table(m_.and_abstract(op, bc, build(t), vs), [&] {
+        Table w(kRows);
+        const Add a = m_.abstract(op, m_.ite(bc, build(t), m_.add_const(none)), vs);
+        for (int r = 0; r < kRows; ++r) w[r] = m_.eval(a, assignment(r));
+        return w;
+      }());
+    }
+    const Add simple = m_.simplify(build(t), bc);
+    const std::vector<bool> f = random_bools();
+    const Bdd bsimple = m_.simplify(build_bdd(f), bc);
+    for (int r = 0; r < kRows; ++r) {
+      const bool in = round % 7 == 0 || (round % 11 != 0 && c[r]);
+      if (!in) continue;
+      ASSERT_EQ(m_.eval(simple, assignment(r)), t[r]) << r;
+      ASSERT_EQ(m_.eval(bsimple, assignment(r)), bool(f[r])) << r;
+    }
+  }
+  EXPECT_THROW(
+      m_.and_abstract(AddOp::plus, m_.bdd_true(), build(random_table(false)), m_.var_set(vars_)),
+      Error);
+}
+
 TEST_F(AddTables, ThresholdIncludingInfinity) {
   const Cmp cmps[] = {Cmp::lt, Cmp::le, Cmp::eq, Cmp::ne, Cmp::ge, Cmp::gt};
   const Value ks[] = {-2, 0, 1, 3, kInf};

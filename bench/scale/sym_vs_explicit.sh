@@ -5,7 +5,8 @@
 # Worlds: the kitchen example, varying_boxes p03/p04, varying_locs p08/p09, and generated
 # 5/6-box worlds (4 robot + 4 human places, seed 1). Engines: compact explicit VI, symbolic
 # VI, symbolic cost-layered. Several binaries run interleaved, so a before/after pair sees
-# the same load. Prints: world engine binary cpu_s value.
+# the same load. Prints: world engine binary cpu_s value. WORLDS="a.json b.json" replaces
+# the list; TIMEOUT (wall s per run, default 300).
 set -u
 bins=$1
 reps=${2:-1}
@@ -16,9 +17,9 @@ first=${bins%%,*}
 for b in 5 6; do
   "$first" generate --boxes $b --robot-locations 4 --human-locations 4 --seed 1 --out "$tmp/g$b" >/dev/null
 done
-worlds="$root/examples/kitchen/scenario.json $root/examples/iros23/varying_boxes/p03.json
+worlds=${WORLDS:-"$root/examples/kitchen/scenario.json $root/examples/iros23/varying_boxes/p03.json
   $root/examples/iros23/varying_boxes/p04.json $root/examples/iros23/varying_locs/p08.json
-  $root/examples/iros23/varying_locs/p09.json $tmp/g5/scenario.json $tmp/g6/scenario.json"
+  $root/examples/iros23/varying_locs/p09.json $tmp/g5/scenario.json $tmp/g6/scenario.json"}
 engines=("--engine explicit --explicit-store compact" "--engine symbolic"
   "--engine symbolic --algorithm cost-layered")
 names=(compact sym-vi sym-layered)

@@ -123,10 +123,9 @@ class Ops {
     Add u;
     {
       const Tick t2(timers.compose);
-      // Only successors of domain states are read, and they are domain states (the domain
-      // is closed under successors of its non-accepting states; accepting ones are pinned
-      // by the target), so w may be anything outside it: the smaller diagram.
-      u = m_.vector_compose(m_.simplify(w, domain_), g_.dfa_step());
+      // (Simplifying w against the domain first — Manager::simplify — was measured: faster
+      // on varying_locs/p09, slower on the kitchen world and varying_boxes; not used.)
+      u = m_.vector_compose(w, g_.dfa_step());
     }
     std::vector<Add> out;
     if (!framed_) {
@@ -184,8 +183,7 @@ class Ops {
     Bdd su;
     {
       const Tick t2(timers.compose);
-      // As in response_values: s is read only inside the domain.
-      su = m_.vector_compose(m_.simplify(s, domain_), g_.dfa_step());
+      su = m_.vector_compose(s, g_.dfa_step());
     }
     std::vector<Bdd> out;
     if (!framed_) {

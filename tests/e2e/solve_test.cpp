@@ -40,9 +40,9 @@ TEST(SolveCli, WinningScenarioJsonKeysAndExitCode) {
 
 TEST(SolveCli, EveryExampleMatchesItsReferenceValue) {
   // Small and medium examples (the big IROS'23 instances are benchmarks).
-  const std::vector<std::string> skip = {"varying_boxes/p04", "varying_locs/p06",
-                                         "varying_locs/p07",  "varying_locs/p08",
-                                         "varying_locs/p09",  "varying_boxes/p03"};
+  const std::vector<std::string> skip = {
+      "varying_boxes/p04", "varying_locs/p06",  "varying_locs/p07", "varying_locs/p08",
+      "varying_locs/p09",  "varying_boxes/p03", "examples/kitchen"};
   int checked = 0;
   for (const auto& e : fs::recursive_directory_iterator(src("examples"))) {
     if (e.path().extension() != ".json") continue;

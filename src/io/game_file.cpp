@@ -1,6 +1,7 @@
 // Explicit game files (game_file.hpp).
 #include "io/game_file.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -83,6 +84,10 @@ bool is_game_json(const json& j) {
 }
 
 bool is_game_file(const std::string& path) {
+  // Only a regular file is sniffed: a device or FIFO would be read forever (the scenario
+  // loader then reports it as "not a regular file").
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   std::ostringstream ss;

@@ -12,32 +12,14 @@
 #include <sstream>
 
 #include "cli_run.hpp"
+#include "tests/common/scratch.hpp"
 
 namespace {
 
+using quasar::test::read_file;
+using quasar::test::ScratchDir;
+
 using namespace quasar_e2e;
-
-struct Dir {
-  fs::path path;
-  Dir() {
-    static int n = 0;
-    path = fs::temp_directory_path() /
-           ("quasar-explain-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
-    fs::create_directories(path);
-  }
-  ~Dir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 const std::string kBlockable = "examples/explain/blockable.json";
 
@@ -106,11 +88,11 @@ TEST(ExplainCli, LostRegretGameIsExplainedToo) {
 }
 
 TEST(ExplainCli, CounterStrategyFileIsViewable) {
-  Dir d;
+  ScratchDir d{"explain"};
   const std::string h = d / "h.json", page = d / "page.html", replay = d / "replay.html";
   const Result r = run({"solve", src(kBlockable), "--strategy-out", h, "--html", replay});
   EXPECT_EQ(r.code, 2) << r.err;
-  const auto j = nlohmann::json::parse(read(h));
+  const auto j = nlohmann::json::parse(read_file(h));
   EXPECT_EQ(j["format"], "quasar-counter-strategy/1");
   EXPECT_EQ(j["player"], "human");
   EXPECT_EQ(j["explanation"]["dead_step"], 4);
@@ -118,11 +100,11 @@ TEST(ExplainCli, CounterStrategyFileIsViewable) {
   EXPECT_EQ(j["witness_play"]["steps"][3]["matters"], true);
   const Result v = run({"view", h, "-o", page});
   ASSERT_EQ(v.code, 0) << v.err;
-  const std::string html = read(page);
+  const std::string html = read_file(page);
   EXPECT_NE(html.find("\"moves_that_matter\":[4]"), std::string::npos);
   EXPECT_NE(html.find("id=\"why\""), std::string::npos);
   // solve --html of a lost game is the same page.
-  EXPECT_EQ(read(replay), html);
+  EXPECT_EQ(read_file(replay), html);
   // A broken witness inside the file is an input error naming the file, nothing written.
   auto bad = j;
   bad["witness_play"].erase("steps");
@@ -142,15 +124,15 @@ TEST(ExplainCli, ReplayPageMarksInHeadlessChromium) {
       break;
     }
   ASSERT_FALSE(chromium.empty()) << "chromium is missing: scripts/install-deps.sh installs it";
-  Dir d;
+  ScratchDir d{"explain"};
   const std::string page = d / "page.html", dom = d / "dom.html", log = d / "log.txt";
   ASSERT_EQ(run({"solve", src(kBlockable), "--explain", "--html", page}).code, 2);
   const std::string cmd = chromium +
                           " --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" +
                           quote(d / "profile") + " --enable-logging=stderr --v=0 --dump-dom " +
                           quote("file://" + page) + " >" + quote(dom) + " 2>" + quote(log);
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(log);
-  const std::string t = read(dom);
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read_file(log);
+  const std::string t = read_file(dom);
   EXPECT_NE(t.find("<pre id=\"errors\"></pre>"), std::string::npos) << "page errors";
   EXPECT_NE(t.find("the task is dead after step 4"), std::string::npos) << t;
   EXPECT_NE(t.find("human moves that matter: step 4"), std::string::npos);
@@ -210,7 +192,7 @@ namespace {
 using namespace quasar_e2e;
 
 TEST(PlayCli, QuestionMarkSaysWhichResponsesMatter) {
-  Dir d;
+  ScratchDir d{"explain"};
   const std::string script = d / "s.txt";
   std::ofstream(script) << "?\nq\n";
   // loop.json's cooperative play: the robot heads for b0; passing leaves 3 to go, moving

@@ -15,42 +15,19 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "tests/common/scratch.hpp"
 
 namespace {
+
+using quasar::test::read_file;
+using quasar::test::ScratchDir;
 
 using namespace quasar_e2e;
 namespace fs = std::filesystem;
 
-/// A scratch directory, removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int n = 0;
-    path = fs::temp_directory_path() /
-           ("quasar-hard-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name, std::ios::binary) << text;
-    return (path / name).string();
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 /// minmax-2 (value 9 with weight 1) with some keys replaced, as a scenario file in `dir`.
-std::string scenario(const TempDir& dir, const std::string& patch_json) {
-  auto j = nlohmann::json::parse(read(src("examples/tests/games/minmax-2.json")));
+std::string scenario(const ScratchDir& dir, const std::string& patch_json) {
+  auto j = nlohmann::json::parse(read_file(src("examples/tests/games/minmax-2.json")));
   j["domain"] = src("domains/franka-hri.pddl");
   j["problem"] = src("examples/tests/games/problem.pddl");
   const auto patch = nlohmann::json::parse(patch_json);
@@ -243,7 +220,7 @@ TEST(HostileInputs, Table) {
        "empty-trace"},
   };
   for (const auto& c : cases) {
-    TempDir dir;
+    ScratchDir dir{"hard"};
     std::vector<std::string> args;
     const std::string s = scenario(dir, *c.patch ? c.patch : "{}");
     for (const auto& a : c.args) {
@@ -264,7 +241,7 @@ TEST(HostileInputs, Table) {
 }
 
 TEST(HostileInputs, MalformedJsonNeverLeaksLibraryExceptions) {
-  TempDir dir;
+  ScratchDir dir{"hard"};
   const std::pair<std::string, std::string> cases[] = {
       {"{\"name\": \"a\", \"weight\": 1e400}", "number overflow"},
       {"{\"name\": \"\xff\xfe\"}", "malformed JSON"},
@@ -292,8 +269,8 @@ TEST(HostileInputs, JsonErrorCarriesTheLocation) {
 }
 
 TEST(HostileInputs, PddlInitWeightOverflows) {
-  TempDir dir;
-  std::string p = read(src("examples/tests/games/problem.pddl"));
+  ScratchDir dir{"hard"};
+  std::string p = read_file(src("examples/tests/games/problem.pddl"));
   const auto at = p.find("(:init");
   ASSERT_NE(at, std::string::npos);
   p.insert(at + 6, " (= (weight) 4611686018427387904) ");
@@ -304,7 +281,7 @@ TEST(HostileInputs, PddlInitWeightOverflows) {
 }
 
 TEST(HostileInputs, SymlinksAndFifosAreNotReplaced) {
-  TempDir dir;
+  ScratchDir dir{"hard"};
   const std::string target = dir.file("target.json", "keep");
   const std::string link = dir / "link.json";
   fs::create_symlink(target, link);
@@ -312,7 +289,7 @@ TEST(HostileInputs, SymlinksAndFifosAreNotReplaced) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("is a symbolic link"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::is_symlink(link));
-  EXPECT_EQ(read(target), "keep");
+  EXPECT_EQ(read_file(target), "keep");
   const std::string fifo = dir / "fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   r = run({"solve", src("examples/tests/games/minmax-2.json"), "--strategy-out", fifo});
@@ -322,13 +299,13 @@ TEST(HostileInputs, SymlinksAndFifosAreNotReplaced) {
 }
 
 TEST(Outputs, JsonAndDotTogetherAndTheDotLimitKeepsTheRun) {
-  TempDir dir;
+  ScratchDir dir{"hard"};
   const std::string js = dir / "s.json", dot = dir / "s.dot";
   const std::string game = src("examples/tests/games/minmax-4.json");
   Result r = run({"solve", game, "--strategy-out", js, "--strategy-out", dot});
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(read(js))["initial_value"], 4);
-  EXPECT_EQ(read(dot).rfind("digraph strategy", 0), 0u);
+  EXPECT_EQ(nlohmann::json::parse(read_file(js))["initial_value"], 4);
+  EXPECT_EQ(read_file(dot).rfind("digraph strategy", 0), 0u);
   fs::remove(js);
   fs::remove(dot);
   r = run({"solve", game, "--strategy-out", js, "--strategy-out", dot, "--dot-max-states", "1",
@@ -341,7 +318,7 @@ TEST(Outputs, JsonAndDotTogetherAndTheDotLimitKeepsTheRun) {
 }
 
 TEST(Outputs, LostGameWritesTheHumanStrategyAndCounterPlay) {
-  TempDir dir;
+  ScratchDir dir{"hard"};
   const std::string js = dir / "h.json";
   for (const char* engine : {"explicit", "symbolic"}) {
     const Result r = run({"solve", src("examples/tests/games/minmax-1.json"), "--engine", engine,
@@ -352,7 +329,7 @@ TEST(Outputs, LostGameWritesTheHumanStrategyAndCounterPlay) {
     EXPECT_FALSE(j["counter_play"]["steps"].empty());
     const std::string end = j["counter_play"]["end"];
     EXPECT_TRUE(end == "cycle" || end == "stuck" || end == "max_steps") << end;
-    const auto h = nlohmann::json::parse(read(js));
+    const auto h = nlohmann::json::parse(read_file(js));
     EXPECT_EQ(h["player"], "human");
     ASSERT_FALSE(h["states"].empty());
     // Every robot action at a listed state has a counter leading to a listed state.
@@ -365,12 +342,12 @@ TEST(Outputs, LostGameWritesTheHumanStrategyAndCounterPlay) {
 // Graphviz renders DOT labels with real line breaks (no literal "\n").
 TEST(Outputs, DotRendersInGraphviz) {
   if (std::system("dot -V > /dev/null 2>&1") != 0) GTEST_SKIP() << "graphviz is not installed";
-  TempDir dir;
+  ScratchDir dir{"hard"};
   const std::string dot = dir / "s.dot", svg = dir / "s.svg";
   const Result r = run({"solve", src("examples/tests/games/minmax-4.json"), "--strategy-out", dot});
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_EQ(std::system(("dot -Tsvg " + quote(dot) + " -o " + quote(svg)).c_str()), 0);
-  const std::string text = read(svg);
+  const std::string text = read_file(svg);
   EXPECT_NE(text.find(">dfa 0, value 4</text>"), std::string::npos) << text.substr(0, 2000);
   EXPECT_EQ(text.find("\\n"), std::string::npos);
 }
@@ -379,7 +356,7 @@ TEST(Outputs, DotRendersInGraphviz) {
 // lines joined), from a scratch directory where build/, examples/ and domains/ point at the
 // build and the checkout: files the commands write land there.
 TEST(Readme, EveryCommandRunsAsWritten) {
-  const std::string readme = read(src("README.md"));
+  const std::string readme = read_file(src("README.md"));
   std::vector<std::string> commands;
   bool in_block = false;
   std::string pending;
@@ -408,7 +385,7 @@ TEST(Readme, EveryCommandRunsAsWritten) {
     }
   }
   ASSERT_GE(commands.size(), 5u);
-  TempDir dir;
+  ScratchDir dir{"hard"};
   const fs::path bin = fs::path(QUASAR_BINARY).parent_path();
   fs::create_directory_symlink(bin, dir.path / "build");
   fs::create_directory_symlink(src("examples"), dir.path / "examples");
@@ -417,8 +394,8 @@ TEST(Readme, EveryCommandRunsAsWritten) {
     const std::string sh = "cd " + quote(dir.path.string()) + " && " + c + " > out.txt 2> err.txt";
     const int st = std::system(sh.c_str());
     const int code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    EXPECT_EQ(code, 0) << c << "\nstdout: " << read(dir / "out.txt")
-                       << "\nstderr: " << read(dir / "err.txt");
+    EXPECT_EQ(code, 0) << c << "\nstdout: " << read_file(dir / "out.txt")
+                       << "\nstderr: " << read_file(dir / "err.txt");
   }
 }
 
@@ -450,7 +427,7 @@ TimedRun timed_solve(const std::string& scenario_file, const std::string& timeou
   return t;
 }
 
-std::string generated_world(const TempDir& dir, const std::string& n) {
+std::string generated_world(const ScratchDir& dir, const std::string& n) {
   const std::string out = dir / ("world" + n);
   const Result g = run({"generate", "--boxes", n, "--robot-locations", n, "--human-locations", n,
                         "--seed", "1", "--out", out});
@@ -464,7 +441,7 @@ std::string generated_world(const TempDir& dir, const std::string& n) {
 // limit, exits 1 and names the phase. CPU time is bounded too (waiting for a loaded machine
 // does not inflate it).
 TEST(Timeout, EndsWithinTheLimitAndNamesThePhase) {
-  TempDir dir;
+  ScratchDir dir{"hard"};
   // 8 boxes, 8 + 8 locations: translation is fast, exploration is not.
   const TimedRun a = timed_solve(generated_world(dir, "8"), "1");
   EXPECT_EQ(a.r.code, 1) << a.r.out << a.r.err;

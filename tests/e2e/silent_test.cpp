@@ -15,41 +15,20 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "tests/common/scratch.hpp"
 
 namespace {
+
+using quasar::test::read_file;
+using quasar::test::ScratchDir;
 
 using namespace quasar_e2e;
 namespace fs = std::filesystem;
 
-struct Scratch {
-  fs::path path;
-  Scratch() {
-    static int n = 0;
-    path = fs::temp_directory_path() /
-           ("quasar-silent-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
-    fs::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name, std::ios::binary) << text;
-    return (path / name).string();
-  }
-};
-
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 /// Source file `rel` with `from` replaced by `to` (every occurrence), as `name` in `dir`.
-std::string patched(const Scratch& dir, const std::string& rel, const std::string& name,
+std::string patched(const ScratchDir& dir, const std::string& rel, const std::string& name,
                     const std::string& from, const std::string& to) {
-  std::string text = read(src(rel));
+  std::string text = read_file(src(rel));
   for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at)) {
     text.replace(at, from.size(), to);
     at += to.size();
@@ -57,13 +36,13 @@ std::string patched(const Scratch& dir, const std::string& rel, const std::strin
   return dir.file(name, text);
 }
 
-std::string patched_domain(const Scratch& dir, const std::string& from, const std::string& to) {
+std::string patched_domain(const ScratchDir& dir, const std::string& from, const std::string& to) {
   return patched(dir, "domains/franka-hri.pddl", "domain.pddl", from, to);
 }
 
 /// The games' problem, naming the shipped domain (the reference's copy names the
 /// reference's domain, which quasar warns about).
-std::string games_problem(const Scratch& dir) {
+std::string games_problem(const ScratchDir& dir) {
   return patched(dir, "examples/tests/games/problem.pddl", "problem.pddl",
                  "dynamic_franka_box_world", "franka-hri");
 }
@@ -228,7 +207,7 @@ TEST(HostileSilent, Table) {
        "the play cycles: step 9 is back at the position of step 7"},
   };
   for (const auto& c : cases) {
-    Scratch dir;
+    ScratchDir dir{"silent"};
     std::vector<std::string> args;
     const std::string s = dir.file("s.json", scenario_text(c.extra));
     for (const auto& a : c.args) args.push_back(a == "@S" ? s : a);
@@ -245,7 +224,7 @@ TEST(HostileSilent, Table) {
 
 // "domain": "" names no file (it used to mean the scenario's folder or the default).
 TEST(HostileSilent, EmptyDomainIsAnError) {
-  Scratch dir;
+  ScratchDir dir{"silent"};
   const std::string s =
       dir.file("s.json", "{\"domain\": \"\", \"problem\": \"p.pddl\", \"task\": \"F(a)\"}");
   const Result r = run({"solve", s});
@@ -255,7 +234,7 @@ TEST(HostileSilent, EmptyDomainIsAnError) {
 
 // Unknown and duplicate keys are located (file:line:column).
 TEST(HostileSilent, KeyErrorsAreLocated) {
-  Scratch dir;
+  ScratchDir dir{"silent"};
   const std::string s = dir.file("s.json",
                                  "{\"problem\": \"p.pddl\", \"task\": \"F(a)\",\n"
                                  " \"human\": {\"names\": [],\n   \"prefix\": [\"h\"]}}");
@@ -276,7 +255,7 @@ TEST(HostileSilent, KeyErrorsAreLocated) {
 // The world's warnings (no human action; a cost on a human action) are printed by every
 // subcommand that builds the world and listed under --json "warnings".
 TEST(HostileSilent, WorldWarningsEverywhere) {
-  Scratch dir;
+  ScratchDir dir{"silent"};
   const std::string nohuman = patched_domain(dir, "human-move", "person-move");
   const std::string problem = games_problem(dir);
   const std::vector<std::string> world = {"--domain", nohuman,  "--problem",
@@ -335,7 +314,7 @@ TEST(HostileSilent, WorldWarningsEverywhere) {
 
 // A FIFO as an input file is refused before it is opened (opening would block).
 TEST(HostileSilent, FifoInputIsRefused) {
-  Scratch dir;
+  ScratchDir dir{"silent"};
   const std::string fifo = (dir.path / "in.json").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const auto t0 = std::chrono::steady_clock::now();

@@ -18,37 +18,15 @@
 #include <vector>
 
 #include "cli_run.hpp"
+#include "tests/common/scratch.hpp"
 
 namespace {
 
+using quasar::test::read_file;
+using quasar::test::ScratchDir;
+
 using namespace quasar_e2e;
 namespace fs = std::filesystem;
-
-struct Scratch {
-  fs::path path;
-  Scratch() {
-    static int n = 0;
-    path = fs::temp_directory_path() /
-           ("quasar-trust-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
-    fs::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name, std::ios::binary) << text;
-    return (path / name).string();
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// Sets an environment variable for the scope (the runs inherit it).
 struct EnvVar {
@@ -69,7 +47,7 @@ struct EnvVar {
 const std::string kGame = src("examples/tests/games/minmax-2.json");
 
 /// A strategy file of minmax-2 in `dir`.
-std::string strategy_file(const Scratch& dir) {
+std::string strategy_file(const ScratchDir& dir) {
   const std::string out = dir / "s.json";
   const Result r = run({"solve", kGame, "--strategy-out", out});
   EXPECT_EQ(r.code, 0) << r.err;
@@ -89,8 +67,8 @@ std::string graph_part(const std::string& page) {
 
 TEST(TrustView, BackslashAtTheEndOfALabelStaysALabel) {
   if (!has_dot()) GTEST_SKIP() << "needs Graphviz (dot)";
-  Scratch d;
-  auto j = nlohmann::json::parse(read(strategy_file(d)));
+  ScratchDir d{"trust"};
+  auto j = nlohmann::json::parse(read_file(strategy_file(d)));
   // The successor label ends in a backslash; the next label carries DOT that would become
   // a javascript: link if the first one swallowed its closing quote.
   j["states"][0]["successors"][0]["human"] = "x\\";
@@ -98,7 +76,7 @@ TEST(TrustView, BackslashAtTheEndOfALabelStaysALabel) {
   const std::string in = d.file("evil.json", j.dump());
   const Result r = run({"view", in, "-o", d / "p.html"});
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string g = graph_part(read(d / "p.html"));
+  const std::string g = graph_part(read_file(d / "p.html"));
   ASSERT_NE(g.find("<svg"), std::string::npos) << r.err;
   EXPECT_NE(g.find(">x\\</text>"), std::string::npos) << g;  // the label, drawn as written
   EXPECT_EQ(g.find("pwn</text>"), std::string::npos) << g;   // no injected node
@@ -107,7 +85,7 @@ TEST(TrustView, BackslashAtTheEndOfALabelStaysALabel) {
 }
 
 /// A fake `dot` (a shell script) first on the PATH.
-std::string fake_dot(const Scratch& d, const std::string& body) {
+std::string fake_dot(const ScratchDir& d, const std::string& body) {
   fs::create_directories(d.path / "bin");
   const std::string p = d / "bin/dot";
   std::ofstream(p) << "#!/bin/sh\n" << body << "\n";
@@ -116,7 +94,7 @@ std::string fake_dot(const Scratch& d, const std::string& body) {
 }
 
 TEST(TrustView, ActiveSvgFromGraphvizIsStripped) {
-  Scratch d;
+  ScratchDir d{"trust"};
   const std::string s = strategy_file(d);
   const std::string bin =
       fake_dot(d,
@@ -128,7 +106,7 @@ TEST(TrustView, ActiveSvgFromGraphvizIsStripped) {
   EnvVar path("PATH", bin + ":" + std::string(std::getenv("PATH")));
   const Result r = run({"view", s, "-o", d / "p.html"});
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string g = graph_part(read(d / "p.html"));
+  const std::string g = graph_part(read_file(d / "p.html"));
   EXPECT_NE(g.find("<text>n0</text>"), std::string::npos) << g;
   EXPECT_NE(g.find("<text>keep</text>"), std::string::npos) << g;
   for (const char* bad : {"alert", "<script", "href", "onload", "ONCLICK", "<a ", "foreignObject"})
@@ -136,7 +114,7 @@ TEST(TrustView, ActiveSvgFromGraphvizIsStripped) {
 }
 
 TEST(TrustView, GraphvizIsStoppedAtTheTimeLimit) {
-  Scratch d;
+  ScratchDir d{"trust"};
   const std::string s = strategy_file(d);
   const std::string bin = fake_dot(d, "exec sleep 600");
   EnvVar path("PATH", bin + ":" + std::string(std::getenv("PATH")));
@@ -144,7 +122,8 @@ TEST(TrustView, GraphvizIsStoppedAtTheTimeLimit) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("Graphviz did not finish within 0.5 s (--graph-timeout)"), std::string::npos)
       << r.err;
-  EXPECT_NE(read(d / "p.html").find("id=\"states\""), std::string::npos);  // the table is there
+  EXPECT_NE(read_file(d / "p.html").find("id=\"states\""),
+            std::string::npos);  // the table is there
   const Result bad = run({"view", s, "-o", d / "q.html", "--graph-timeout", "0"});
   EXPECT_EQ(bad.code, 1);
   EXPECT_NE(bad.err.find("--graph-timeout must be a positive number"), std::string::npos);
@@ -153,7 +132,7 @@ TEST(TrustView, GraphvizIsStoppedAtTheTimeLimit) {
 
 TEST(TrustView, TmpdirWithShellCodeIsInert) {
   if (!has_dot()) GTEST_SKIP() << "needs Graphviz (dot)";
-  Scratch d;
+  ScratchDir d{"trust"};
   const std::string s = strategy_file(d);
   const std::string marker = d / "PWNED";
   const std::string evil = d / ("a'$(touch " + marker + ")'b");
@@ -162,7 +141,7 @@ TEST(TrustView, TmpdirWithShellCodeIsInert) {
   const Result r = run({"view", s, "-o", d / "p.html"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_FALSE(fs::exists(marker));
-  EXPECT_NE(graph_part(read(d / "p.html")).find("<svg"), std::string::npos) << r.err;
+  EXPECT_NE(graph_part(read_file(d / "p.html")).find("<svg"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::is_empty(evil));  // Graphviz reads stdin: no temporary file at all
 }
 
@@ -187,7 +166,7 @@ int run_with_fsize_limit(const std::vector<std::string>& args, rlim_t bytes) {
 }
 
 TEST(TrustFiles, KilledWhileWritingLeavesNoTemporaryFile) {
-  Scratch d;
+  ScratchDir d{"trust"};
   const int status = run_with_fsize_limit({"solve", kGame, "--strategy-out", d / "s.json"}, 2000);
   ASSERT_TRUE(WIFSIGNALED(status)) << status;
   EXPECT_EQ(WTERMSIG(status), SIGXFSZ);
@@ -204,19 +183,19 @@ struct FileCase {
 };
 
 TEST(TrustFiles, OutputsCheckedBeforeAnyWork) {
-  Scratch d;
+  ScratchDir d{"trust"};
   const std::string strategy = strategy_file(d);
   fs::copy_file(src("examples/tests/games/problem.pddl"), d / "prob.pddl");
   d.file("answers", "1\n1\n1\n1\n1\n1\n1\n1\n1\n1\n1\n");
   d.file("file", "not a folder");
   {
-    auto g = nlohmann::json::parse(read(kGame));
+    auto g = nlohmann::json::parse(read_file(kGame));
     g["domain"] = src("domains/franka-hri.pddl");
     g["problem"] = src("examples/tests/games/problem.pddl");
     d.file("game.json", g.dump());
   }
   // Invalid UTF-8 (0xe9, Latin-1 'é') in an object name.
-  std::string bad = read(src("examples/tests/games/problem.pddl"));
+  std::string bad = read_file(src("examples/tests/games/problem.pddl"));
   bad.replace(bad.find("    l0 - box_loc"), 16, "    l0 - box_loc caf\xe9 - box_loc");
   d.file("latin1.pddl", bad);
   const FileCase cases[] = {
@@ -268,14 +247,14 @@ TEST(TrustFiles, OutputsCheckedBeforeAnyWork) {
     };
     std::vector<std::string> args;
     for (const auto& a : c.args) args.push_back(expand(a));
-    const std::string before = *c.unchanged ? read(d / c.unchanged) : "";
+    const std::string before = *c.unchanged ? read_file(d / c.unchanged) : "";
     const Result r = run(args);
     EXPECT_EQ(r.code, 1) << r.out << r.err;
     EXPECT_NE(r.err.find(expand(c.fragment)), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
     EXPECT_EQ(r.out.find("You play the human"), std::string::npos) << "the play started";
     if (*c.unchanged) {
-      EXPECT_EQ(read(d / c.unchanged), before);
+      EXPECT_EQ(read_file(d / c.unchanged), before);
     }
     EXPECT_FALSE(fs::exists(d / "x"));
     EXPECT_FALSE(fs::exists(d / "r.json"));
@@ -283,7 +262,7 @@ TEST(TrustFiles, OutputsCheckedBeforeAnyWork) {
 }
 
 TEST(TrustFiles, GenerateChecksEveryOutputFirst) {
-  Scratch d;
+  ScratchDir d{"trust"};
   fs::create_directories(d.path / "out");
   const std::string victim = d.file("victim", "precious");
   fs::create_symlink(victim, d / "out/scenario.json");
@@ -292,7 +271,7 @@ TEST(TrustFiles, GenerateChecksEveryOutputFirst) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("scenario.json' is a symbolic link"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "out/problem.pddl"));  // nothing written
-  EXPECT_EQ(read(victim), "precious");
+  EXPECT_EQ(read_file(victim), "precious");
 }
 
 }  // namespace

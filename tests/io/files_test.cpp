@@ -16,34 +16,16 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "tests/common/scratch.hpp"
 
 namespace {
+
+using quasar::test::read_file;
+using quasar::test::ScratchDir;
 
 namespace fs = std::filesystem;
 using quasar::Error;
 using quasar::ErrorKind;
-
-struct Scratch {
-  fs::path dir;
-  Scratch() {
-    static int n = 0;
-    dir = fs::temp_directory_path() /
-          ("quasar-files-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
-    fs::create_directories(dir);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string operator/(const std::string& name) const { return (dir / name).string(); }
-};
-
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> out;
@@ -53,22 +35,22 @@ std::vector<std::string> entries(const fs::path& dir) {
 }
 
 TEST(AtomicWrite, PlantedSymlinkAtTheOldTempNameIsNotFollowed) {
-  Scratch s;
+  ScratchDir s{"files"};
   const std::string victim = s / "victim.txt";
   std::ofstream(victim) << "precious";
   const std::string target = s / "out.json";
   // The name the old writer used (TARGET.tmp<pid>), planted as a symlink to the victim.
   fs::create_symlink(victim, target + ".tmp" + std::to_string(::getpid()));
   quasar::write_file_atomic(target, "new text");
-  EXPECT_EQ(read(victim), "precious");
+  EXPECT_EQ(read_file(victim), "precious");
   EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(target)));
-  EXPECT_EQ(read(target), "new text");
+  EXPECT_EQ(read_file(target), "new text");
   // Only the target and the planted link: the temporary file was renamed.
-  EXPECT_EQ(entries(s.dir).size(), 3u);
+  EXPECT_EQ(entries(s.path).size(), 3u);
 }
 
 TEST(AtomicWrite, SymlinkAtTheTargetIsRefusedAndLeftAlone) {
-  Scratch s;
+  ScratchDir s{"files"};
   const std::string victim = s / "victim.txt";
   std::ofstream(victim) << "precious";
   const std::string target = s / "out.json";
@@ -80,18 +62,18 @@ TEST(AtomicWrite, SymlinkAtTheTargetIsRefusedAndLeftAlone) {
     EXPECT_EQ(e.kind(), ErrorKind::io);
     EXPECT_NE(e.message().find("is a symbolic link"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(read(victim), "precious");
+  EXPECT_EQ(read_file(victim), "precious");
   EXPECT_TRUE(fs::is_symlink(target));
-  EXPECT_EQ(entries(s.dir), (std::vector<std::string>{"out.json", "victim.txt"}));
+  EXPECT_EQ(entries(s.path), (std::vector<std::string>{"out.json", "victim.txt"}));
 }
 
 TEST(AtomicWrite, ReplacesAFileAndLeavesNoTemporary) {
-  Scratch s;
+  ScratchDir s{"files"};
   const std::string target = s / "out.json";
   std::ofstream(target) << "old";
   for (int i = 0; i < 5; ++i) quasar::write_file_atomic(target, "v" + std::to_string(i));
-  EXPECT_EQ(read(target), "v4");
-  EXPECT_EQ(entries(s.dir), (std::vector<std::string>{"out.json"}));
+  EXPECT_EQ(read_file(target), "v4");
+  EXPECT_EQ(entries(s.path), (std::vector<std::string>{"out.json"}));
   try {
     quasar::write_file_atomic(s / "no-such-folder/out.json", "x");
     ADD_FAILURE() << "no error";
@@ -118,7 +100,7 @@ int in_child(Body&& body) {
 TEST(AtomicWrite, FatalSignalRemovesPendingTemporaries) {
   for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
     SCOPED_TRACE(sig);
-    Scratch s;
+    ScratchDir s{"files"};
     const std::string pending = s / "out.json.tmp-pending";
     const int status = in_child([&] {
       std::ofstream(pending) << "half";
@@ -127,12 +109,12 @@ TEST(AtomicWrite, FatalSignalRemovesPendingTemporaries) {
     });
     ASSERT_TRUE(WIFSIGNALED(status));
     EXPECT_EQ(WTERMSIG(status), sig);  // it still dies by the signal
-    EXPECT_TRUE(entries(s.dir).empty());
+    EXPECT_TRUE(entries(s.path).empty());
   }
 }
 
 TEST(AtomicWrite, FileSizeLimitMidWriteLeavesNothing) {
-  Scratch s;
+  ScratchDir s{"files"};
   const std::string target = s / "big.json";
   const int status = in_child([&] {
     rlimit lim{1000, 1000};
@@ -141,11 +123,11 @@ TEST(AtomicWrite, FileSizeLimitMidWriteLeavesNothing) {
   });
   ASSERT_TRUE(WIFSIGNALED(status));
   EXPECT_EQ(WTERMSIG(status), SIGXFSZ);
-  EXPECT_TRUE(entries(s.dir).empty());
+  EXPECT_TRUE(entries(s.path).empty());
 }
 
 TEST(DistinctFiles, SameFileByInodeOrByPath) {
-  Scratch s;
+  ScratchDir s{"files"};
   const std::string in = s / "prob.pddl";
   std::ofstream(in) << "(define)";
   fs::create_hard_link(in, s / "hard.pddl");
@@ -161,11 +143,11 @@ TEST(DistinctFiles, SameFileByInodeOrByPath) {
   };
   refused({{in, "--out"}}, {{in, "the problem file"}}, "--out '" + in + "' is the same file as");
   refused({{s / "hard.pddl", "--out"}}, {{in, "the problem file"}}, "the problem file");
-  refused({{s.dir.string() + "/./x/../prob.pddl", "--out"}}, {{in, "the problem file"}},
+  refused({{s.path.string() + "/./x/../prob.pddl", "--out"}}, {{in, "the problem file"}},
           "the problem file");
   // Two absent outputs with the same normalized path.
-  refused({{s / "p.json", "--record"}, {s.dir.string() + "//p.json", "--html"}}, {},
-          "--html '" + s.dir.string() + "//p.json' is the same file as --record");
+  refused({{s / "p.json", "--record"}, {s.path.string() + "//p.json", "--html"}}, {},
+          "--html '" + s.path.string() + "//p.json' is the same file as --record");
   // Distinct files, stdout and empty options pass.
   quasar::check_distinct_files(
       {{s / "a.json", "--record"}, {s / "a.html", "--html"}, {"-", "x"}, {"", "y"}, {"", "z"}},
@@ -173,7 +155,7 @@ TEST(DistinctFiles, SameFileByInodeOrByPath) {
 }
 
 TEST(OutputWritable, FolderMustExistAndBeAFolder) {
-  Scratch s;
+  ScratchDir s{"files"};
   std::ofstream(s / "file") << "x";
   for (const std::string& bad : {s / "file/x.json", s / "missing/x.json"}) {
     try {

@@ -18,8 +18,11 @@
 #include "io/scenario.hpp"
 #include "prism_eval.hpp"
 #include "synth/explicit.hpp"
+#include "tests/common/scratch.hpp"
 
 namespace {
+
+using quasar::test::read_file;
 
 namespace fs = std::filesystem;
 namespace pe = quasar_test::prism;
@@ -29,13 +32,6 @@ std::string write(const fs::path& dir, const std::string& name, const std::strin
   fs::create_directories(dir);
   std::ofstream(dir / name, std::ios::binary) << text;
   return (dir / name).string();
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // Names chosen to collide under "non-alphanumerics become '_'" plus an operator-number
@@ -209,7 +205,7 @@ TEST(PrismExport, GoldenTinyModelRederived) {
   ro.need_explicit_game = true;
   auto r = quasar::io::run_pipeline(sc, ro);
   const auto product = quasar::game::build_product(*r->game, r->dfa_view);
-  const std::string golden = read(dir + "tiny.prism");
+  const std::string golden = read_file(dir + "tiny.prism");
   EXPECT_EQ(check_against_product(golden, product), 7);
   EXPECT_EQ(quasar::io::prism_model(*r), golden);
 }

@@ -42,6 +42,11 @@ endif()
 if(QUASAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_compile_definitions(QUASAR_SANITIZE=1)  # tests/common/workload.hpp reads it
+  # GCC 12 at -O1 with ASan reports false -Wmaybe-uninitialized inside libstdc++'s <regex>
+  # (std::function in its NFA states); the release build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(quasar_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(QUASAR_FUZZ)

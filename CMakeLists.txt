@@ -43,9 +43,11 @@ if(QUASAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_compile_definitions(QUASAR_SANITIZE=1)  # tests/common/workload.hpp reads it
   # GCC 12 at -O1 with ASan reports false -Wmaybe-uninitialized inside libstdc++'s <regex>
-  # (std::function in its NFA states); the release build keeps the warning.
+  # (std::function in its NFA states) for the one test file that uses std::regex; the
+  # release build keeps the warning there, and every other file keeps it in both builds.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    target_compile_options(quasar_warnings INTERFACE -Wno-maybe-uninitialized)
+    set_source_files_properties("${CMAKE_SOURCE_DIR}/tests/io/prism_test.cpp"
+                                PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
   endif()
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -1,7 +1,7 @@
 // `quasar play` — solve a scenario, then play it: the person (or a script on stdin or
 // --script) answers for the human, the robot follows the strategy. The loop is
 // play::play_interactive; this file only renders its events as text and reads lines.
-// Exit: 0 played (finished or quit), 2 no winning strategy, 1 error.
+// Exit: 0 played (finished or quit), 2 no winning strategy, 3 cut off by --max-steps, 1 error.
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
@@ -45,7 +45,14 @@ class TextIo : public play::PlayIo {
     out_ << "\n-- step " << (p.steps.size() + 1) << " --  cost so far " << p.total_cost()
          << ", DFA state " << at.dfa_state << ", value "
          << play::value_text(p.steps.empty() ? p.initial_value : p.steps.back().value_after);
-    if (p.regret) out_ << " (regret), u " << at.u << ", b " << play::value_text(at.b);
+    if (p.regret) {
+      out_ << " (regret), u " << at.memory.word[0] << ", b " << play::value_text(at.memory.word[1]);
+    } else {
+      // Other memories (admissible: cost, promise, lock) by their names.
+      for (std::size_t i = 0; i < p.memory.size(); ++i)
+        out_ << (i ? ", " : " (") << p.memory[i] << " " << play::value_text(at.memory.word[i])
+             << (i + 1 == p.memory.size() ? ")" : "");
+    }
     out_ << "\n   " << io::state_summary(r_.arena, *r_.game, at.game_state) << "\n";
     if (all || choosing) {
       out_ << "   robot actions (value; * = optimal):\n";
@@ -72,7 +79,7 @@ class TextIo : public play::PlayIo {
                   std::span<const play::HumanOption> resp) override {
     out_ << "   human's responses:\n";
     for (std::size_t i = 0; i < resp.size(); ++i)
-      out_ << "   " << (i + 1) << ") " << op(resp[i].op) << "  [value then "
+      out_ << "   " << (i + 1) << ") " << op(resp[i].human_op) << "  [value then "
            << play::value_text(resp[i].value) << "]\n";
     prompt_ = "human response (" +
               (resp.size() == 1 ? std::string("1") : "1-" + std::to_string(resp.size())) +
@@ -105,7 +112,7 @@ class TextIo : public play::PlayIo {
     const auto fx = play::response_effects(resp_);
     out_ << "   which responses matter (raise the robot's value over passing):\n";
     for (std::size_t i = 0; i < resp_.size(); ++i)
-      out_ << "   " << (i + 1) << ") " << op(resp_[i].op) << ": "
+      out_ << "   " << (i + 1) << ") " << op(resp_[i].human_op) << ": "
            << (!fx[i].matters         ? std::string("does not matter")
                : fx[i].by == dd::kInf ? std::string("matters: the robot can no longer win")
                                       : "matters: +" + std::to_string(fx[i].by))
@@ -163,30 +170,43 @@ int run_play(const PlayArgs& a, CLI::App* app) {
     std::cout << ", regret " << play::value_text(rep.regret) << " (budget "
               << play::value_text(rep.budget) << ", min budget " << play::value_text(rep.min_budget)
               << ")\n";
+  } else if (r->admissible) {
+    const auto& adm = *r->admissible;
+    std::cout << ", value " << (adm.value ? std::to_string(*adm.value) : std::string("inf"))
+              << ", cooperative value "
+              << (adm.coop_value ? std::to_string(*adm.coop_value) : std::string("inf"))
+              << " (budget " << adm.budget << ")\n";
   } else {
     std::cout << ", value " << play::value_text(r->solution->initial_value()) << "\n";
   }
-  if (!r->winning()) {
+  if (!r->playable()) {
     std::cout << (r->arena.human_ops.empty()
                       ? "no winning strategy: no play reaches the task (the human has no "
                         "action here)\n"
                       : "no winning strategy: the human can always prevent the task\n");
     return 2;
   }
-  auto model = io::play_model(*r);
-  std::cout << "You play the human; the robot follows its strategy. ? for help.\n";
+  auto strategy = io::run_strategy(*r);
+  std::cout << "You play the human; the robot follows its strategy"
+            << (strategy->permissive()
+                    ? " (among the actions it allows: " + strategy->tie_break() + ")"
+                    : "")
+            << ". ? for help.\n";
   const bool from_script = !a.script.empty();
   TextIo tio(*r, from_script ? static_cast<std::istream&>(script) : std::cin, std::cout,
              from_script);
   play::PlayOptions po;
   po.choose_robot = a.choose_robot;
   po.max_steps = a.max_steps;
-  const play::Play p = play::play_interactive(*model, tio, po);
+  const play::Play p = play::play_interactive(*strategy, tio, po);
 
+  const std::string steps =
+      std::to_string(p.steps.size()) + (p.steps.size() == 1 ? " step" : " steps");
   std::cout << "\n"
-            << (p.finished ? "task completed" : "play ended: " + p.end) << " after "
-            << p.steps.size() << (p.steps.size() == 1 ? " step" : " steps") << ": total cost "
-            << p.total_cost() << "\n";
+            << (p.finished  ? "task completed after " + steps
+                : p.cut_off ? "play cut off by --max-steps after " + steps
+                            : "play ended: " + p.end + " after " + steps)
+            << ": total cost " << p.total_cost() << "\n";
   if (auto reg = p.play_regret())
     std::cout << "regret of this play: " << play::value_text(*reg) << "\n";
   if (!a.record.empty() || !a.html.empty()) {
@@ -200,7 +220,8 @@ int run_play(const PlayArgs& a, CLI::App* app) {
       std::cout << "replay page written to " << a.html << "\n";
     }
   }
-  return 0;
+  // Cut off by --max-steps: exit 3, as a rollout of `solve` that does not finish.
+  return p.cut_off ? 3 : 0;
 }
 
 }  // namespace
@@ -217,7 +238,8 @@ Command register_play(CLI::App& root) {
                 "Pick the robot's actions too (Enter = the strategy's choice)");
   app->add_option("--record", args->record, "Write the play as JSON (what quasar view reads)");
   app->add_option("--html", args->html, "Write the replay page of the play");
-  app->add_option("--max-steps", args->max_steps, "Stop after this many steps (default 1000)")
+  app->add_option("--max-steps", args->max_steps,
+                  "Stop after this many steps (default 1000); a play cut off there exits 3")
       ->check(integer_range(0, UINT32_MAX));
   add_limit_options(app, args->limits, true);
   return Command{app, [args, app] { return run_play(*args, app); }};

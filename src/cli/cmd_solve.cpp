@@ -39,6 +39,8 @@ struct SolveArgs {
   SolverArgs solver;
   OutputArgs out;
   std::string rollout, html;
+  double epsilon = 0.1;
+  std::uint64_t simulate = 0;
   std::uint64_t seed = 0;
   bool json = false, verify = false, all_optimal = false, explain = false;
   LimitArgs limits;
@@ -72,14 +74,14 @@ std::string replay_html(const SolveArgs& a, const io::RunResult& r,
                         const LostGame* lost = nullptr) {
   if (a.html.empty()) return "";
   if (lost) return io::play_html(io::witness_play_json(r, lost->explanation));
-  if (!r.winning()) return "";
+  if (!r.playable()) return "";
   return io::play_html(
       io::autoplay_json(r, policy.value_or(play::HumanPolicy::adversarial), a.seed, a.max_steps));
 }
 
 /// Output of `solve --objective regret` (the pipeline has run).
 int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
-                  const std::optional<play::HumanPolicy>& policy, const Deadline& deadline,
+                  const PlayRequest& q, const Deadline& deadline,
                   const std::vector<std::string>& notes) {
   const synth::RegretSolution& sol = *r.regret;
   const synth::RegretReport& rep = sol.report();
@@ -91,27 +93,17 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
     eo.deadline = deadline;
     why = io::explain_lost_game(r, eo);
   }
-  std::vector<std::pair<std::string, std::string>> files;  // path, text
-  if (!a.out.strategy_out.empty() && win) {
-    const play::RegretOutcome out = play::regret_outcome(*r.game, r.dfa_view, sol, 0, deadline);
-    for (const auto& path : a.out.strategy_out)
-      files.emplace_back(
-          path, path.ends_with(".dot")
-                    ? io::regret_strategy_dot(r.arena, *r.game, out)
-                    : io::regret_strategy_json(r.arena, *r.game, out, rep.budget).dump(1) + "\n");
-  }
-  std::optional<play::RegretRollout> roll;
-  if (policy && win)
-    roll = play::regret_rollout(*r.game, r.dfa_view, sol, *policy, a.seed, a.max_steps);
-  const std::string html_text = replay_html(a, r, policy);
+  WrittenOutputs written;
+  if (win) written = write_strategies(a.out, r, nullptr, deadline);
+  const PlayResults plays = win ? run_plays(q, r) : PlayResults{};
+  const std::string html_text = replay_html(a, r, q.rollout);
   deadline.check("output");
-  for (const auto& [path, text] : files) io::write_file_atomic(path, text);
   if (!html_text.empty()) io::write_file_atomic(a.html, html_text);
   const auto& check = r.regret_check;
   if (a.json) {
     nlohmann::json j = io::result_json(r);
     for (const auto& n : notes) j["warnings"].push_back(n);
-    if (roll) j["rollout"] = io::regret_rollout_json(r.arena, *r.game, *roll, *policy, a.seed);
+    put_plays(j, plays, q, r);
     if (why) j["explanation"] = io::explanation_json(r, *why);
     j["memory_mb"] = peak_memory_mb();
     std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
@@ -146,23 +138,26 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
     os << "total " << std::fixed << std::setprecision(3) << r.total_seconds() << "s\n";
     if (check)
       os << "verified:    " << (check->ok ? "yes" : "NO") << " (" << check->message << ")\n";
-    for (const auto& f : files) os << "strategy:    written to " << f.first << "\n";
+    for (const auto& f : written.written) os << "strategy:    written to " << f << "\n";
     if (!html_text.empty()) os << "replay page: written to " << a.html << "\n";
-    if (policy && !win) os << "rollout:     none (no winning strategy)\n";
-    if (roll)
-      os << "\nrollout (" << play::to_string(*policy) << " human):\n"
-         << play::format_regret_rollout(r.arena, *r.game, *roll);
+    if (q.rollout && !win) os << "rollout:     none (no winning strategy)\n";
+    os << plays_text(plays, q, r);
     if (why) os << "\nwhy:\n" << io::format_explanation(r, *why);
     std::cout << os.str();
   }
   if (!win)
     std::cerr << "quasar: no winning min-max strategy: the task cannot be guaranteed, so regret "
                  "synthesis has no budget\n";
+  for (const auto& f : written.failed) std::cerr << "quasar: " << f << "\n";
+  // A cut-off play exits 3, as for min-max (docs/cli.md).
+  const bool unfinished = report_unfinished(plays, q, sc.objective);
   if (check && !check->ok) {
     std::cerr << "quasar: internal error: regret strategy verification failed: " << check->message
               << "\n";
     return 1;
   }
+  if (!written.failed.empty()) return 1;
+  if (unfinished) return 3;
   return win ? 0 : 2;
 }
 
@@ -214,6 +209,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   }
   std::optional<play::HumanPolicy> policy;
   if (!a.rollout.empty()) policy = play::parse_policy(a.rollout);
+  const PlayRequest q{policy, a.seed, a.max_steps, a.epsilon, a.simulate};
   // Options that cannot apply are errors when the user expects them to change the result,
   // warnings when they only shape output that this run does not print.
   if (given("--node-limit") && sc.engine != synth::Engine::symbolic)
@@ -222,9 +218,16 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   if (given("--all-optimal") && !a.verify)
     throw Error(ErrorKind::usage, "--all-optimal is a --verify setting (add --verify)");
   std::vector<std::string> notes;  // option warnings: printed now, listed under --json
-  if (given("--seed") && !(policy && *policy == play::HumanPolicy::random))
-    notes.push_back("--seed is ignored (it seeds --rollout random)");
-  if (given("--max-steps") && !policy) notes.push_back("--max-steps is ignored without --rollout");
+  const bool sampled = a.simulate > 0 || (policy && (*policy == play::HumanPolicy::random ||
+                                                     *policy == play::HumanPolicy::epsilon_greedy));
+  if (given("--seed") && !sampled)
+    notes.push_back(
+        "--seed is ignored (it seeds --rollout random / epsilon-greedy and --simulate)");
+  if (given("--epsilon") && a.simulate == 0 &&
+      !(policy && *policy == play::HumanPolicy::epsilon_greedy))
+    notes.push_back("--epsilon is ignored without --rollout epsilon-greedy or --simulate");
+  if (given("--max-steps") && !policy && a.simulate == 0)
+    notes.push_back("--max-steps is ignored without --rollout or --simulate");
   if (given("--dot-max-states") &&
       std::none_of(a.out.strategy_out.begin(), a.out.strategy_out.end(),
                    [](const std::string& p) { return p.size() > 4 && p.ends_with(".dot"); }))
@@ -245,17 +248,17 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   ro.node_limit = a.limits.node_limit;
   ro.verify = a.verify;
   ro.all_optimal = a.all_optimal;
-  ro.need_explicit_game =
-      policy.has_value() || !a.out.strategy_out.empty() || a.explain || !a.html.empty();
+  ro.need_explicit_game = policy.has_value() || a.simulate > 0 || !a.out.strategy_out.empty() ||
+                          a.explain || !a.html.empty();
   ro.count_graphs = a.count_graphs;
   ro.utility_zero_code = a.utility_zero_code;
-  ro.allow_admissible = true;
   StderrProgress progress;
   ro.progress = &progress;
   std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
   print_warnings(io::world_warnings(r->arena));
-  if (r->regret) return report_regret(a, sc, *r, policy, ro.deadline, notes);
-  if (r->admissible) return report_admissible_run(*r, a.json, a.verify);
+  if (r->regret) return report_regret(a, sc, *r, q, ro.deadline, notes);
+  if (r->admissible)
+    return report_admissible_run(*r, {a.json, a.verify, a.out, q, a.html}, ro.deadline);
   const synth::Solution& sol = *r->solution;
   const bool win = r->winning();
   const auto stats = sol.stats();
@@ -263,18 +266,12 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   // A lost game is explained by the human's counter-strategy and a witness play.
   std::optional<LostGame> lost;
   if (!win) lost = explain_lost(*r, ro.deadline, a.explain);
-  std::string rollout_text;
-  std::optional<play::Rollout> roll;
-  if (policy && win) {
-    roll = play::rollout(*r->game, r->dfa_view, sol, *policy, a.seed, a.max_steps);
-    rollout_text = play::format_rollout(r->arena, *r->game, *roll);
-  }
+  const PlayResults plays = win ? run_plays(q, *r) : PlayResults{};
   const std::string html_text = replay_html(a, *r, policy, lost ? &*lost : nullptr);
   ro.deadline.check("output");
   // Strategy files (each written atomically; one that cannot be produced spares the rest).
   const WrittenOutputs written = write_strategies(a.out, *r, lost ? &*lost : nullptr, ro.deadline);
   if (!html_text.empty()) io::write_file_atomic(a.html, html_text);
-  const bool unfinished = roll && !roll->reached;
   std::optional<play::WorstCase> worst;
   if (a.explain && win) worst = play::explain_worst_case(*r->game, r->dfa_view, sol, a.max_steps);
 
@@ -287,7 +284,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   if (a.json) {
     nlohmann::json j = io::result_json(*r);
     for (const auto& n : notes) j["warnings"].push_back(n);
-    if (roll) j["rollout"] = io::rollout_json(r->arena, *r->game, *roll, *policy, a.seed);
+    put_plays(j, plays, q, *r);
     if (lost) {
       j["counter_play"] = counter_play_json(*r, lost->play);
       j["explanation"] = io::explanation_json(*r, lost->explanation);
@@ -367,7 +364,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
       os << "\nwhy: the human has a counter to every robot action.\n"
          << io::format_explanation(*r, lost->explanation);
     if (policy && !win) os << "rollout:     none (no winning strategy)\n";
-    if (roll) os << "\nrollout (" << play::to_string(*policy) << " human):\n" << rollout_text;
+    os << plays_text(plays, q, *r);
     if (worst)
       os << "\nworst case (the adversarial human):\n"
          << play::format_rollout(r->arena, *r->game, worst->play)
@@ -376,14 +373,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     std::cout << os.str();
   }
   for (const auto& f : written.failed) std::cerr << "quasar: " << f << "\n";
-  if (unfinished)
-    std::cerr << "quasar: the " << play::to_string(*policy) << " play did not finish the task"
-              << (roll->cycled ? "" : " within " + std::to_string(a.max_steps) + " steps") << " ("
-              << roll->end << ")"
-              << (sc.objective == synth::Objective::coop
-                      ? "; a cooperative strategy finishes only with a helping human"
-                      : "")
-              << "\n";
+  const bool unfinished = report_unfinished(plays, q, sc.objective);
   if (r->check && !r->check->ok) {
     std::cerr << "quasar: internal error: strategy verification failed: " << r->check->message
               << "\n";
@@ -404,16 +394,26 @@ Command register_solve(CLI::App& root) {
   add_solver_options(app, args->solver);
   add_output_options(app, args->out);
   app->add_option("--rollout", args->rollout,
-                  "Print a play: adversarial | cooperative | pass | random (regret: per step "
-                  "the utility so far, the best alternative and the regret value). A play that "
-                  "does not finish within --max-steps exits 3; cooperative (coop) strategies "
-                  "finish only with a helping human");
+                  "Print a play: adversarial | cooperative | pass | random | epsilon-greedy "
+                  "(regret: per step the utility so far, the best alternative and the regret "
+                  "value). A play that does not finish within --max-steps exits 3 (every "
+                  "objective); cooperative (coop) strategies finish only with a helping human");
+  app->add_option("--simulate", args->simulate,
+                  "Play N rollouts against each human type (adversarial, cooperative, random, "
+                  "epsilon-greedy): success rate and mean cost with 95% confidence half-widths")
+      ->check(integer_range(1, 100000000));
+  app->add_option("--epsilon", args->epsilon,
+                  "epsilon-greedy human: cooperative, but a uniformly random response with "
+                  "probability EPSILON in [0, 1] (default 0.1)")
+      ->check(CLI::Range(0.0, 1.0));
   app->add_option("--html", args->html,
                   "Write the replay page (HTML) of a rollout (--rollout policy, default "
                   "adversarial); in a lost game, of the explanation's witness");
-  app->add_option("--seed", args->seed, "Seed for --rollout random")
+  app->add_option("--seed", args->seed,
+                  "Seed for --rollout random / epsilon-greedy (--simulate: play i uses seed + i)")
       ->check(integer_range(0, UINT64_MAX));
-  app->add_option("--max-steps", args->max_steps, "Rollout length limit (default 1000)")
+  app->add_option("--max-steps", args->max_steps,
+                  "Rollout length limit (default 1000; --simulate too)")
       ->check(integer_range(0, UINT32_MAX));
   app->add_flag("--json", args->json, "One JSON object on stdout");
   app->add_flag("--explain", args->explain,

@@ -7,8 +7,10 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/files.hpp"
 #include "common/settings.hpp"
 #include "io/game_file.hpp"
+#include "io/play_record.hpp"
 #include "synth/admissible_check.hpp"
 
 namespace quasar::cli {
@@ -107,8 +109,18 @@ int solve_game_file(const std::string& path, const GameSolveArgs& args, const CL
   return j["winning"].get<bool>() ? 0 : 2;
 }
 
-int report_admissible_run(const io::RunResult& run, bool json_out, bool verify) {
+int report_admissible_run(const io::RunResult& run, const AdmissibleRunArgs& args,
+                          const Deadline& deadline) {
+  const bool json_out = args.json, verify = args.verify;
   const auto& r = *run.admissible;
+  const WrittenOutputs written =
+      run.playable() ? write_strategies(args.out, run, nullptr, deadline) : WrittenOutputs{};
+  const PlayResults plays = run_plays(args.plays, run);
+  if (!args.html.empty() && run.playable()) {
+    const auto policy = args.plays.rollout.value_or(play::HumanPolicy::adversarial);
+    write_file_atomic(args.html, io::play_html(io::autoplay_json(run, policy, args.plays.seed,
+                                                                     args.plays.max_steps)));
+  }
   json j = io::admissible_json(*run.turn_game, r, false);
   j.erase("admissible_by_state");  // product-state names; the counts say it all
   j["scenario"] = run.scenario.name.empty() ? json(nullptr) : json(run.scenario.name);
@@ -126,6 +138,7 @@ int report_admissible_run(const io::RunResult& run, bool json_out, bool verify) 
     j["verify_message"] = check->message;
   }
   if (json_out) {
+    put_plays(j, plays, args.plays, run);
     std::cout << j.dump(-1) << std::endl;
   } else {
     std::cout << (run.scenario.name.empty() ? "" : "scenario:    " + run.scenario.name + "\n")
@@ -135,12 +148,20 @@ int report_admissible_run(const io::RunResult& run, bool json_out, bool verify) 
               << "s\n";
     if (check)
       std::cout << "verified:    " << (check->ok ? "yes" : "NO") << " (" << check->message << ")\n";
+    for (const auto& f : written.written) std::cout << "strategy:    written to " << f << "\n";
+    if (!args.html.empty() && run.playable())
+      std::cout << "replay page: written to " << args.html << "\n";
+    std::cout << plays_text(plays, args.plays, run);
   }
+  for (const auto& f : written.failed) std::cerr << "quasar: " << f << "\n";
+  const bool unfinished = report_unfinished(plays, args.plays, run.scenario.objective);
   if (check && !check->ok) {
     std::cerr << "quasar: internal error: strategy verification failed: " << check->message << "\n";
     return 1;
   }
-  return r.exists ? 0 : 2;
+  if (!written.failed.empty()) return 1;
+  if (!r.exists) return 2;
+  return unfinished ? 3 : 0;
 }
 
 }  // namespace quasar::cli

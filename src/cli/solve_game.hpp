@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/solve_outputs.hpp"
 #include "common/limits.hpp"
 #include "io/pipeline.hpp"
 
@@ -23,8 +24,17 @@ struct GameSolveArgs {
 /// usage errors. Exit: 0 a (winning / permissive) strategy, 2 none, 1 error.
 int solve_game_file(const std::string& path, const GameSolveArgs& args, const CLI::App& app);
 
+/// What `solve` asks of an admissible run on a PDDL world besides the report.
+struct AdmissibleRunArgs {
+  bool json = false, verify = false;
+  OutputArgs out;     ///< --strategy-out files (through the strategy contract)
+  PlayRequest plays;  ///< --rollout, --simulate
+  std::string html;   ///< --html: the replay page of the rollout
+};
 /// Prints the result of a PDDL run with an admissible objective (counts only: the
-/// positions of a product game are too many to list). Exit as solve_game_file.
-int report_admissible_run(const io::RunResult& run, bool json, bool verify);
+/// positions of a product game are too many to list), writes its strategy files and replay
+/// page, plays its rollouts. Exit as solve_game_file; 3 when the rollout is cut off.
+int report_admissible_run(const io::RunResult& run, const AdmissibleRunArgs& args,
+                          const Deadline& deadline);
 
 }  // namespace quasar::cli

@@ -2,9 +2,14 @@
 #include "cli/solve_outputs.hpp"
 
 #include <CLI/CLI.hpp>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "io/play_record.hpp"
+#include "io/report.hpp"
 #include "io/strategy_writer.hpp"
 #include "play/rollout.hpp"
 
@@ -70,16 +75,20 @@ WrittenOutputs write_strategies(const OutputArgs& a, const io::RunResult& r, con
   WrittenOutputs w;
   if (a.strategy_out.empty()) return w;
   std::optional<play::Outcome> outcome;
-  if (!lost) outcome = play::strategy_outcome(*r.game, r.dfa_view, *r.solution, 0, deadline);
+  std::unique_ptr<synth::Strategy> strategy;
+  if (!lost) {
+    strategy = io::run_strategy(r);
+    outcome = play::strategy_outcome(*strategy, 0, deadline);
+  }
   for (const auto& path : a.strategy_out) {
     std::string text;
     try {
       if (is_dot(path))
         text = lost ? io::counter_strategy_dot(r.arena, *r.game, lost->strategy, a.dot_max_states)
-                    : io::strategy_dot(r.arena, *r.game, *outcome, a.dot_max_states);
+                    : io::strategy_dot(r.arena, *r.game, *outcome, *strategy, a.dot_max_states);
       else
         text = (lost ? io::counter_strategy_file_json(r, lost->strategy, lost->explanation)
-                     : io::strategy_json(r.arena, *r.game, *outcome, r.scenario.objective))
+                     : io::strategy_json(r.arena, *r.game, *outcome, *strategy))
                    .dump(1, ' ', false, nlohmann::json::error_handler_t::replace) +
                "\n";
     } catch (const Error& e) {
@@ -92,6 +101,64 @@ WrittenOutputs write_strategies(const OutputArgs& a, const io::RunResult& r, con
     w.written.push_back(path);
   }
   return w;
+}
+
+PlayResults run_plays(const PlayRequest& q, const io::RunResult& r) {
+  PlayResults out;
+  if (!r.playable() || (!q.rollout && q.simulate == 0)) return out;
+  const auto strategy = io::run_strategy(r);
+  if (q.rollout)
+    out.rollout = play::autoplay(*strategy, *q.rollout, q.seed, q.max_steps, q.epsilon);
+  if (q.simulate > 0)
+    for (const auto h : {play::HumanPolicy::adversarial, play::HumanPolicy::cooperative,
+                         play::HumanPolicy::random, play::HumanPolicy::epsilon_greedy})
+      out.simulation.push_back(
+          play::simulate(*strategy, h, q.simulate, q.seed, q.max_steps, q.epsilon));
+  return out;
+}
+
+void put_plays(nlohmann::json& j, const PlayResults& plays, const PlayRequest& q,
+               const io::RunResult& r) {
+  if (plays.rollout)
+    j["rollout"] = io::rollout_json(r.arena, *r.game, *plays.rollout, *q.rollout, q.seed);
+  if (!plays.simulation.empty())
+    j["simulation"] = io::simulation_json(plays.simulation, q.seed, q.epsilon);
+}
+
+std::string plays_text(const PlayResults& plays, const PlayRequest& q, const io::RunResult& r) {
+  std::ostringstream os;
+  if (plays.rollout)
+    os << "\nrollout (" << play::to_string(*q.rollout) << " human):\n"
+       << play::format_rollout(r.arena, *r.game, *plays.rollout);
+  if (!plays.simulation.empty()) {
+    os << "\nsimulation (" << q.simulate << " plays per human type, seed " << q.seed << ", epsilon "
+       << q.epsilon << "; 95% confidence half-widths):\n";
+    for (const auto& s : plays.simulation) {
+      os << "  " << std::left << std::setw(15) << play::to_string(s.policy) << std::right
+         << " success " << std::fixed << std::setprecision(3) << s.success_rate << " ± "
+         << s.success_rate_ci95 << ", mean cost ";
+      if (s.mean_cost)
+        os << std::setprecision(2) << *s.mean_cost << " ± " << *s.mean_cost_ci95;
+      else
+        os << "-";
+      if (s.cut_off) os << " (" << s.cut_off << " cut off)";
+      os << "\n";
+    }
+  }
+  return os.str();
+}
+
+bool report_unfinished(const PlayResults& plays, const PlayRequest& q, synth::Objective objective) {
+  if (!plays.rollout || plays.rollout->finished) return false;
+  const play::Play& roll = *plays.rollout;
+  std::cerr << "quasar: the " << play::to_string(*q.rollout) << " play did not finish the task"
+            << (roll.cycled ? "" : " within " + std::to_string(q.max_steps) + " steps") << " ("
+            << roll.end << ")"
+            << (objective == synth::Objective::coop
+                    ? "; a cooperative strategy finishes only with a helping human"
+                    : "")
+            << "\n";
+  return true;
 }
 
 }  // namespace quasar::cli

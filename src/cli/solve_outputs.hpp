@@ -13,6 +13,7 @@
 #include "io/explain.hpp"
 #include "io/pipeline.hpp"
 #include "play/counter.hpp"
+#include "play/play.hpp"
 
 namespace CLI {
 class App;
@@ -52,5 +53,30 @@ struct WrittenOutputs {
 };
 WrittenOutputs write_strategies(const OutputArgs& args, const io::RunResult& r,
                                 const LostGame* lost, const Deadline& deadline);
+
+/// The plays `solve` prints: one rollout (--rollout) and N rollouts per human type
+/// (--simulate N), of whatever strategy the run has (the strategy contract).
+struct PlayRequest {
+  std::optional<play::HumanPolicy> rollout;
+  std::uint64_t seed = 0;
+  std::uint32_t max_steps = 1000;
+  double epsilon = 0.1;
+  std::uint64_t simulate = 0;  ///< plays per human type; 0 = none
+};
+struct PlayResults {
+  std::optional<play::Play> rollout;
+  std::vector<play::SimulationStats> simulation;  ///< adversarial, cooperative, random, ε-greedy
+};
+/// Nothing when the run has no strategy to play (RunResult::playable).
+PlayResults run_plays(const PlayRequest& request, const io::RunResult& r);
+/// Adds "rollout" and "simulation" to a --json report.
+void put_plays(nlohmann::json& j, const PlayResults& plays, const PlayRequest& request,
+               const io::RunResult& r);
+/// The text of the rollout ("\nrollout (P human):\n...") and of the simulation table.
+std::string plays_text(const PlayResults& plays, const PlayRequest& request,
+                       const io::RunResult& r);
+/// True when the rollout did not complete the task (exit 3); says why on stderr.
+bool report_unfinished(const PlayResults& plays, const PlayRequest& request,
+                       synth::Objective objective);
 
 }  // namespace quasar::cli

@@ -51,7 +51,15 @@ std::string canonical(std::string s) {
 
 bool RunResult::winning() const {
   if (regret) return regret->report().regret != dd::kInf;
+  if (admissible) return admissible->value.has_value();
   return solution && solution->initial_value() != dd::kInf;
+}
+
+bool RunResult::playable() const {
+  // An admissible strategy plays where nothing wins (best effort: it keeps a cooperative
+  // completion possible); admissible-winning has nothing when no strategy wins within B.
+  if (admissible) return admissible->exists && !admissible->strategy.positions.empty();
+  return winning();
 }
 
 double RunResult::total_seconds() const {
@@ -167,9 +175,6 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   if (sc.budget && !sc.reg_factor.empty())
     throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
   const bool admissible = settings::is_admissible(sc.objective);
-  if (admissible && !opt.allow_admissible)
-    throw Error(ErrorKind::usage, "--objective " + std::string(settings::name(sc.objective)) +
-                                      " is available on `quasar solve` only");
   if (admissible && symbolic)
     throw Error(ErrorKind::usage, "--objective " + std::string(settings::name(sc.objective)) +
                                       " runs on the explicit engine only");

@@ -39,9 +39,6 @@ struct RunOptions {
   bool count_graphs = false;
   /// Regret, symbolic engine: reproduce the reference's §9.4 cooperative iteration count.
   bool utility_zero_code = false;
-  /// Accept the admissible objectives (the caller reads RunResult::admissible; `quasar
-  /// solve` does, play / export / the façade do not yet).
-  bool allow_admissible = false;
 };
 
 /// Everything a run produced. Not movable (the DFA view refers to the DFA); members are
@@ -71,7 +68,10 @@ struct RunResult {
   RunResult() = default;
   RunResult(const RunResult&) = delete;
   RunResult& operator=(const RunResult&) = delete;
+  /// The robot can force the task (admissible objectives: within the budget).
   bool winning() const;
+  /// The run has a strategy to play (winning(), or an admissible strategy that is not empty).
+  bool playable() const;
   double total_seconds() const;
 };
 

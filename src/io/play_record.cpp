@@ -46,7 +46,7 @@ World world_of(const pddl::Task& task) {
 }
 
 json state_json(const game::Arena& arena, const game::ExplicitGame& game, const World& w,
-                const play::Position& p, const play::StrategyModel* model, bool regret) {
+                const play::Position& p, const std::vector<std::string>& memory) {
   const auto& task = arena.task;
   std::span<const std::uint32_t> vals(
       game.state_values.data() + std::size_t(p.game_state) * game.num_vars, game.num_vars);
@@ -64,14 +64,8 @@ json state_json(const game::Arena& arena, const game::ExplicitGame& game, const 
   }
   json s{{"atoms", atoms}, {"dfa", p.dfa_state}};
   if (game.num_vars > task.variables.size()) s["k"] = vals.back();
-  if (model) {
-    s["accepting"] = model->accepting(p);
-    s["value"] = value_json(model->value(p));
-  }
-  if (regret) {
-    s["u"] = p.u;
-    s["b"] = value_json(p.b);
-  }
+  // The strategy's memory words by name (regret: "u", "b").
+  for (std::size_t i = 0; i < memory.size(); ++i) s[memory[i]] = value_json(p.memory.word[i]);
   if (w.manipulation) {
     s["boxes"] = boxes;
     if (!ready_at.empty()) robot["at"] = ready_at;
@@ -125,7 +119,7 @@ std::string state_summary(const game::Arena& arena, const game::ExplicitGame& ga
                           std::uint32_t game_state) {
   const World w = world_of(arena.task);
   if (!w.manipulation) return play::format_state(arena, game, game_state);
-  const json s = state_json(arena, game, w, {game_state, 0, 0, dd::kInf}, nullptr, false);
+  const json s = state_json(arena, game, w, {game_state, 0, {}}, {});
   std::string out;
   for (const auto& l : w.locations) {
     std::string here;
@@ -160,14 +154,14 @@ json play_json(const game::Arena& arena, const game::ExplicitGame& game, const p
     world["boxes"] = boxes;
   }
   // Values of intermediate states come from the steps (the model is not kept here).
-  json initial = state_json(arena, game, w, play.initial, nullptr, play.regret);
+  json initial = state_json(arena, game, w, play.initial, play.memory);
   initial["value"] = value_json(play.initial_value);
   initial["accepting"] = play.steps.empty() && play.finished;
   json steps = json::array();
   json prev_boxes = initial.value("boxes", json::object());
   for (std::size_t i = 0; i < play.steps.size(); ++i) {
     const play::Step& s = play.steps[i];
-    json after = state_json(arena, game, w, s.after, nullptr, play.regret);
+    json after = state_json(arena, game, w, s.after, play.memory);
     after["value"] = value_json(s.value_after);
     const bool last = i + 1 == play.steps.size();
     after["accepting"] = last && play.finished;
@@ -202,11 +196,17 @@ json play_json(const game::Arena& arena, const game::ExplicitGame& game, const p
   return j;
 }
 
-std::unique_ptr<play::StrategyModel> play_model(const RunResult& run) {
+std::unique_ptr<synth::Strategy> run_strategy(const RunResult& run) {
   if (!run.game) throw Error(ErrorKind::usage, "play: the run has no explicit game");
-  if (run.regret) return play::regret_model(*run.game, run.dfa_view, *run.regret);
+  if (run.regret) return synth::regret_strategy(*run.game, run.dfa_view, *run.regret);
+  if (run.admissible) {
+    if (!run.product || !run.turn_game)
+      throw Error(ErrorKind::internal, "play: the admissible run has no product game");
+    return synth::admissible_strategy(*run.game, run.dfa_view, *run.product, *run.turn_game,
+                                      *run.admissible);
+  }
   if (!run.solution) throw Error(ErrorKind::usage, "play: the run has no solution");
-  return play::solution_model(*run.game, run.dfa_view, *run.solution);
+  return synth::solution_strategy(*run.game, run.dfa_view, *run.solution);
 }
 
 json play_json(const RunResult& run, const play::Play& play) {
@@ -216,10 +216,10 @@ json play_json(const RunResult& run, const play::Play& play) {
 
 json autoplay_json(const RunResult& run, play::HumanPolicy policy, std::uint64_t seed,
                    std::uint32_t max_steps) {
-  if (!run.winning())
+  if (!run.playable())
     throw Error(ErrorKind::usage, "play: no winning strategy, so the robot has nothing to play");
-  const auto model = play_model(run);
-  return play_json(run, play::autoplay(*model, policy, seed, max_steps));
+  const auto strategy = run_strategy(run);
+  return play_json(run, play::autoplay(*strategy, policy, seed, max_steps));
 }
 
 bool is_play_json(const json& j) {

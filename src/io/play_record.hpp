@@ -11,7 +11,8 @@
 //             "human": "pass" | {"name", "action", "args", "moves": [{"box","from","to"}]},
 //             "cost", "cost_so_far", "value_before", "robot_value", "value_after",
 //             "optimal": [names], "after": STATE}]
-//   STATE = {"atoms": [...], "dfa", "accepting", "value", "u"?, "b"?,
+//   STATE = {"atoms": [...], "dfa", the strategy's memory words by name ("u", "b" for
+//            regret; "cost", "promise", "lock" for admissible objectives),
 //            "boxes"?: {box: location}, "robot"?: {"at", "holding", "heading_to"}}
 // Values are integers or null (= infinity).
 #pragma once
@@ -35,9 +36,10 @@ struct PlayMeta {
 nlohmann::json play_json(const game::Arena& arena, const game::ExplicitGame& game,
                          const play::Play& play, const PlayMeta& meta);
 
-/// The play model of a run (regret model for the regret objective, else the solution's);
-/// Error(usage) when the run has no explicit game. Refers to `run`, which must outlive it.
-std::unique_ptr<play::StrategyModel> play_model(const RunResult& run);
+/// The strategy of a run through the strategy contract (regret, admissible or the
+/// Solution's); Error(usage) when the run has no explicit game. Refers to `run`, which must
+/// outlive it.
+std::unique_ptr<synth::Strategy> run_strategy(const RunResult& run);
 /// play_json with the run's arena, game and scenario (name, task, labels).
 nlohmann::json play_json(const RunResult& run, const play::Play& play);
 

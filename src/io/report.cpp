@@ -1,6 +1,7 @@
 // JSON reports (see report.hpp).
 #include "io/report.hpp"
 
+#include "io/game_file.hpp"
 #include "io/scenario.hpp"
 
 namespace quasar::io {
@@ -18,7 +19,7 @@ std::span<const std::uint32_t> values_of(const game::ExplicitGame& g, std::uint3
 
 /// atoms, k (bounded games only) and dfa of a product state, added to `out`.
 void put_state(json& out, const game::Arena& arena, const game::ExplicitGame& game,
-               const play::PlayState& ps) {
+               const play::Position& ps) {
   out["atoms"] = atoms_json(arena, game, ps.game_state);
   if (game.num_vars > arena.task.variables.size()) out["k"] = values_of(game, ps.game_state).back();
   out["dfa"] = ps.dfa_state;
@@ -160,72 +161,89 @@ json minmax_result_json(const RunResult& r) {
 }  // namespace
 
 json result_json(const RunResult& r) {
-  json j = r.regret ? regret_result_json(r) : minmax_result_json(r);
+  json j;
+  if (r.admissible) {
+    // The admissible report of `solve` (docs/formats.md "quasar-admissible-result/1").
+    j = admissible_json(*r.turn_game, *r.admissible, false);
+    j.erase("admissible_by_state");  // product-state names; the counts say it all
+    j["scenario"] = r.scenario.name.empty() ? json(nullptr) : json(r.scenario.name);
+    j["product"] = {{"states", r.product->graph.num_states()},
+                    {"turn_game_states", r.turn_game->num_states()},
+                    {"turn_game_edges", r.turn_game->num_edges()}};
+    j["time_s"] = r.total_seconds();
+  } else {
+    j = r.regret ? regret_result_json(r) : minmax_result_json(r);
+  }
   j["warnings"] = world_warnings(r.arena);
   return j;
 }
 
-json rollout_json(const game::Arena& arena, const game::ExplicitGame& game, const play::Rollout& ro,
+json rollout_json(const game::Arena& arena, const game::ExplicitGame& game, const play::Play& ro,
                   play::HumanPolicy policy, std::uint64_t seed) {
-  json initial;
-  put_state(initial, arena, game, ro.initial);
-  initial["value"] = value_or_null(ro.initial_value);
-  json steps = json::array();
-  for (const auto& s : ro.steps) {
-    json st;
-    st["state"] = play::format_state(arena, game, s.before.game_state);
-    put_state(st, arena, game, s.before);
-    st["robot"] = play::format_op(arena, s.robot_op);
-    st["human"] = play::format_op(arena, s.human_op);
-    st["cost"] = s.cost;
-    st["cost_so_far"] = s.cost_so_far;
-    st["value"] = value_or_null(s.value_before);
-    steps.push_back(std::move(st));
-  }
-  json last;
-  put_state(last, arena, game, ro.steps.empty() ? ro.initial : ro.steps.back().after);
-  return json{{"format", kRolloutFormat},
-              {"policy", play::to_string(policy)},
-              {"seed", seed},
-              {"initial", initial},
-              {"steps", steps},
-              {"final", last},
-              {"reached", ro.reached},
-              {"end", ro.end},
-              {"total_cost", ro.steps.empty() ? 0 : ro.steps.back().cost_so_far}};
-}
-
-json regret_rollout_json(const game::Arena& arena, const game::ExplicitGame& game,
-                         const play::RegretRollout& ro, play::HumanPolicy policy,
-                         std::uint64_t seed) {
-  auto state = [&](const play::RegretPlayState& ps) {
+  // A regret play names its memory by meaning (utility, best alternative) and its values
+  // "regret_value"; any other memory goes under the strategy's names.
+  auto state = [&](const play::Position& ps) {
     json out;
-    put_state(out, arena, game, play::PlayState{ps.game_state, ps.dfa_state});
-    out["utility"] = ps.u;
-    out["best_alternative"] = value_or_null(ps.b);
+    put_state(out, arena, game, ps);
+    if (ro.regret) {
+      out["utility"] = ps.memory.word[0];
+      out["best_alternative"] = value_or_null(ps.memory.word[1]);
+    } else {
+      for (std::size_t w = 0; w < ro.memory.size(); ++w)
+        out[ro.memory[w]] = value_or_null(ps.memory.word[w]);
+    }
     return out;
   };
+  const char* value_key = ro.regret ? "regret_value" : "value";
   json initial = state(ro.initial);
-  initial["regret_value"] = value_or_null(ro.initial_value);
+  initial[value_key] = value_or_null(ro.initial_value);
   json steps = json::array();
   for (const auto& s : ro.steps) {
     json st = state(s.before);
     st["state"] = play::format_state(arena, game, s.before.game_state);
-    st["regret_value"] = value_or_null(s.value_before);
     st["robot"] = play::format_op(arena, s.robot_op);
-    st["robot_best_alternative"] = value_or_null(s.best_alternative);
     st["human"] = play::format_op(arena, s.human_op);
+    st[value_key] = value_or_null(s.value_before);
+    if (ro.regret) {
+      st["robot_best_alternative"] = value_or_null(s.note.value_or(dd::kInf));
+    } else {
+      st["cost"] = s.cost;
+      st["cost_so_far"] = s.cost_so_far;
+    }
     steps.push_back(std::move(st));
   }
-  return json{{"format", kRegretRolloutFormat},
-              {"policy", play::to_string(policy)},
-              {"seed", seed},
-              {"initial", initial},
-              {"steps", steps},
-              {"final", state(ro.steps.empty() ? ro.initial : ro.steps.back().after)},
-              {"reached", ro.reached},
-              {"end", ro.end},
-              {"regret", value_or_null(ro.final_regret)}};
+  json j{{"format", ro.regret ? kRegretRolloutFormat : kRolloutFormat},
+         {"policy", play::to_string(policy)},
+         {"seed", seed},
+         {"initial", initial},
+         {"steps", steps},
+         {"final", state(ro.current())},
+         {"reached", ro.finished},
+         {"end", ro.end}};
+  if (ro.regret)
+    j["regret"] = value_or_null(ro.play_regret().value_or(dd::kInf));
+  else
+    j["total_cost"] = ro.total_cost();
+  if (ro.cut_off || ro.cycled) j["cut_off"] = true;
+  return j;
+}
+
+json simulation_json(std::span<const play::SimulationStats> stats, std::uint64_t seed,
+                     double epsilon) {
+  json rows = json::array();
+  for (const auto& s : stats) {
+    json row{{"human", play::to_string(s.policy)},
+             {"runs", s.runs},
+             {"successes", s.successes},
+             {"success_rate", s.success_rate},
+             {"success_rate_ci95", s.success_rate_ci95},
+             {"cut_off", s.cut_off},
+             {"mean_cost", s.mean_cost ? json(*s.mean_cost) : json(nullptr)},
+             {"mean_cost_ci95", s.mean_cost_ci95 ? json(*s.mean_cost_ci95) : json(nullptr)}};
+    if (s.policy == play::HumanPolicy::epsilon_greedy) row["epsilon"] = epsilon;
+    rows.push_back(std::move(row));
+  }
+  return json{{"format", kSimulationFormat}, {"seed", seed}, {"humans", rows}};
 }
 
 }  // namespace quasar::io

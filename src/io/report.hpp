@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/pipeline.hpp"
+#include "play/play.hpp"
 #include "play/rollout.hpp"
 
 namespace quasar::io {
@@ -16,6 +17,7 @@ inline constexpr const char* kRolloutFormat = "quasar-rollout/1";
 inline constexpr const char* kRegretResultFormat = "quasar-regret-result/1";
 inline constexpr const char* kRegretStrategyFormat = "quasar-regret-strategy/1";
 inline constexpr const char* kRegretRolloutFormat = "quasar-regret-rollout/1";
+inline constexpr const char* kSimulationFormat = "quasar-simulation/1";
 
 /// Sizes of a run's game and product (edges as the reference counts them; nullopt when the
 /// graph was not built explicitly, states then come from the engine's statistics or are 0).
@@ -39,18 +41,22 @@ nlohmann::json result_json(const RunResult& run);
 nlohmann::json atoms_json(const game::Arena& arena, const game::ExplicitGame& game,
                           std::uint32_t game_state);
 
-/// A rollout: {"format", "policy", "seed", "initial": {atoms, k?, dfa, value}, "steps":
-/// [{"state", "atoms", "k"?, "dfa", "robot", "human", "cost", "cost_so_far", "value"}],
-/// "final": {atoms, k?, dfa}, "reached", "end", "total_cost"}.
+/// A rollout of any strategy (play::autoplay): {"format", "policy", "seed", "initial":
+/// {atoms, k?, dfa, memory?, value}, "steps": [{"state", "atoms", "k"?, "dfa", memory?,
+/// "robot", "human", "cost", "cost_so_far", "value"}], "final": {atoms, k?, dfa, memory?},
+/// "reached", "end", "total_cost", "cut_off"? (true when stopped at max_steps or by a
+/// cycle)}; memory = the strategy's memory words by name. A regret rollout
+/// ("quasar-regret-rollout/1") names its memory "utility" and "best_alternative", its values
+/// "regret_value", adds per step "robot_best_alternative" and ends with "regret" (the
+/// play's final regret) instead of "total_cost".
 nlohmann::json rollout_json(const game::Arena& arena, const game::ExplicitGame& game,
-                            const play::Rollout& rollout, play::HumanPolicy policy,
+                            const play::Play& rollout, play::HumanPolicy policy,
                             std::uint64_t seed);
 
-/// A regret rollout ("quasar-regret-rollout/1"): as rollout_json, each step (and initial /
-/// final) with the memory "utility" and "best_alternative", and per step "regret_value" and
-/// "robot_best_alternative"; "regret" = the play's final regret.
-nlohmann::json regret_rollout_json(const game::Arena& arena, const game::ExplicitGame& game,
-                                   const play::RegretRollout& rollout, play::HumanPolicy policy,
-                                   std::uint64_t seed);
+/// `solve --simulate N` ("quasar-simulation/1"): {"format", "seed", "humans": [{"human",
+/// "runs", "successes", "success_rate", "success_rate_ci95", "cut_off", "mean_cost",
+/// "mean_cost_ci95", "epsilon"?}]}.
+nlohmann::json simulation_json(std::span<const play::SimulationStats> stats, std::uint64_t seed,
+                               double epsilon);
 
 }  // namespace quasar::io

@@ -44,6 +44,10 @@ json vars_json(const game::Arena& arena, const game::ExplicitGame& game, std::ui
   return assign;
 }
 
+std::string value_text(dd::Value v) {
+  return v == dd::kInf ? std::string("inf") : std::to_string(v);
+}
+
 // The inside of a DOT string literal (io::dot_string without its quotes).
 std::string dot_escape(const std::string& s) {
   const std::string q = dot_string(s);
@@ -52,129 +56,106 @@ std::string dot_escape(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+bool is_regret(const synth::Strategy& strategy) {
+  return strategy.objective() == synth::Objective::regret;
+}
+
+/// The key of a position's value: a regret strategy's value is its regret.
+const char* value_key(const synth::Strategy& strategy) {
+  return is_regret(strategy) ? "regret" : "value";
+}
+
+}  // namespace
+
 json strategy_json(const game::Arena& arena, const game::ExplicitGame& game,
-                   const play::Outcome& outcome, synth::Objective objective) {
+                   const play::Outcome& outcome, const synth::Strategy& strategy) {
   const auto& gr = game.graph;
   const auto& vars = arena.task.variables;
+  const std::vector<std::string> memory = strategy.memory_names();
+  const char* note = strategy.action_note_name();
   std::vector<json> succ(outcome.nodes.size(), json::array());
   for (const auto& e : outcome.edges)
     succ[e.from].push_back({{"human", play::format_op(arena, e.human_op)}, {"to", e.to}});
   json states = json::array();
   for (std::size_t i = 0; i < outcome.nodes.size(); ++i) {
     const auto& n = outcome.nodes[i];
-    const std::uint32_t* v =
-        game.state_values.data() + std::size_t(n.state.game_state) * game.num_vars;
+    const std::uint32_t s = n.position.game_state;
+    const std::uint32_t* v = game.state_values.data() + std::size_t(s) * game.num_vars;
     json st{{"id", i},
-            {"atoms", atoms_json(arena, game, n.state.game_state)},
-            {"vars", vars_json(arena, game, n.state.game_state)},
-            {"dfa", n.state.dfa_state},
+            {"atoms", atoms_json(arena, game, s)},
+            {"vars", vars_json(arena, game, s)},
+            {"dfa", n.position.dfa_state},
             {"accepting", n.accepting},
-            {"value", value_json(n.value)},
+            {value_key(strategy), value_json(n.value)},
             {"action", op_json(arena, gr, n.choice)}};
+    for (std::size_t w = 0; w < memory.size(); ++w)
+      st[memory[w]] = value_json(n.position.memory.word[w]);
+    if (note) st[note] = n.choice >= 0 && n.note ? value_json(*n.note) : json(nullptr);
     if (game.num_vars > vars.size()) st["k"] = v[game.num_vars - 1];
     json opt = json::array();
-    for (std::uint32_t op : n.optimal_ops) opt.push_back(play::format_op(arena, op));
+    for (std::uint32_t op : n.allowed) opt.push_back(play::format_op(arena, op));
     st["optimal"] = opt;
     st["successors"] = succ[i];
     states.push_back(std::move(st));
   }
-  return json{
-      {"format", kStrategyFormat},
-      {"objective", to_string(objective)},
-      {"initial_value", outcome.nodes.empty() ? json(nullptr) : value_json(outcome.nodes[0].value)},
-      {"tie_break", "lowest operator index"},
-      {"states", states},
-      {"truncated", outcome.truncated}};
+  const json initial = outcome.nodes.empty() ? json(nullptr) : value_json(outcome.nodes[0].value);
+  json j{{"format", is_regret(strategy) ? kRegretStrategyFormat : kStrategyFormat},
+         {"objective", to_string(strategy.objective())},
+         {"tie_break", strategy.tie_break()},
+         {"states", states},
+         {"truncated", outcome.truncated}};
+  if (is_regret(strategy)) {
+    j["regret"] = initial;
+    j["memory"] = "u = utility (robot cost) so far, b = best alternative so far (null = none)";
+  } else {
+    j["initial_value"] = initial;
+  }
+  if (const auto b = strategy.budget()) j["budget"] = value_json(*b);
+  if (strategy.permissive()) {
+    j["permissive"] = true;
+    j["memory"] =
+        "cost = cost so far, promise = least open promise (null = none), lock = 1 once "
+        "committed to a worst-case optimal play";
+  }
+  return j;
 }
 
-namespace {
-
-/// A Graphviz digraph of an outcome graph (Outcome or RegretOutcome); label(i) is node i's.
-template <class Out, class Label>
-std::string dot_digraph(const char* name, const game::Arena& arena, const Out& outcome,
-                        std::size_t max_nodes, Label&& label) {
+std::string strategy_dot(const game::Arena& arena, const game::ExplicitGame& game,
+                         const play::Outcome& outcome, const synth::Strategy& strategy,
+                         std::size_t max_nodes) {
   if (outcome.nodes.size() > max_nodes)
     throw Error(ErrorKind::usage, "the strategy has " + std::to_string(outcome.nodes.size()) +
                                       " states; DOT output is limited to " +
                                       std::to_string(max_nodes) + " (--dot-max-states)");
+  const std::vector<std::string> memory = strategy.memory_names();
+  // The DOT labels keep the regret strategy's short names (u, b, ba) of the papers.
+  const std::string note = is_regret(strategy)           ? "ba"
+                           : strategy.action_note_name() ? strategy.action_note_name()
+                                                         : "";
   std::ostringstream os;
-  os << "digraph " << name << " {\n  rankdir=LR;\n  node [shape=box, fontsize=10];\n";
-  for (std::size_t i = 0; i < outcome.nodes.size(); ++i)
-    os << "  n" << i << " [label=\"" << dot_escape(label(i)) << "\""
-       << (outcome.nodes[i].accepting ? ", peripheries=2" : "") << (i == 0 ? ", style=bold" : "")
-       << "];\n";
+  os << "digraph " << (is_regret(strategy) ? "regret_strategy" : "strategy")
+     << " {\n  rankdir=LR;\n  node [shape=box, fontsize=10];\n";
+  for (std::size_t i = 0; i < outcome.nodes.size(); ++i) {
+    const auto& n = outcome.nodes[i];
+    std::string label = play::format_state(arena, game, n.position.game_state) + "\ndfa " +
+                        std::to_string(n.position.dfa_state);
+    for (std::size_t w = 0; w < memory.size(); ++w)
+      label += ", " + memory[w] + " " + value_text(n.position.memory.word[w]);
+    label += std::string(", ") + value_key(strategy) + " " + value_text(n.value);
+    if (n.choice >= 0) {
+      label += "\n" + play::format_op(arena, game.graph.choice_op[std::size_t(n.choice)]);
+      if (n.note) label += " (" + note + " " + value_text(*n.note) + ")";
+    }
+    os << "  n" << i << " [label=\"" << dot_escape(label) << "\""
+       << (n.accepting ? ", peripheries=2" : "") << (i == 0 ? ", style=bold" : "") << "];\n";
+  }
   for (const auto& e : outcome.edges)
     os << "  n" << e.from << " -> n" << e.to << " [label=\""
        << dot_escape(play::format_op(arena, e.human_op)) << "\"];\n";
   os << "}\n";
   return os.str();
-}
-
-std::string value_text(dd::Value v) {
-  return v == dd::kInf ? std::string("inf") : std::to_string(v);
-}
-
-}  // namespace
-
-std::string strategy_dot(const game::Arena& arena, const game::ExplicitGame& game,
-                         const play::Outcome& outcome, std::size_t max_nodes) {
-  return dot_digraph("strategy", arena, outcome, max_nodes, [&](std::size_t i) {
-    const auto& n = outcome.nodes[i];
-    std::string label = play::format_state(arena, game, n.state.game_state) + "\ndfa " +
-                        std::to_string(n.state.dfa_state) + ", value " + value_text(n.value);
-    if (n.choice >= 0)
-      label += "\n" + play::format_op(arena, game.graph.choice_op[std::size_t(n.choice)]);
-    return label;
-  });
-}
-
-json regret_strategy_json(const game::Arena& arena, const game::ExplicitGame& game,
-                          const play::RegretOutcome& outcome, dd::Value budget) {
-  std::vector<json> succ(outcome.nodes.size(), json::array());
-  for (const auto& e : outcome.edges)
-    succ[e.from].push_back({{"human", play::format_op(arena, e.human_op)}, {"to", e.to}});
-  json states = json::array();
-  for (std::size_t i = 0; i < outcome.nodes.size(); ++i) {
-    const auto& n = outcome.nodes[i];
-    json opt = json::array();
-    for (std::uint32_t op : n.optimal_ops) opt.push_back(play::format_op(arena, op));
-    states.push_back(
-        {{"id", i},
-         {"atoms", atoms_json(arena, game, n.state.game_state)},
-         {"vars", vars_json(arena, game, n.state.game_state)},
-         {"dfa", n.state.dfa_state},
-         {"u", n.state.u},
-         {"b", value_json(n.state.b)},
-         {"accepting", n.accepting},
-         {"regret", value_json(n.value)},
-         {"action", op_json(arena, game.graph, n.choice)},
-         {"best_alternative", n.choice >= 0 ? value_json(n.best_alternative) : json(nullptr)},
-         {"optimal", opt},
-         {"successors", succ[i]}});
-  }
-  return json{
-      {"format", kRegretStrategyFormat},
-      {"objective", "regret"},
-      {"budget", value_json(budget)},
-      {"regret", outcome.nodes.empty() ? json(nullptr) : value_json(outcome.nodes[0].value)},
-      {"memory", "u = utility (robot cost) so far, b = best alternative so far (null = none)"},
-      {"tie_break", "lowest operator index"},
-      {"states", states},
-      {"truncated", outcome.truncated}};
-}
-
-std::string regret_strategy_dot(const game::Arena& arena, const game::ExplicitGame& game,
-                                const play::RegretOutcome& outcome, std::size_t max_nodes) {
-  return dot_digraph("regret_strategy", arena, outcome, max_nodes, [&](std::size_t i) {
-    const auto& n = outcome.nodes[i];
-    std::string label = play::format_state(arena, game, n.state.game_state) + "\ndfa " +
-                        std::to_string(n.state.dfa_state) + ", u " + std::to_string(n.state.u) +
-                        ", b " + value_text(n.state.b) + ", regret " + value_text(n.value);
-    if (n.choice >= 0)
-      label += "\n" + play::format_op(arena, game.graph.choice_op[std::size_t(n.choice)]) +
-               " (ba " + value_text(n.best_alternative) + ")";
-    return label;
-  });
 }
 
 nlohmann::json counter_strategy_json(const game::Arena& arena, const game::ExplicitGame& game,

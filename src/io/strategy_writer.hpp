@@ -14,29 +14,23 @@
 
 namespace quasar::io {
 
-/// {"format", "objective", "initial_value", "tie_break", "states": [{"id", "atoms": [true
-/// atoms], "vars": {name: value}, "k"?, "dfa",
-/// "accepting", "value", "action": {"name", "args", "op", "cost"}|null, "optimal": [names],
-/// "successors": [{"human": name|"pass", "to": id}]}], "truncated"}.
+/// Every position of the strategy's outcome (one path for every objective, written from
+/// the strategy contract): {"format", "objective", "tie_break", "states": [{"id", "atoms":
+/// [true atoms], "vars": {name: value}, "k"?, "dfa", the strategy's memory words by name
+/// (regret: "u", "b"; admissible: "cost", "promise", "lock"), "accepting", "value" (regret:
+/// "regret"), "action": {"name", "args", "op", "cost"}|null, the action's note (regret:
+/// "best_alternative"), "optimal": [names of the allowed actions], "successors": [{"human":
+/// name|"pass", "to": id}]}], "truncated"}, plus "initial_value" (regret: "regret" and a
+/// "memory" description), "budget" when the strategy has one, "permissive": true and
+/// "memory" for admissible strategies. Format "quasar-strategy/1" (regret:
+/// "quasar-regret-strategy/1").
 nlohmann::json strategy_json(const game::Arena& arena, const game::ExplicitGame& game,
-                             const play::Outcome& outcome, synth::Objective objective);
+                             const play::Outcome& outcome, const synth::Strategy& strategy);
 
 /// Graphviz digraph of the outcome; throws Error(usage) above max_nodes nodes.
 std::string strategy_dot(const game::Arena& arena, const game::ExplicitGame& game,
-                         const play::Outcome& outcome, std::size_t max_nodes = 400);
-
-/// The regret strategy with its memory: {"objective": "regret", "budget", "regret",
-/// "memory": "u = utility so far, b = best alternative so far (null = none)", "states": [{"id",
-/// "vars", "dfa", "u", "b", "accepting", "regret" (the state's regret value), "action"
-/// (as above, or null), "best_alternative" (ba of the action), "optimal": [names],
-/// "successors": [{"human", "to"}]}], "truncated"} — one entry per G^br state the strategy
-/// reaches.
-nlohmann::json regret_strategy_json(const game::Arena& arena, const game::ExplicitGame& game,
-                                    const play::RegretOutcome& outcome, dd::Value budget);
-
-/// Graphviz digraph of the regret strategy's outcome; Error(usage) above max_nodes nodes.
-std::string regret_strategy_dot(const game::Arena& arena, const game::ExplicitGame& game,
-                                const play::RegretOutcome& outcome, std::size_t max_nodes = 400);
+                         const play::Outcome& outcome, const synth::Strategy& strategy,
+                         std::size_t max_nodes = 400);
 
 /// Writes text to path atomically (common/files.hpp: a fresh O_EXCL temporary file, fsync,
 /// rename; cleaned up on a fatal signal). Throws Error(io).

@@ -143,28 +143,17 @@ namespace quasar::play {
 WorstCase explain_worst_case(const game::ExplicitGame& game, const game::DfaView& dfa,
                              const synth::Solution& solution, std::uint32_t max_steps) {
   WorstCase w;
-  w.play = rollout(game, dfa, solution, HumanPolicy::adversarial, 0, max_steps);
-  const auto& gr = game.graph;
-  Stepper st(game, dfa);
-  auto value_at = [&](std::uint32_t s, std::uint32_t z) {
-    return solution.value(values_of(game, s), z);
-  };
+  const auto strategy = synth::solution_strategy(game, dfa, solution);
+  w.play = autoplay(*strategy, HumanPolicy::adversarial, 0, max_steps);
   for (std::size_t i = 0; i < w.play.steps.size(); ++i) {
-    const RolloutStep& s = w.play.steps[i];
+    const Step& s = w.play.steps[i];
     if (s.human_op == game::kNoMove) continue;
     Intervention iv;
     iv.step = std::uint32_t(i);
     iv.human_op = s.human_op;
-    iv.value_after = value_at(s.after.game_state, s.after.dfa_state);
-    for (std::uint32_t c = gr.choice_begin[s.before.game_state];
-         c < gr.choice_begin[s.before.game_state + 1]; ++c) {
-      if (gr.choice_op[c] != s.robot_op) continue;
-      for (std::uint32_t r = gr.resp_begin[c]; r < gr.resp_begin[c + 1]; ++r)
-        if (gr.resp_op[r] == game::kNoMove) {
-          const std::uint32_t t = gr.resp_target[r];
-          iv.value_if_pass = value_at(t, st.step(s.before.dfa_state, t));
-        }
-    }
+    iv.value_after = s.value_after;
+    for (const HumanOption& h : strategy->successors(s.before, s.robot_op))
+      if (h.human_op == game::kNoMove) iv.value_if_pass = h.value;
     if (iv.value_if_pass == dd::kInf || iv.value_after > iv.value_if_pass)
       w.interventions.push_back(iv);
   }

@@ -14,6 +14,7 @@
 
 #include "common/limits.hpp"
 #include "game/explicit_game.hpp"
+#include "play/play.hpp"
 #include "play/rollout.hpp"
 #include "synth/solution.hpp"
 
@@ -78,7 +79,7 @@ struct Intervention {
   dd::Value value_if_pass = dd::kInf;  ///< remaining cost had the human passed
 };
 struct WorstCase {
-  Rollout play;                             ///< the adversarial rollout
+  Play play;                                ///< the adversarial rollout
   std::vector<Intervention> interventions;  ///< the moves that raise the remaining cost
 };
 WorstCase explain_worst_case(const game::ExplicitGame& game, const game::DfaView& dfa,

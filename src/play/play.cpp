@@ -1,220 +1,93 @@
-// Plays of a strategy: the solution model, the interactive loop and autoplay (see play.hpp).
+// Plays of a strategy: the turns, the interactive loop, autoplay, simulations (play.hpp).
 #include "play/play.hpp"
 
 #include <algorithm>
 #include <charconv>
-#include <random>
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
 
+#include "common/checked.hpp"
 #include "common/error.hpp"
 
 namespace quasar::play {
+
+std::vector<RobotOption> robot_options(const synth::Strategy& strategy, const Position& p) {
+  std::vector<RobotOption> out;
+  const std::vector<std::uint32_t> allowed = strategy.allowed(p);
+  for (const synth::Action& a : strategy.actions(p)) {
+    RobotOption o;
+    o.op = a.op;
+    o.cost = a.cost;
+    o.optimal = std::find(allowed.begin(), allowed.end(), a.op) != allowed.end();
+    o.value = strategy.action_value(a.cost, strategy.successors(p, a.op));
+    out.push_back(o);
+  }
+  return out;
+}
+
+std::vector<HumanOption> responses(const synth::Strategy& strategy, const Position& p,
+                                   std::uint32_t op) {
+  return strategy.successors(p, op);
+}
+
 namespace {
 
-std::span<const std::uint32_t> values_of(const game::ExplicitGame& g, std::uint32_t s) {
-  return {g.state_values.data() + std::size_t(s) * g.num_vars, g.num_vars};
+/// The deterministic robot choice: the first action the strategy allows (its tie-break
+/// order) among the enabled ones; nullopt when it allows none.
+std::optional<std::size_t> default_choice(const synth::Strategy& strategy, const Position& at,
+                                          std::span<const RobotOption> options) {
+  for (std::uint32_t op : strategy.allowed(at))
+    for (std::size_t i = 0; i < options.size(); ++i)
+      if (options[i].op == op) return i;
+  return std::nullopt;
 }
 
-/// What both models share: the game graph, the DFA steps, the choice lookup.
-class GraphModel : public StrategyModel {
- public:
-  GraphModel(const game::ExplicitGame& g, const game::DfaView& d)
-      : game_(g), dfa_(d), label_(d.props.size() + 1) {
-    if (!d.step) throw Error(ErrorKind::usage, "play: incomplete DFA view");
-    if (g.graph.num_states() == 0) throw Error(ErrorKind::usage, "play: empty game");
-  }
-  const game::ExplicitGame& game() const override { return game_; }
-  Position initial() const override { return {game_.graph.initial, dfa_.initial, 0, dd::kInf}; }
-  bool accepting(const Position& p) const override { return dfa_.accepting.at(p.dfa_state) != 0; }
-
-  std::vector<RobotOption> robot_options(const Position& p) const override {
-    std::vector<RobotOption> out;
-    if (accepting(p)) return out;
-    const auto& gr = game_.graph;
-    const auto opt = optimal(p);
-    for (std::uint32_t c = gr.choice_begin[p.game_state]; c < gr.choice_begin[p.game_state + 1];
-         ++c) {
-      RobotOption o;
-      o.op = gr.choice_op[c];
-      o.cost = gr.choice_cost[c];
-      o.optimal = std::find(opt.begin(), opt.end(), o.op) != opt.end();
-      o.value = choice_value(p, c, successors(p, c));
-      out.push_back(o);
-    }
-    return out;
-  }
-  std::vector<HumanOption> responses(const Position& p, std::uint32_t op) const override {
-    const std::int64_t c = find_choice(p.game_state, op);
-    if (c < 0) return {};
-    return successors(p, std::uint32_t(c));
-  }
-
- protected:
-  /// The strategy's optimal operators at p (ascending).
-  virtual std::vector<std::uint32_t> optimal(const Position& p) const = 0;
-  /// The position after choice c and a response leading to game state t.
-  virtual Position next(const Position& p, std::uint32_t c, std::uint32_t t) const = 0;
-  /// σ(p, c) from the responses' values.
-  virtual dd::Value choice_value(const Position& p, std::uint32_t c,
-                                 std::span<const HumanOption> resp) const = 0;
-
-  std::span<const std::uint32_t> vals(std::uint32_t s) const { return values_of(game_, s); }
-  std::int64_t cost(std::uint32_t c) const { return game_.graph.choice_cost[c]; }
-  std::uint32_t op_of(std::uint32_t c) const { return game_.graph.choice_op[c]; }
-  std::uint32_t step_dfa(std::uint32_t z, std::uint32_t s) const {
-    const auto v = values_of(game_, s);
-    for (std::size_t i = 0; i < dfa_.props.size(); ++i)
-      label_[i] = v[dfa_.props[i].var] == dfa_.props[i].value ? 1 : 0;
-    // vector<char> as bool storage: std::span<const bool> needs contiguous bools.
-    return dfa_.step(
-        z, std::span<const bool>(reinterpret_cast<const bool*>(label_.data()), dfa_.props.size()));
-  }
-
- private:
-  std::vector<HumanOption> successors(const Position& p, std::uint32_t c) const {
-    std::vector<HumanOption> out;
-    const auto& gr = game_.graph;
-    for (std::uint32_t r = gr.resp_begin[c]; r < gr.resp_begin[c + 1]; ++r) {
-      HumanOption h;
-      h.op = gr.resp_op[r];
-      h.to = next(p, c, gr.resp_target[r]);
-      h.value = value(h.to);
-      out.push_back(h);
-    }
-    return out;
-  }
-  std::int64_t find_choice(std::uint32_t s, std::uint32_t op) const {
-    const auto& gr = game_.graph;
-    for (std::uint32_t c = gr.choice_begin[s]; c < gr.choice_begin[s + 1]; ++c)
-      if (gr.choice_op[c] == op) return c;
-    return -1;
-  }
-
-  const game::ExplicitGame& game_;
-  const game::DfaView& dfa_;
-  mutable std::vector<char> label_;
-};
-
-dd::Value worst_of(std::span<const HumanOption> resp) {
-  dd::Value w = 0;
-  for (const auto& h : resp) w = std::max(w, h.value);
-  return resp.empty() ? dd::kInf : w;
-}
-
-class SolutionModel final : public GraphModel {
- public:
-  SolutionModel(const game::ExplicitGame& g, const game::DfaView& d, const synth::Solution& s)
-      : GraphModel(g, d), sol_(s) {}
-  synth::Objective objective() const override { return sol_.objective(); }
-  dd::Value value(const Position& p) const override {
-    return sol_.value(vals(p.game_state), p.dfa_state);
-  }
-
- protected:
-  std::vector<std::uint32_t> optimal(const Position& p) const override {
-    return sol_.optimal_ops(vals(p.game_state), p.dfa_state);
-  }
-  Position next(const Position& p, std::uint32_t c, std::uint32_t t) const override {
-    return {t, step_dfa(p.dfa_state, t), p.u + cost(c), p.b};
-  }
-  /// Min-max: cost + worst successor; cooperative: cost + best; qualitative: the worst
-  /// response (0 or kInf, no costs).
-  dd::Value choice_value(const Position&, std::uint32_t c,
-                         std::span<const HumanOption> resp) const override {
-    if (resp.empty()) return dd::kInf;
-    dd::Value best = dd::kInf;
-    for (const auto& h : resp) best = std::min(best, h.value);
-    const dd::Value worst = worst_of(resp);
-    if (sol_.objective() == synth::Objective::qual) return worst;
-    const dd::Value v = sol_.objective() == synth::Objective::coop ? best : worst;
-    return v == dd::kInf ? dd::kInf : v + cost(c);
-  }
-
- private:
-  const synth::Solution& sol_;
-};
-
-class RegretModel final : public GraphModel {
- public:
-  RegretModel(const game::ExplicitGame& g, const game::DfaView& d, const synth::RegretSolution& s)
-      : GraphModel(g, d), sol_(s) {}
-  synth::Objective objective() const override { return synth::Objective::regret; }
-  bool regret() const override { return true; }
-  dd::Value value(const Position& p) const override {
-    if (p.u > budget()) return dd::kInf;  // beyond B: the trap
-    return sol_.value(vals(p.game_state), p.dfa_state, p.u, p.b);
-  }
-
- protected:
-  std::vector<std::uint32_t> optimal(const Position& p) const override {
-    return sol_.optimal_ops(vals(p.game_state), p.dfa_state, p.u, p.b);
-  }
-  Position next(const Position& p, std::uint32_t c, std::uint32_t t) const override {
-    // ba belongs to the robot's action: every response shares the new b (§9.10).
-    const dd::Value ba = sol_.best_alternative(vals(p.game_state), p.dfa_state, p.u, op_of(c));
-    return {t, step_dfa(p.dfa_state, t), p.u + cost(c), std::min(p.b, ba)};
-  }
-  dd::Value choice_value(const Position&, std::uint32_t,
-                         std::span<const HumanOption> resp) const override {
-    return worst_of(resp);
-  }
-
- private:
-  dd::Value budget() const { return sol_.report().budget; }
-  const synth::RegretSolution& sol_;
-};
-
-/// The deterministic robot choice: the optimal option with the lowest operator index.
-std::optional<std::size_t> default_choice(std::span<const RobotOption> options) {
-  std::optional<std::size_t> best;
-  for (std::size_t i = 0; i < options.size(); ++i)
-    if (options[i].optimal && options[i].value != dd::kInf &&
-        (!best || options[i].op < options[*best].op))
-      best = i;
-  return best;
-}
-
-Step make_step(const StrategyModel& model, const Play& play, std::span<const RobotOption> options,
-               std::size_t robot, const HumanOption& response) {
+Step make_step(const synth::Strategy& strategy, const Play& play,
+               std::span<const RobotOption> options, std::size_t robot,
+               const HumanOption& response) {
   Step s;
   s.before = play.current();
-  s.value_before = model.value(s.before);
+  s.value_before = strategy.value(s.before);
   for (const auto& o : options)
     if (o.optimal) s.optimal.push_back(o.op);
   std::sort(s.optimal.begin(), s.optimal.end());
   s.robot_op = options[robot].op;
   s.robot_value = options[robot].value;
+  s.note = strategy.action_note(s.before, s.robot_op);
   s.cost = options[robot].cost;
-  s.human_op = response.op;
+  s.human_op = response.human_op;
   s.after = response.to;
   s.value_after = response.value;
-  s.cost_so_far = play.total_cost() + s.cost;
+  s.cost_so_far = add_checked(play.total_cost(), s.cost, "the play's cost");
   return s;
 }
 
-Play start(const StrategyModel& model) {
+Play start(const synth::Strategy& strategy) {
   Play p;
-  p.objective = model.objective();
-  p.regret = model.regret();
-  p.initial = model.initial();
-  p.initial_value = model.value(p.initial);
+  p.objective = strategy.objective();
+  p.regret = p.objective == synth::Objective::regret;
+  p.memory = strategy.memory_names();
+  p.initial = strategy.initial();
+  p.initial_value = strategy.value(p.initial);
   return p;
 }
 
 /// Checks before a robot turn; true (and p.end set) when the play is over.
-bool over(const StrategyModel& model, Play& p, std::span<const RobotOption> options,
+bool over(const synth::Strategy& strategy, Play& p, std::span<const RobotOption> options,
           std::uint32_t max_steps) {
-  if (model.accepting(p.current())) {
+  if (strategy.accepting(p.current())) {
     p.finished = true;
     p.end = "task completed";
     return true;
   }
   if (p.steps.size() >= max_steps) {
     p.end = "stopped after " + std::to_string(max_steps) + " steps";
+    p.cut_off = true;
     return true;
   }
-  if (!default_choice(options)) {
-    p.end = options.empty() ? "the robot has no action here"
-                            : "no winning action here: the human can prevent the task";
+  if (!default_choice(strategy, p.current(), options)) {
+    p.end = options.empty() ? "the robot has no action here" : strategy.stuck_reason();
     return true;
   }
   return false;
@@ -242,22 +115,10 @@ std::optional<PlayCommand> ask(PlayIo& io, Play& p, std::size_t n, std::optional
 
 }  // namespace
 
-std::unique_ptr<StrategyModel> solution_model(const game::ExplicitGame& game,
-                                              const game::DfaView& dfa,
-                                              const synth::Solution& solution) {
-  return std::make_unique<SolutionModel>(game, dfa, solution);
-}
-
-std::unique_ptr<StrategyModel> regret_model(const game::ExplicitGame& game,
-                                            const game::DfaView& dfa,
-                                            const synth::RegretSolution& solution) {
-  return std::make_unique<RegretModel>(game, dfa, solution);
-}
-
 std::optional<dd::Value> Play::play_regret() const {
   if (!regret || !finished) return std::nullopt;
-  const Position& p = current();
-  return p.u - std::min<dd::Value>(p.u, p.b);
+  const synth::Memory& m = current().memory;  // (u, b)
+  return m.word[0] - std::min<dd::Value>(m.word[0], m.word[1]);
 }
 
 std::vector<ResponseEffect> response_effects(std::span<const HumanOption> responses) {
@@ -266,7 +127,7 @@ std::vector<ResponseEffect> response_effects(std::span<const HumanOption> respon
   dd::Value base = responses.front().value;
   for (const auto& r : responses) base = std::min(base, r.value);
   for (const auto& r : responses)
-    if (r.op == game::kNoMove) base = r.value;
+    if (r.human_op == game::kNoMove) base = r.value;
   for (std::size_t i = 0; i < responses.size(); ++i) {
     const dd::Value v = responses[i].value;
     out[i].matters = v > base;
@@ -302,8 +163,8 @@ PlayCommand parse_command(std::string_view line, std::size_t n,
   return c;
 }
 
-Play play_interactive(const StrategyModel& model, PlayIo& io, const PlayOptions& opt) {
-  Play p = start(model);
+Play play_interactive(const synth::Strategy& strategy, PlayIo& io, const PlayOptions& opt) {
+  Play p = start(strategy);
   // The robot option chosen for the step being played: set once the robot has moved and
   // the human is to answer.
   std::optional<std::size_t> robot;
@@ -318,17 +179,17 @@ Play play_interactive(const StrategyModel& model, PlayIo& io, const PlayOptions&
     }
     const std::uint32_t op = p.steps.back().robot_op;
     p.steps.pop_back();
-    const auto prev = model.robot_options(p.current());
+    const auto prev = robot_options(strategy, p.current());
     for (std::size_t i = 0; i < prev.size(); ++i)
       if (prev[i].op == op) robot = i;
     io.notice(PlayIo::Notice::undone, std::to_string(p.steps.size()));
     reshow = true;
   };
   while (true) {
-    const std::vector<RobotOption> options = model.robot_options(p.current());
+    const std::vector<RobotOption> options = robot_options(strategy, p.current());
     if (!robot) {
-      if (over(model, p, options, opt.max_steps)) return p;
-      const std::size_t def = *default_choice(options);
+      if (over(strategy, p, options, opt.max_steps)) return p;
+      const std::size_t def = *default_choice(strategy, p.current(), options);
       io.robot_turn(p, options, opt.choose_robot, def, all || opt.choose_robot);
       all = reshow = false;
       if (!opt.choose_robot) {
@@ -351,7 +212,7 @@ Play play_interactive(const StrategyModel& model, PlayIo& io, const PlayOptions&
     }
     // The human's turn after options[*robot].
     const RobotOption& ro = options.at(*robot);
-    const std::vector<HumanOption> resp = model.responses(p.current(), ro.op);
+    const std::vector<HumanOption> resp = strategy.successors(p.current(), ro.op);
     if (resp.empty()) throw Error(ErrorKind::internal, "play: robot action without responses");
     if (all || reshow) {
       io.robot_turn(p, options, false, *robot, all);
@@ -361,7 +222,7 @@ Play play_interactive(const StrategyModel& model, PlayIo& io, const PlayOptions&
     const auto c = ask(io, p, resp.size(), std::nullopt, "human");
     if (!c) return p;
     if (c->kind == PlayCommand::pick) {
-      p.steps.push_back(make_step(model, p, options, *robot, resp[c->index]));
+      p.steps.push_back(make_step(strategy, p, options, *robot, resp[c->index]));
       robot.reset();
     } else if (c->kind == PlayCommand::undo) {
       if (opt.choose_robot) {
@@ -376,39 +237,131 @@ Play play_interactive(const StrategyModel& model, PlayIo& io, const PlayOptions&
   }
 }
 
-Play autoplay(const StrategyModel& model, HumanPolicy policy, std::uint64_t seed,
-              std::uint32_t max_steps) {
-  Play p = start(model);
-  std::mt19937_64 rng(seed);
+Play autoplay(const synth::Strategy& strategy, Human& human, std::uint32_t max_steps) {
+  Play p = start(strategy);
+  // Against a deterministic human the play is a function of the position: a position seen
+  // twice repeats forever, so stop there instead of at max_steps (which may be 4e9 steps
+  // of memory away).
+  std::unordered_map<Position, std::size_t, synth::PositionHash> seen;  // -> step it began
   while (true) {
-    const std::vector<RobotOption> options = model.robot_options(p.current());
-    if (over(model, p, options, max_steps)) return p;
-    const std::size_t robot = *default_choice(options);
-    const std::vector<HumanOption> resp = model.responses(p.current(), options[robot].op);
-    if (resp.empty()) throw Error(ErrorKind::internal, "play: robot action without responses");
-    std::size_t pick = 0;
-    switch (policy) {
-      case HumanPolicy::random:
-        pick = std::size_t(rng() % resp.size());
-        break;
-      case HumanPolicy::pass:
-        for (std::size_t i = 0; i < resp.size(); ++i)
-          if (resp[i].op == game::kNoMove) {
-            pick = i;
-            break;
-          }
-        break;
-      case HumanPolicy::adversarial:
-      case HumanPolicy::cooperative:
-        for (std::size_t i = 1; i < resp.size(); ++i) {
-          const bool better = policy == HumanPolicy::adversarial ? resp[i].value > resp[pick].value
-                                                                 : resp[i].value < resp[pick].value;
-          if (better) pick = i;
-        }
-        break;
+    const std::vector<RobotOption> options = robot_options(strategy, p.current());
+    if (over(strategy, p, options, max_steps)) return p;
+    if (human.deterministic()) {
+      const auto [it, fresh] = seen.emplace(p.current(), p.steps.size());
+      if (!fresh) {
+        p.end = "the play cycles: step " + std::to_string(p.steps.size() + 1) +
+                " is back at the position of step " + std::to_string(it->second + 1) +
+                " and would repeat forever";
+        p.cycled = true;
+        return p;
+      }
     }
-    p.steps.push_back(make_step(model, p, options, robot, resp[pick]));
+    const std::size_t robot = *default_choice(strategy, p.current(), options);
+    const std::vector<HumanOption> resp = strategy.successors(p.current(), options[robot].op);
+    if (resp.empty()) throw Error(ErrorKind::internal, "play: robot action without responses");
+    const std::size_t pick = human.respond(p.current(), options[robot].op, resp);
+    if (pick >= resp.size())
+      throw Error(ErrorKind::internal, "play: the human's pick is out of range");
+    p.steps.push_back(make_step(strategy, p, options, robot, resp[pick]));
   }
+}
+
+Play autoplay(const synth::Strategy& strategy, HumanPolicy policy, std::uint64_t seed,
+              std::uint32_t max_steps, double epsilon) {
+  const auto human = make_human(policy, seed, epsilon);
+  return autoplay(strategy, *human, max_steps);
+}
+
+namespace {
+
+/// Half-width of the 95% confidence interval of a mean (normal approximation).
+double mean_ci95(double sum, double sum_sq, std::uint64_t n) {
+  if (n < 2) return 0;
+  const double mean = sum / double(n);
+  const double var = std::max(0.0, (sum_sq - double(n) * mean * mean) / double(n - 1));
+  return 1.96 * std::sqrt(var / double(n));
+}
+
+}  // namespace
+
+SimulationStats simulate(const synth::Strategy& strategy, HumanPolicy policy, std::uint64_t runs,
+                         std::uint64_t seed, std::uint32_t max_steps, double epsilon) {
+  SimulationStats st;
+  st.policy = policy;
+  st.runs = runs;
+  if (runs == 0) return st;
+  double sum = 0, sum_sq = 0;
+  const bool once = make_human(policy, seed, epsilon)->deterministic();
+  for (std::uint64_t i = 0; i < (once ? 1 : runs); ++i) {
+    const auto human = make_human(policy, seed + i, epsilon);
+    const Play p = autoplay(strategy, *human, max_steps);
+    const std::uint64_t times = once ? runs : 1;
+    if (p.cut_off || p.cycled) st.cut_off += times;
+    if (!p.finished) continue;
+    st.successes += times;
+    const double c = double(p.total_cost());
+    sum += c * double(times);
+    sum_sq += c * c * double(times);
+  }
+  const double n = double(runs), k = double(st.successes);
+  st.success_rate = k / n;
+  // Wilson score interval at z = 1.96: its half-width.
+  const double z = 1.96, z2 = z * z;
+  st.success_rate_ci95 =
+      z / (1 + z2 / n) * std::sqrt(st.success_rate * (1 - st.success_rate) / n + z2 / (4 * n * n));
+  if (st.successes > 0) {
+    st.mean_cost = sum / k;
+    st.mean_cost_ci95 = mean_ci95(sum, sum_sq, st.successes);
+  }
+  return st;
+}
+
+std::string format_rollout(const game::Arena& arena, const game::ExplicitGame& game,
+                           const Play& r) {
+  std::ostringstream os;
+  auto memory = [&](const Position& p) {
+    std::string out;
+    for (std::size_t i = 0; i < r.memory.size(); ++i)
+      out += (i ? ", " : "") + r.memory[i] + " " + value_text(p.memory.word[i]);
+    return out;
+  };
+  if (r.regret) {
+    os << "initial " << format_state(arena, game, r.initial.game_state) << " (dfa "
+       << r.initial.dfa_state << "): regret value " << value_text(r.initial_value) << "\n";
+  } else {
+    os << "initial " << format_state(arena, game, r.initial.game_state) << " (dfa "
+       << r.initial.dfa_state << ", value " << value_text(r.initial_value) << ")\n";
+  }
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    const Step& s = r.steps[i];
+    os << "step " << (i + 1) << ": " << format_state(arena, game, s.before.game_state) << " dfa "
+       << s.before.dfa_state;
+    if (r.regret) {
+      // The regret memory by its meaning (u = utility so far, b = best alternative).
+      os << " | utility " << s.before.memory.word[0] << ", best alternative "
+         << value_text(s.before.memory.word[1]) << ", regret value " << value_text(s.value_before)
+         << " | robot: " << format_op(arena, s.robot_op) << " (its best alternative "
+         << value_text(s.note.value_or(dd::kInf)) << ") | human: " << format_op(arena, s.human_op)
+         << "\n";
+      continue;
+    }
+    if (!r.memory.empty()) os << " | " << memory(s.before);
+    os << " | robot: " << format_op(arena, s.robot_op)
+       << " | human: " << format_op(arena, s.human_op) << " | cost so far " << s.cost_so_far
+       << "\n";
+  }
+  const Position& last = r.current();
+  os << (r.finished ? "reached " : "ended at ") << format_state(arena, game, last.game_state)
+     << ": " << r.end;
+  if (r.regret) {
+    os << ", utility " << last.memory.word[0] << ", best alternative "
+       << value_text(last.memory.word[1]);
+    if (auto reg = r.play_regret()) os << ", regret " << value_text(*reg);
+  } else {
+    os << ", total cost " << r.total_cost();
+  }
+  os << "\n";
+  return os.str();
 }
 
 }  // namespace quasar::play

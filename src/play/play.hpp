@@ -1,14 +1,14 @@
 // quasar::play — playing a solved game step by step: a person (or a script, or a human
 // policy) answers for the human, the robot follows its strategy.
 //
-// Three layers, none of which prints:
-//  - StrategyModel: what a play needs of a strategy (positions, every enabled robot action
-//    with its value, the human's responses). SolutionModel adapts any engine's
-//    synth::Solution (min-max, cooperative, qualitative); a regret model adds u, b and the
-//    regret value to positions.
-//  - Play / Step: the record of a play (what `--record` writes and `quasar view` shows).
+// Everything here is written once against the strategy contract (synth/strategy.hpp):
+// min-max, cooperative, qualitative, regret and admissible strategies play the same way;
+// a position carries whatever memory the strategy needs. None of it prints:
+//  - robot_options / responses: what a turn offers (every enabled robot action with its
+//    value, the human's responses with the positions they lead to);
+//  - Play / Step: the record of a play (what `--record` writes and `quasar view` shows);
 //  - play_interactive(): the loop, driven by a PlayIo (the CLI renders and reads lines;
-//    tests script it); autoplay(): the same steps with a HumanPolicy instead of a person.
+//    tests script it); autoplay(): the same steps with a Human answering instead of a person.
 #pragma once
 
 #include <cstdint>
@@ -21,21 +21,9 @@
 
 #include "game/explicit_game.hpp"
 #include "play/rollout.hpp"
-#include "synth/regret.hpp"
-#include "synth/solution.hpp"
+#include "synth/strategy.hpp"
 
 namespace quasar::play {
-
-/// Where a play stands: a product state, plus the regret game's utility u (cost so far)
-/// and best alternative b (kInf until one is seen). Non-regret models carry u and b along
-/// but their values do not depend on them.
-struct Position {
-  std::uint32_t game_state = 0;
-  std::uint32_t dfa_state = 0;
-  std::int64_t u = 0;
-  dd::Value b = dd::kInf;
-  bool operator==(const Position&) const = default;
-};
 
 /// A robot action enabled at a position, with the strategy's value of playing it there
 /// (σ(x, a): for min-max cost + worst successor value, cooperative cost + best, regret the
@@ -44,52 +32,23 @@ struct RobotOption {
   std::uint32_t op = 0;  ///< index into task.operators
   std::int64_t cost = 0;
   dd::Value value = dd::kInf;
-  bool optimal = false;  ///< among the strategy's optimal actions
+  bool optimal = false;  ///< among the actions the strategy allows
 };
 
-/// A human response to a robot action: pass (op = game::kNoMove) or a human operator.
-struct HumanOption {
-  std::uint32_t op = game::kNoMove;
-  Position to;
-  dd::Value value = dd::kInf;  ///< value of the position it leads to
-};
-
-class StrategyModel {
- public:
-  virtual ~StrategyModel() = default;
-  virtual const game::ExplicitGame& game() const = 0;
-  virtual synth::Objective objective() const = 0;
-  /// True when positions carry regret data (u, b, regret values).
-  virtual bool regret() const { return false; }
-  virtual Position initial() const = 0;
-  virtual bool accepting(const Position& p) const = 0;
-  /// The strategy's value at p (kInf: losing).
-  virtual dd::Value value(const Position& p) const = 0;
-  /// Every enabled robot action at p, in the game graph's order (empty when accepting).
-  virtual std::vector<RobotOption> robot_options(const Position& p) const = 0;
-  /// The human's responses to robot operator `op` at p, pass first (empty: op not enabled).
-  virtual std::vector<HumanOption> responses(const Position& p, std::uint32_t op) const = 0;
-};
-
-/// Model of a min-max / cooperative / qualitative Solution on the explicit game graph.
-/// Keeps references: game, dfa and solution must outlive it.
-std::unique_ptr<StrategyModel> solution_model(const game::ExplicitGame& game,
-                                              const game::DfaView& dfa,
-                                              const synth::Solution& solution);
-
-/// Model of a regret strategy (finite memory: positions carry u and b): robot options are
-/// valued by the worst regret value of their successors (kInf beyond the budget), the
-/// successor's b is min(b, ba(action)). Keeps references like solution_model.
-std::unique_ptr<StrategyModel> regret_model(const game::ExplicitGame& game,
-                                            const game::DfaView& dfa,
-                                            const synth::RegretSolution& solution);
+/// Every enabled robot action at p, in the game graph's order (empty when accepting).
+std::vector<RobotOption> robot_options(const synth::Strategy& strategy, const Position& p);
+/// The human's responses to robot operator `op` at p, pass first (empty: op not enabled).
+std::vector<HumanOption> responses(const synth::Strategy& strategy, const Position& p,
+                                   std::uint32_t op);
 
 struct Step {
   Position before;
   dd::Value value_before = dd::kInf;
-  std::vector<std::uint32_t> optimal;  ///< the strategy's optimal robot operators at `before`
+  std::vector<std::uint32_t> optimal;  ///< the strategy's allowed robot operators at `before`
   std::uint32_t robot_op = 0;
   dd::Value robot_value = dd::kInf;  ///< σ(before, robot_op)
+  /// Strategy::action_note of robot_op at `before` (regret: its best alternative).
+  std::optional<dd::Value> note;
   std::int64_t cost = 0;
   std::uint32_t human_op = game::kNoMove;
   Position after;
@@ -99,15 +58,20 @@ struct Step {
 
 struct Play {
   synth::Objective objective = synth::Objective::minmax;
-  bool regret = false;
+  bool regret = false;  ///< positions carry the regret memory (u, b)
+  /// Names of the memory words positions show (Strategy::memory_names).
+  std::vector<std::string> memory;
   Position initial;
   dd::Value initial_value = dd::kInf;
   std::vector<Step> steps;
   bool finished = false;  ///< the task was completed (accepting DFA state)
   std::string end;        ///< why the play stopped
+  bool cut_off = false;   ///< stopped at max_steps before the task was completed
+  /// A deterministic play came back to a position (it would repeat forever): stopped there.
+  bool cycled = false;
   std::int64_t total_cost() const { return steps.empty() ? 0 : steps.back().cost_so_far; }
   const Position& current() const { return steps.empty() ? initial : steps.back().after; }
-  /// Regret of the play (regret models only, once finished): u − min(u, b) at the end.
+  /// Regret of the play (regret strategies only, once finished): u − min(u, b) at the end.
   std::optional<dd::Value> play_regret() const;
 };
 
@@ -151,14 +115,40 @@ struct PlayCommand {
 PlayCommand parse_command(std::string_view line, std::size_t n,
                           std::optional<std::size_t> default_index = std::nullopt);
 
-/// Plays from the model's initial position until the task is completed, the person
-/// quits (q or end of input), no winning action is left, or max_steps.
-Play play_interactive(const StrategyModel& model, PlayIo& io, const PlayOptions& options = {});
+/// Plays from the strategy's initial position until the task is completed, the person
+/// quits (q or end of input), the strategy allows nothing, or max_steps.
+Play play_interactive(const synth::Strategy& strategy, PlayIo& io, const PlayOptions& options = {});
 
-/// The same play with a HumanPolicy answering (adversarial: the response of highest value,
-/// cooperative: lowest, pass, random from `seed`); the robot plays its deterministic choice.
-Play autoplay(const StrategyModel& model, HumanPolicy policy, std::uint64_t seed = 0,
-              std::uint32_t max_steps = 1000);
+/// The same play with a Human answering; the robot plays its deterministic choice. A play
+/// against a deterministic human stops at its first repeated position (Play::cycled).
+/// This is the rollout of every objective (`solve --rollout`, `--html`, the façade).
+Play autoplay(const synth::Strategy& strategy, Human& human, std::uint32_t max_steps = 1000);
+/// autoplay against make_human(policy, seed, epsilon).
+Play autoplay(const synth::Strategy& strategy, HumanPolicy policy, std::uint64_t seed = 0,
+              std::uint32_t max_steps = 1000, double epsilon = 0.1);
+
+/// One line per step: state, the strategy's memory and value, robot action, human response,
+/// cost so far; then how the play ended (the text of `solve --rollout`).
+std::string format_rollout(const game::Arena& arena, const game::ExplicitGame& game,
+                           const Play& play);
+
+/// Statistics of N rollouts against one human type (`solve --simulate N`): the mean cost
+/// of the plays that completed the task and the success rate, each with the half-width of
+/// its 95% confidence interval (normal approximation; Wilson for the rate).
+struct SimulationStats {
+  HumanPolicy policy = HumanPolicy::adversarial;
+  std::uint64_t runs = 0;
+  std::uint64_t successes = 0;
+  double success_rate = 0, success_rate_ci95 = 0;  ///< rate ± half-width
+  /// Over the successful plays; nullopt when none succeeded.
+  std::optional<double> mean_cost, mean_cost_ci95;
+  std::uint64_t cut_off = 0;  ///< plays stopped at max_steps or by a cycle
+};
+/// N plays against `policy` (play i seeded by seed + i). A deterministic human against the
+/// deterministic robot gives the same play every time: it is played once and counted N times.
+SimulationStats simulate(const synth::Strategy& strategy, HumanPolicy policy, std::uint64_t runs,
+                         std::uint64_t seed = 0, std::uint32_t max_steps = 1000,
+                         double epsilon = 0.1);
 
 /// Whether a human response matters: it raises the strategy's value above what passing
 /// leads to (min-max: the robot's worst case), and by how much (kInf: the robot then

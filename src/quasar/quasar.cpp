@@ -160,14 +160,17 @@ std::optional<RegretMemory> memory_of(dd::Value u, dd::Value b) {
 
 /// The memory a query runs with: the given one (regret only) or the initial one.
 RegretMemory query_memory(const io::RunResult& r, const std::optional<RegretMemory>& m) {
+  if (r.admissible)
+    throw Error(ErrorKind::usage,
+                "an admissible strategy is queried along a play (its positions carry memory): "
+                "use strategy() or rollout()");
   if (!r.regret && m) throw Error(ErrorKind::usage, "only regret strategies have memory (u, b)");
   return m.value_or(RegretMemory{});
 }
 
-/// Fills a StrategyState from any outcome node (plain or regret).
-template <class Node>
-StrategyState strategy_state(const io::RunResult& r, const Node& n, std::uint32_t game_state,
-                             std::uint32_t dfa_state) {
+/// Fills a StrategyState from an outcome node.
+StrategyState strategy_state(const io::RunResult& r, const play::Outcome::Node& n) {
+  const std::uint32_t game_state = n.position.game_state, dfa_state = n.position.dfa_state;
   StrategyState s;
   s.atoms = strings(io::atoms_json(r.arena, *r.game, game_state));
   s.k = k_of(r, game_state);
@@ -176,12 +179,12 @@ StrategyState strategy_state(const io::RunResult& r, const Node& n, std::uint32_
   s.value = finite(n.value);
   if (n.choice >= 0)
     s.action = play::format_op(r.arena, r.game->graph.choice_op[std::size_t(n.choice)]);
-  for (std::uint32_t op : n.optimal_ops) s.optimal.push_back(play::format_op(r.arena, op));
+  for (std::uint32_t op : n.allowed) s.optimal.push_back(play::format_op(r.arena, op));
+  if (r.regret) s.memory = memory_of(n.position.memory.word[0], n.position.memory.word[1]);
   return s;
 }
 
-template <class Outcome>
-void add_successors(const io::RunResult& r, const Outcome& out,
+void add_successors(const io::RunResult& r, const play::Outcome& out,
                     std::vector<StrategyState>& states) {
   for (const auto& e : out.edges)
     states[e.from].successors.push_back({play::format_op(r.arena, e.human_op), e.to});
@@ -237,11 +240,13 @@ bool Result::winning() const {
 
 std::optional<std::int64_t> Result::value() const {
   const io::RunResult& r = *state_->run;
+  if (r.admissible) return r.admissible->value;
   return finite(r.regret ? r.regret->report().regret : r.solution->initial_value());
 }
 
 std::uint32_t Result::iterations() const {
   const io::RunResult& r = *state_->run;
+  if (r.admissible) return std::uint32_t(r.admissible->iterations_adversarial);
   return r.regret ? r.regret->report().iterations.regret.value_or(0) : r.solution->iterations();
 }
 
@@ -310,39 +315,26 @@ std::uint32_t Result::dfa_step(std::uint32_t from, const std::vector<std::string
 
 std::vector<StrategyState> Result::strategy(std::size_t max_states) const {
   const io::RunResult& r = *state_->run;
+  const auto strategy = io::run_strategy(r);
+  const play::Outcome out = play::strategy_outcome(*strategy, max_states);
   std::vector<StrategyState> states;
-  if (r.regret) {
-    const play::RegretOutcome out =
-        play::regret_outcome(*r.game, r.dfa_view, *r.regret, max_states);
-    for (const auto& n : out.nodes) {
-      states.push_back(strategy_state(r, n, n.state.game_state, n.state.dfa_state));
-      states.back().memory = memory_of(n.state.u, n.state.b);
-    }
-    add_successors(r, out, states);
-    return states;
-  }
-  const play::Outcome out = play::strategy_outcome(*r.game, r.dfa_view, *r.solution, max_states);
-  for (const auto& n : out.nodes)
-    states.push_back(strategy_state(r, n, n.state.game_state, n.state.dfa_state));
+  for (const auto& n : out.nodes) states.push_back(strategy_state(r, n));
   add_successors(r, out, states);
   return states;
 }
 
 std::string Result::strategy_json() const {
   const io::RunResult& r = *state_->run;
-  if (r.regret) {
-    const play::RegretOutcome out = play::regret_outcome(*r.game, r.dfa_view, *r.regret);
-    return io::regret_strategy_json(r.arena, *r.game, out, r.regret->report().budget).dump();
-  }
-  if (!r.winning()) {
+  if (!r.regret && !r.admissible && !r.winning()) {
     const play::CounterStrategy cs = play::counter_strategy(*r.game, r.dfa_view, *r.solution);
     io::ExplainOptions eo;
     eo.conjuncts = false;
     return io::counter_strategy_file_json(*state_->run, cs, io::explain_lost_game(*state_->run, eo))
         .dump();
   }
-  const play::Outcome out = play::strategy_outcome(*r.game, r.dfa_view, *r.solution);
-  return io::strategy_json(r.arena, *r.game, out, r.scenario.objective).dump();
+  const auto strategy = io::run_strategy(r);
+  const play::Outcome out = play::strategy_outcome(*strategy);
+  return io::strategy_json(r.arena, *r.game, out, *strategy).dump();
 }
 
 std::string Result::explanation_json(bool conjuncts) const {
@@ -357,50 +349,27 @@ Rollout Result::rollout(const std::string& policy, std::uint64_t seed,
                         std::uint32_t max_steps) const {
   const io::RunResult& r = *state_->run;
   const play::HumanPolicy p = play::parse_policy(policy);
+  const play::Play ro = play::autoplay(*io::run_strategy(r), p, seed, max_steps);
   Rollout out;
   out.policy = play::to_string(p);
-  auto step_of = [&](std::uint32_t game_state, std::uint32_t dfa_state, dd::Value value,
-                     std::uint32_t robot_op, std::uint32_t human_op) {
+  for (const auto& s : ro.steps) {
     RolloutStep st;
-    st.atoms = strings(io::atoms_json(r.arena, *r.game, game_state));
-    st.k = k_of(r, game_state);
-    st.dfa = dfa_state;
-    st.value = finite(value);
-    st.robot = play::format_op(r.arena, robot_op);
-    st.human = play::format_op(r.arena, human_op);
-    return st;
-  };
-  std::uint32_t last = 0;
-  if (r.regret) {
-    const play::RegretRollout ro =
-        play::regret_rollout(*r.game, r.dfa_view, *r.regret, p, seed, max_steps);
-    for (const auto& s : ro.steps) {
-      RolloutStep st =
-          step_of(s.before.game_state, s.before.dfa_state, s.value_before, s.robot_op, s.human_op);
-      st.memory = memory_of(s.before.u, s.before.b);
-      st.cost = s.after.u - s.before.u;  // u is the robot's cost so far
-      st.cost_so_far = s.after.u;
-      out.steps.push_back(std::move(st));
-    }
-    last = ro.steps.empty() ? ro.initial.game_state : ro.steps.back().after.game_state;
-    out.reached = ro.reached;
-    out.end = ro.end;
-    out.regret = finite(ro.final_regret);
-  } else {
-    const play::Rollout ro = play::rollout(*r.game, r.dfa_view, *r.solution, p, seed, max_steps);
-    for (const auto& s : ro.steps) {
-      RolloutStep st =
-          step_of(s.before.game_state, s.before.dfa_state, s.value_before, s.robot_op, s.human_op);
-      st.cost = s.cost;
-      st.cost_so_far = s.cost_so_far;
-      out.steps.push_back(std::move(st));
-    }
-    last = ro.steps.empty() ? ro.initial.game_state : ro.steps.back().after.game_state;
-    out.reached = ro.reached;
-    out.end = ro.end;
+    st.atoms = strings(io::atoms_json(r.arena, *r.game, s.before.game_state));
+    st.k = k_of(r, s.before.game_state);
+    st.dfa = s.before.dfa_state;
+    st.value = finite(s.value_before);
+    st.robot = play::format_op(r.arena, s.robot_op);
+    st.human = play::format_op(r.arena, s.human_op);
+    if (ro.regret) st.memory = memory_of(s.before.memory.word[0], s.before.memory.word[1]);
+    st.cost = s.cost;
+    st.cost_so_far = s.cost_so_far;
+    out.steps.push_back(std::move(st));
   }
-  out.final_atoms = strings(io::atoms_json(r.arena, *r.game, last));
-  out.total_cost = out.steps.empty() ? 0 : out.steps.back().cost_so_far;
+  out.final_atoms = strings(io::atoms_json(r.arena, *r.game, ro.current().game_state));
+  out.reached = ro.finished;
+  out.end = ro.end;
+  if (ro.regret) out.regret = finite(ro.play_regret().value_or(dd::kInf));
+  out.total_cost = ro.total_cost();
   return out;
 }
 
@@ -408,12 +377,7 @@ std::string Result::rollout_json(const std::string& policy, std::uint64_t seed,
                                  std::uint32_t max_steps) const {
   const io::RunResult& r = *state_->run;
   const play::HumanPolicy p = play::parse_policy(policy);
-  if (r.regret) {
-    const play::RegretRollout ro =
-        play::regret_rollout(*r.game, r.dfa_view, *r.regret, p, seed, max_steps);
-    return io::regret_rollout_json(r.arena, *r.game, ro, p, seed).dump();
-  }
-  const play::Rollout ro = play::rollout(*r.game, r.dfa_view, *r.solution, p, seed, max_steps);
+  const play::Play ro = play::autoplay(*io::run_strategy(r), p, seed, max_steps);
   return io::rollout_json(r.arena, *r.game, ro, p, seed).dump();
 }
 

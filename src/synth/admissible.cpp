@@ -15,8 +15,8 @@ namespace {
 using admissible_detail::BudgetValues;
 using game::TurnGame;
 
-struct PositionHash {
-  std::size_t operator()(const Position& p) const {
+struct AdmissiblePositionHash {
+  std::size_t operator()(const AdmissiblePosition& p) const {
     std::size_t h = p.state;
     h = h * 1000003u ^ std::size_t(p.cost);
     h = h * 1000003u ^ std::size_t(p.promise);
@@ -48,14 +48,14 @@ class Builder {
   }
 
   /// Adds position p (if within the budget) to `succ`.
-  void add(std::vector<std::uint32_t>& succ, Position p) {
+  void add(std::vector<std::uint32_t>& succ, AdmissiblePosition p) {
     if (p.cost > b_) return;
     if (p.lock) p.promise = 0;
     const std::uint32_t i = intern(p);
     if (std::find(succ.begin(), succ.end(), i) == succ.end()) succ.push_back(i);
   }
 
-  std::uint32_t intern(const Position& p) {
+  std::uint32_t intern(const AdmissiblePosition& p) {
     auto [it, fresh] = index_.emplace(p, std::uint32_t(out_.positions.size()));
     if (fresh) {
       out_.positions.push_back(p);
@@ -66,7 +66,7 @@ class Builder {
   }
 
   void expand(std::uint32_t i) {
-    const Position p = out_.positions[i];
+    const AdmissiblePosition p = out_.positions[i];
     const std::uint32_t v = p.state;
     if (g_.target(v) || p.cost > b_) return;
     std::vector<AllowedMove> moves;
@@ -83,7 +83,7 @@ class Builder {
   // cooperatively below every open promise and below this position's adversarial value —
   // or, where every worst-case optimal strategy gets exactly the adversarial value,
   // if it is worst-case optimal (then the strategy is locked to it).
-  std::vector<AllowedMove> robot_moves(const Position& p) {
+  std::vector<AllowedMove> robot_moves(const AdmissiblePosition& p) {
     const std::uint32_t v = p.state;
     const std::int64_t k = p.cost, a = val_.aval(v, k);
     const bool may_lock = !p.lock && val_.exact(v, k) && a < p.promise;
@@ -107,7 +107,7 @@ class Builder {
 
   // Every human move; its successor keeps the open promise unless another human move
   // could finish cooperatively below it (the strategy keeps the promise there instead).
-  std::vector<AllowedMove> human_moves(const Position& p) {
+  std::vector<AllowedMove> human_moves(const AdmissiblePosition& p) {
     const std::uint32_t v = p.state;
     const std::int64_t k = p.cost, a = val_.aval(v, k);
     const bool may_lock = !p.lock && val_.exact(v, k) && a < p.promise;
@@ -147,7 +147,7 @@ class Builder {
   // that keep it forced (quantitative: at the least worst-case cost); where it can only
   // be finished with help, the moves that keep that possible (quantitative: at the least
   // cooperative cost); anywhere else, every move.
-  std::vector<AllowedMove> best_effort_moves(const Position& p) {
+  std::vector<AllowedMove> best_effort_moves(const AdmissiblePosition& p) {
     const std::uint32_t v = p.state;
     const std::int64_t k = p.cost, a = val_.aval(v, k), c = val_.cval(v, k);
     std::vector<AllowedMove> moves;
@@ -172,7 +172,7 @@ class Builder {
   const AdmissibleOptions& o_;
   std::int64_t b_, none_;
   PermissiveStrategy out_;
-  std::unordered_map<Position, std::uint32_t, PositionHash> index_;
+  std::unordered_map<AdmissiblePosition, std::uint32_t, AdmissiblePositionHash> index_;
   std::deque<std::uint32_t> work_;
 };
 

@@ -11,7 +11,7 @@
 // What the permissive strategy promises (tested against brute force in
 // tests/synth/admissible_test.cpp): for every history h of the budget-unrolled game, the
 // robot actions allowed at the positions h can be in (a history can be in several: the
-// memory update is a choice, see Position) are exactly the actions σ(h) of the admissible
+// memory update is a choice, see AdmissiblePosition) are exactly the actions σ(h) of the admissible
 // strategies σ consistent with h (admissible-winning: of the admissible-winning ones).
 // A strategy that only follows allowed actions need not be admissible (it may keep a
 // promise open forever); the union of the admissible strategies' actions is what is exact.
@@ -56,12 +56,12 @@ struct AdmissibleOptions {
 ///   (B + 2 = no open promise);
 /// - lock = true: the strategy has committed to a worst-case optimal play whose every
 ///   outcome is exactly the adversarial value of the position.
-struct Position {
+struct AdmissiblePosition {
   std::uint32_t state = 0;
   std::int64_t cost = 0;
   std::int64_t promise = 0;
   bool lock = false;
-  bool operator==(const Position&) const = default;
+  bool operator==(const AdmissiblePosition&) const = default;
 };
 
 struct AllowedMove {
@@ -75,7 +75,7 @@ struct AllowedMove {
 /// move. Robot positions list their allowed moves; human positions list every edge.
 /// Positions at a target or past the budget have no moves.
 struct PermissiveStrategy {
-  std::vector<Position> positions;
+  std::vector<AdmissiblePosition> positions;
   std::vector<std::vector<AllowedMove>> moves;  ///< per position
   std::uint64_t num_allowed() const;            ///< Σ moves over robot positions
 };

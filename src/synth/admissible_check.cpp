@@ -65,7 +65,7 @@ class LayeredTable {
 };
 
 using Key = std::tuple<std::uint32_t, std::int64_t, std::int64_t, bool>;
-Key key(const Position& p) {
+Key key(const AdmissiblePosition& p) {
   return {p.state, p.cost, p.lock ? 0 : p.promise, p.lock};
 }
 
@@ -127,7 +127,7 @@ class Checker {
       return [](std::uint32_t, std::int64_t) { return true; };
     return [this](std::uint32_t v, std::int64_t k) { return a_.at(v, k) <= b_; };
   }
-  std::string where(const Position& p) const {
+  std::string where(const AdmissiblePosition& p) const {
     return "position (" + g_.names[p.state] + ", cost " + std::to_string(p.cost) + ")";
   }
   /// acVal = aVal at (v, k): no strategy guaranteeing aVal finishes cheaper with help.
@@ -149,7 +149,7 @@ class Checker {
     return g_.edge_weight[e] > b_ - k ? b_ + 1 : k + g_.edge_weight[e];
   }
   /// Edge -> successor positions that the rules give at p.
-  std::map<std::uint32_t, std::set<Key>> moves_of(const Position& p) {
+  std::map<std::uint32_t, std::set<Key>> moves_of(const AdmissiblePosition& p) {
     std::map<std::uint32_t, std::set<Key>> out;
     const std::uint32_t v = p.state;
     const std::int64_t k = p.cost;

@@ -29,6 +29,8 @@ struct PlayArgs {
   std::string script, record, html;
   bool choose_robot = false;
   std::uint32_t max_steps = 1000;
+  std::int64_t budget = 0;
+  std::string reg_factor;
   LimitArgs limits;
 };
 
@@ -143,6 +145,20 @@ class TextIo : public play::PlayIo {
 int run_play(const PlayArgs& a, CLI::App* app) {
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   apply_solver_options(a.solver, *app, sc);
+  // The budget of regret and admissible objectives, as `solve` reads it.
+  if (app->count("--budget") > 0 && app->count("--reg-factor") > 0)
+    throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
+  if (app->count("--budget") > 0) {
+    sc.budget = a.budget;
+    sc.budget_name = "--budget";
+    sc.reg_factor.clear();
+  }
+  if (app->count("--reg-factor") > 0) {
+    if (a.reg_factor.empty())
+      throw Error(ErrorKind::usage, "--reg-factor: empty value (give a decimal >= 1, e.g. 1.25)");
+    sc.reg_factor = a.reg_factor;
+    sc.budget.reset();
+  }
   // Checked before the play: an interactive session must not end in "cannot write".
   check_run_files({{a.record, "--record"}, {a.html, "--html"}}, [&] {
     auto in = scenario_inputs(sc);
@@ -241,6 +257,11 @@ Command register_play(CLI::App& root) {
   app->add_option("--max-steps", args->max_steps,
                   "Stop after this many steps (default 1000); a play cut off there exits 3")
       ->check(integer_range(0, UINT32_MAX));
+  app->add_option("--budget", args->budget,
+                  "Regret and admissible objectives: the budget B (as `solve --budget`)")
+      ->check(integer_range(0, io::kMaxBudget));
+  app->add_option("--reg-factor", args->reg_factor,
+                  "Regret and admissible objectives: B = ceil(F x min budget) (default 1.25)");
   add_limit_options(app, args->limits, true);
   return Command{app, [args, app] { return run_play(*args, app); }};
 }

@@ -119,7 +119,7 @@ int report_admissible_run(const io::RunResult& run, const AdmissibleRunArgs& arg
   if (!args.html.empty() && run.playable()) {
     const auto policy = args.plays.rollout.value_or(play::HumanPolicy::adversarial);
     write_file_atomic(args.html, io::play_html(io::autoplay_json(run, policy, args.plays.seed,
-                                                                     args.plays.max_steps)));
+                                                                 args.plays.max_steps)));
   }
   json j = io::admissible_json(*run.turn_game, r, false);
   j.erase("admissible_by_state");  // product-state names; the counts say it all

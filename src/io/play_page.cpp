@@ -85,6 +85,7 @@ const char* kPlayJs = R"JS(
   var $ = function (id) { return document.getElementById(id); };
   var NS = 'http://www.w3.org/2000/svg';
   function val(v) { return v === null || v === undefined ? '\u221e' : String(v); }
+  var MEMORY = ['u', 'b', 'cost', 'promise', 'lock'];
   function el(tag, attrs, parent, text) {
     var e = document.createElementNS(NS, tag);
     for (var k in attrs) e.setAttribute(k, attrs[k]);
@@ -278,11 +279,17 @@ const char* kStrategyJs = R"JS(
   var data = JSON.parse(document.getElementById('strategy-data').textContent);
   var tb = document.querySelector('#states tbody');
   function val(v) { return v === null || v === undefined ? '\u221e' : String(v); }
+  var MEMORY = ['u', 'b', 'cost', 'promise', 'lock'];
   data.states.forEach(function (s) {
     var vars = Object.keys(s.vars).map(function (k) { return k + '=' + s.vars[k]; }).join(' ');
     var succ = s.successors.map(function (e) { return e.human + ' \u2192 ' + e.to; }).join('; ');
-    var cells = [String(s.id), vars + (s.k !== undefined ? ' k=' + s.k : ''), String(s.dfa),
-                 s.accepting ? 'yes' : '', val(s.value), s.action ? s.action.name + '(' + s.action.args.join(',') + ')' : '',
+    // A strategy with memory (regret: u, b; admissible: cost, promise, lock) shows it; a
+    // regret strategy's value is its regret, its action's note the best alternative.
+    var mem = MEMORY.filter(function (k) { return k in s; }).map(function (k) { return k + '=' + val(s[k]); }).join(' ');
+    var act = s.action ? s.action.name + '(' + s.action.args.join(',') + ')' : '';
+    if (act && 'best_alternative' in s) act += ' (best alternative ' + val(s.best_alternative) + ')';
+    var cells = [String(s.id), vars + (s.k !== undefined ? ' k=' + s.k : ''), String(s.dfa), mem,
+                 s.accepting ? 'yes' : '', val('value' in s ? s.value : s.regret), act,
                  s.optimal.join(', '), succ];
     var tr = document.createElement('tr');
     cells.forEach(function (t) { var td = document.createElement('td'); td.textContent = t; tr.appendChild(td); });
@@ -361,6 +368,28 @@ std::string play_html(const nlohmann::json& play) {
   return h;
 }
 
+namespace {
+/// The memory keys a strategy file's states may carry (strategy_writer.hpp).
+constexpr const char* kMemoryKeys[] = {"u", "b", "cost", "promise", "lock"};
+
+/// "initial value <b>4</b>" (regret: "regret <b>7</b>"), with the budget when there is one.
+std::string headline_value(const nlohmann::json& strategy) {
+  const bool regret = !strategy.contains("initial_value") && strategy.contains("regret");
+  const char* key = regret ? "regret" : "initial_value";
+  std::string h =
+      std::string(regret ? "regret" : "initial value") + " <b>" +
+      (strategy.contains(key) && !strategy[key].is_null() ? html_escape(strategy[key].dump())
+                                                          : std::string("&infin;")) +
+      "</b>";
+  if (strategy.contains("budget"))
+    h += " (budget " +
+         (strategy["budget"].is_null() ? std::string("&infin;")
+                                       : html_escape(strategy["budget"].dump())) +
+         ")";
+  return h;
+}
+}  // namespace
+
 std::string strategy_json_dot(const nlohmann::json& strategy) {
   // Every text from the file goes through dot_string (a name ending in '\\' must not end
   // the literal); node ids must be state numbers, never text spliced into the DOT.
@@ -380,13 +409,25 @@ std::string strategy_json_dot(const nlohmann::json& strategy) {
     std::string label;
     if (s.contains("vars") && s["vars"].is_object())
       for (auto it = s["vars"].begin(); it != s["vars"].end(); ++it) label += text(*it) + " ";
-    label += "\ndfa " + text(s.value("dfa", nlohmann::json())) + ", value " +
-             (s.value("value", nlohmann::json()).is_null() ? std::string("inf") : text(s["value"]));
+    label += "\ndfa " + text(s.value("dfa", nlohmann::json()));
+    // The memory a strategy carries (regret: u, b; admissible: cost, promise, lock).
+    for (const char* m : kMemoryKeys)
+      if (s.contains(m))
+        label += std::string(", ") + m + " " + (s[m].is_null() ? "inf" : text(s[m]));
+    // A regret strategy's value is its regret.
+    const char* key = s.contains("value") || !s.contains("regret") ? "value" : "regret";
+    label += std::string(", ") + key + " " +
+             (s.value(key, nlohmann::json()).is_null() ? std::string("inf") : text(s[key]));
     if (s.contains("action") && s["action"].is_object()) {
       std::string args;
       if (s["action"].contains("args") && s["action"]["args"].is_array())
         for (const auto& x : s["action"]["args"]) args += (args.empty() ? "" : ",") + text(x);
       label += "\n" + text(s["action"].value("name", nlohmann::json())) + "(" + args + ")";
+      if (s.contains("best_alternative"))
+        label +=
+            " (ba " +
+            (s["best_alternative"].is_null() ? std::string("inf") : text(s["best_alternative"])) +
+            ")";
     }
     d += "  " + node(s["id"]) + " [label=" + dot_string(label) +
          (s.value("accepting", false) ? ", peripheries=2" : "") + "];\n";
@@ -408,19 +449,19 @@ std::string strategy_html(const nlohmann::json& strategy, const std::string& svg
        "#ddd;padding:2px 6px;text-align:left;vertical-align:top}#graph svg{max-width:100%;"
        "height:auto}</style></head>\n<body>\n<h1>quasar strategy</h1>\n";
   h += "<div class=\"sub\">objective <b>" +
-       html_escape(strategy.value("objective", std::string())) + "</b>, initial value <b>" +
-       (strategy.contains("initial_value") && !strategy["initial_value"].is_null()
-            ? strategy["initial_value"].dump()
-            : std::string("&infin;")) +
-       "</b>, tie-break: " + html_escape(strategy.value("tie_break", std::string("-"))) +
+       html_escape(strategy.value("objective", std::string())) + "</b>, " +
+       headline_value(strategy) +
+       ", tie-break: " + html_escape(strategy.value("tie_break", std::string("-"))) +
        (strategy.value("truncated", false) ? " (outcome truncated)" : "") + "</div>\n";
   if (!note.empty()) h += "<p>" + html_escape(note) + "</p>\n";
   if (!svg.empty()) h += "<div id=\"graph\">" + sanitize_svg(svg) + "</div>\n";
   h += "<p><input id=\"search\" type=\"search\" placeholder=\"search states (words: on(b0 l3 "
        "transit …)\" size=\"50\"> <span id=\"count\"></span> states</p>\n";
-  h += "<table id=\"states\"><thead><tr><th>id</th><th>state</th><th>DFA</th><th>accepting</"
-       "th><th>value</th><th>action</th><th>optimal</th><th>human &rarr; next</th></tr></"
-       "thead><tbody></tbody></table>\n";
+  h +=
+      "<table "
+      "id=\"states\"><thead><tr><th>id</th><th>state</th><th>DFA</th><th>memory</th><th>accepting</"
+      "th><th>value</th><th>action</th><th>optimal</th><th>human &rarr; next</th></tr></"
+      "thead><tbody></tbody></table>\n";
   h += "<script type=\"application/json\" id=\"strategy-data\">" + embed(strategy) +
        "</script>\n<script>";
   h += kStrategyJs;

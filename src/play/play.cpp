@@ -79,6 +79,11 @@ bool over(const synth::Strategy& strategy, Play& p, std::span<const RobotOption>
   if (strategy.accepting(p.current())) {
     p.finished = true;
     p.end = "task completed";
+    const auto budget = strategy.budget();
+    if (budget && *budget != dd::kInf && p.total_cost() > *budget) {
+      p.over_budget = true;
+      p.end += " past the budget " + std::to_string(*budget) + " (a loss)";
+    }
     return true;
   }
   if (p.steps.size() >= max_steps) {
@@ -297,7 +302,7 @@ SimulationStats simulate(const synth::Strategy& strategy, HumanPolicy policy, st
     const Play p = autoplay(strategy, *human, max_steps);
     const std::uint64_t times = once ? runs : 1;
     if (p.cut_off || p.cycled) st.cut_off += times;
-    if (!p.finished) continue;
+    if (!p.finished || p.over_budget) continue;
     st.successes += times;
     const double c = double(p.total_cost());
     sum += c * double(times);

@@ -67,6 +67,8 @@ struct Play {
   bool finished = false;  ///< the task was completed (accepting DFA state)
   std::string end;        ///< why the play stopped
   bool cut_off = false;   ///< stopped at max_steps before the task was completed
+  /// Finished, but costing more than the strategy's budget: a loss (admissible objectives).
+  bool over_budget = false;
   /// A deterministic play came back to a position (it would repeat forever): stopped there.
   bool cycled = false;
   std::int64_t total_cost() const { return steps.empty() ? 0 : steps.back().cost_so_far; }
@@ -133,7 +135,8 @@ std::string format_rollout(const game::Arena& arena, const game::ExplicitGame& g
                            const Play& play);
 
 /// Statistics of N rollouts against one human type (`solve --simulate N`): the mean cost
-/// of the plays that completed the task and the success rate, each with the half-width of
+/// of the plays that completed the task (within the strategy's budget, if it has one: a
+/// play past it is a loss) and the success rate, each with the half-width of
 /// its 95% confidence interval (normal approximation; Wilson for the rate).
 struct SimulationStats {
   HumanPolicy policy = HumanPolicy::adversarial;

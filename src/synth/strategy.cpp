@@ -166,8 +166,8 @@ class RegretStrategy final : public GraphStrategy {
   Memory next_memory(const Position& p, std::uint32_t c, std::uint32_t) const override {
     // ba belongs to the robot's action: every response shares the new b (§9.10).
     const auto& gr = game_.graph;
-    const dd::Value ba = sol_.best_alternative(vals(p.game_state), p.dfa_state, u(p),
-                                               gr.choice_op[c]);
+    const dd::Value ba =
+        sol_.best_alternative(vals(p.game_state), p.dfa_state, u(p), gr.choice_op[c]);
     Memory m;
     m.word[0] = u(p) + gr.choice_cost[c];
     m.word[1] = std::min(b(p), ba);
@@ -210,7 +210,8 @@ class AdmissibleStrategy final : public GraphStrategy {
   std::vector<std::string> memory_names() const override { return {"cost", "promise", "lock"}; }
   bool permissive() const override { return true; }
   Position initial() const override {
-    return {game_.graph.initial, dfa_.initial, memory_of(result_.strategy.positions.empty() ? -1 : 0)};
+    return {game_.graph.initial, dfa_.initial,
+            memory_of(result_.strategy.positions.empty() ? -1 : 0)};
   }
   /// The adversarial value still to pay, when the play can be forced within the budget.
   dd::Value value(const Position& p) const override {
@@ -263,7 +264,8 @@ class AdmissibleStrategy final : public GraphStrategy {
     // Several responses: the move went to the human state of the turn game, whose edges
     // are the responses in order.
     const std::uint32_t h = result_.strategy.positions[std::size_t(next)].state;
-    return memory_of(first_successor(std::uint32_t(next), turn_.edge_begin[h] + (r - gr.resp_begin[c])));
+    return memory_of(
+        first_successor(std::uint32_t(next), turn_.edge_begin[h] + (r - gr.resp_begin[c])));
   }
 
  private:
@@ -282,7 +284,7 @@ class AdmissibleStrategy final : public GraphStrategy {
     }
     const AdmissiblePosition& q = result_.strategy.positions[std::size_t(i)];
     m.word[0] = q.cost;
-    m.word[1] = q.promise > result_.budget ? dd::kInf : q.promise;
+    m.word[1] = q.lock || q.promise > result_.budget ? dd::kInf : q.promise;  // locked: none
     m.word[2] = q.lock ? 1 : 0;
     return m;
   }

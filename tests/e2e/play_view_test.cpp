@@ -68,16 +68,16 @@ Answers answers(const std::string& scenario, quasar::play::HumanPolicy policy,
   auto sc = quasar::io::load_scenario(scenario);
   if (regret) sc.objective = quasar::synth::Objective::regret;
   auto r = quasar::io::run_pipeline(sc, ro);
-  auto model = quasar::io::play_model(*r);
+  auto model = quasar::io::run_strategy(*r);
   const auto p = quasar::play::autoplay(*model, policy);
   Answers a;
   a.total = p.total_cost();
   a.regret = p.play_regret();
   for (const auto& s : p.steps) {
-    const auto resp = model->responses(s.before, s.robot_op);
+    const auto resp = model->successors(s.before, s.robot_op);
     if (a.first_count == 0) a.first_count = resp.size();
     for (std::size_t i = 0; i < resp.size(); ++i)
-      if (resp[i].op == s.human_op) a.lines.push_back(std::to_string(i + 1));
+      if (resp[i].human_op == s.human_op) a.lines.push_back(std::to_string(i + 1));
   }
   return a;
 }

@@ -110,7 +110,7 @@ TEST(PlayCommand, NumbersAreOneBasedAndExactlyInRange) {
 TEST(Play, AdversarialPersonPaysTheMinBudget) {
   // §8.1 test_adversarial_game 2: F(p01 & XF(p17)), min budget 9.
   auto r = solve("tests/games/minmax-2.json");
-  auto model = quasar::play::solution_model(*r->game, r->dfa_view, *r->solution);
+  auto model = quasar::synth::solution_strategy(*r->game, r->dfa_view, *r->solution);
   ScriptIo io;
   io.fallback = worst;
   const Play p = quasar::play::play_interactive(*model, io);
@@ -134,7 +134,7 @@ TEST(Play, AdversarialPersonPaysTheMinBudget) {
 
 TEST(Play, BadInputAsksAgainAndUndoTakesBackOneStep) {
   auto r = solve("tests/games/minmax-2.json");
-  auto model = quasar::play::solution_model(*r->game, r->dfa_view, *r->solution);
+  auto model = quasar::synth::solution_strategy(*r->game, r->dfa_view, *r->solution);
   ScriptIo io;
   // First human turn: bad inputs (0, n+1 where the pass + moves are listed, text), help,
   // "show all", then pass; second turn: pass, then undo twice (back to the first step's
@@ -151,7 +151,7 @@ TEST(Play, BadInputAsksAgainAndUndoTakesBackOneStep) {
   EXPECT_EQ(io.shown_all, 1u);
   // The first human turn offers the pass plus the moves; one more than that is bad input.
   auto r2 = solve("tests/games/minmax-2.json");
-  auto model2 = quasar::play::solution_model(*r2->game, r2->dfa_view, *r2->solution);
+  auto model2 = quasar::synth::solution_strategy(*r2->game, r2->dfa_view, *r2->solution);
   ScriptIo probe;
   probe.script = {"q"};
   const Play q = quasar::play::play_interactive(*model2, probe);
@@ -159,7 +159,7 @@ TEST(Play, BadInputAsksAgainAndUndoTakesBackOneStep) {
   EXPECT_TRUE(q.steps.empty());
   const std::size_t n = probe.last_responses.size();
   ASSERT_GE(n, 1u);
-  EXPECT_EQ(probe.last_responses.front().op, quasar::game::kNoMove);  // pass first
+  EXPECT_EQ(probe.last_responses.front().human_op, quasar::game::kNoMove);  // pass first
   ScriptIo off;
   off.script = {std::to_string(n + 1), std::to_string(n), "q"};
   const Play o = quasar::play::play_interactive(*model2, off);
@@ -169,7 +169,7 @@ TEST(Play, BadInputAsksAgainAndUndoTakesBackOneStep) {
 
 TEST(Play, EndOfInputQuits) {
   auto r = solve("tests/games/minmax-4.json");
-  auto model = quasar::play::solution_model(*r->game, r->dfa_view, *r->solution);
+  auto model = quasar::synth::solution_strategy(*r->game, r->dfa_view, *r->solution);
   ScriptIo io;
   io.script = {"1"};
   const Play p = quasar::play::play_interactive(*model, io);
@@ -180,7 +180,7 @@ TEST(Play, EndOfInputQuits) {
 
 TEST(Play, CooperativePersonRealisesTheCooperativeValue) {
   auto r = solve("tests/games/coop-3.json");  // cooperative value 10
-  auto model = quasar::play::solution_model(*r->game, r->dfa_view, *r->solution);
+  auto model = quasar::synth::solution_strategy(*r->game, r->dfa_view, *r->solution);
   EXPECT_EQ(model->objective(), quasar::synth::Objective::coop);
   ScriptIo io;
   io.fallback = best;
@@ -191,7 +191,7 @@ TEST(Play, CooperativePersonRealisesTheCooperativeValue) {
 
 TEST(Play, ChooseRobotListsEveryActionAndUndoReturnsToTheRobot) {
   auto r = solve("tests/games/minmax-4.json");  // F(p01 | p11), min budget 4
-  auto model = quasar::play::solution_model(*r->game, r->dfa_view, *r->solution);
+  auto model = quasar::synth::solution_strategy(*r->game, r->dfa_view, *r->solution);
   ScriptIo io;
   quasar::play::PlayOptions po;
   po.choose_robot = true;
@@ -205,7 +205,7 @@ TEST(Play, ChooseRobotListsEveryActionAndUndoReturnsToTheRobot) {
   EXPECT_EQ(io.count(PlayIo::Notice::undone), 1u);
   // At the initial state every enabled robot action is listed with its value; the optimal
   // ones have the min budget as value, the others more.
-  const auto opts = model->robot_options(model->initial());
+  const auto opts = quasar::play::robot_options(*model, model->initial());
   ASSERT_GT(opts.size(), 1u);
   for (const auto& o : opts) {
     if (o.optimal)
@@ -221,7 +221,7 @@ TEST(Play, RegretTestProblemsMinBudget) {
                          std::pair{"tests/regret/min-budget-f3.json", 12},
                          std::pair{"tests/regret/issue3-p00.json", 1}}) {
     auto r = solve(file);
-    auto model = quasar::play::solution_model(*r->game, r->dfa_view, *r->solution);
+    auto model = quasar::synth::solution_strategy(*r->game, r->dfa_view, *r->solution);
     ScriptIo io;
     io.fallback = worst;
     const Play p = quasar::play::play_interactive(*model, io);
@@ -236,7 +236,7 @@ TEST(Play, RegretTestProblemsMinBudget) {
 
 TEST(PlayRecord, JsonRoundTripAndPage) {
   auto r = solve("tests/games/minmax-2.json");
-  auto model = quasar::play::solution_model(*r->game, r->dfa_view, *r->solution);
+  auto model = quasar::synth::solution_strategy(*r->game, r->dfa_view, *r->solution);
   const Play p = quasar::play::autoplay(*model, quasar::play::HumanPolicy::adversarial);
   quasar::io::PlayMeta meta{"t", r->scenario.task, {{"b0", "A"}}};
   const auto j = quasar::io::play_json(r->arena, *r->game, p, meta);
@@ -306,8 +306,8 @@ TEST(RegretPlay, AdversarialPersonMeetsTheRegretValue) {
                               std::pair{"tests/regret/issue3.json", 1}}) {
     auto r = solve_regret(file);
     ASSERT_TRUE(r->regret) << file;
-    auto model = quasar::io::play_model(*r);
-    EXPECT_TRUE(model->regret());
+    auto model = quasar::io::run_strategy(*r);
+    EXPECT_EQ(model->memory_names(), (std::vector<std::string>{"u", "b"}));
     EXPECT_EQ(model->objective(), quasar::synth::Objective::regret);
     ScriptIo io;
     io.fallback = worst;  // the response of highest regret value
@@ -318,8 +318,8 @@ TEST(RegretPlay, AdversarialPersonMeetsTheRegretValue) {
     EXPECT_EQ(*p.play_regret(), regret) << file;
     // u is the cost so far, b only decreases, the regret value never rises, within budget.
     for (const auto& s : p.steps) {
-      EXPECT_EQ(s.after.u, s.cost_so_far);
-      EXPECT_LE(s.after.b, s.before.b);
+      EXPECT_EQ(s.after.memory.word[0], s.cost_so_far);
+      EXPECT_LE(s.after.memory.word[1], s.before.memory.word[1]);
       EXPECT_LE(s.value_after, s.value_before);
       EXPECT_EQ(s.robot_value, s.value_before);
     }
@@ -338,15 +338,15 @@ TEST(RegretPlay, AdversarialPersonMeetsTheRegretValue) {
 
 TEST(RegretPlay, OverBudgetActionsAreListedAsLosing) {
   auto r = solve_regret("tests/regret/issue3.json");  // min budget 4, B = 5
-  auto model = quasar::io::play_model(*r);
+  auto model = quasar::io::run_strategy(*r);
   const auto b = r->regret->report().budget;
   ASSERT_EQ(b, 5);
   // Walk the adversarial play; wherever an action would pass B, its value is inf.
   const Play p = quasar::play::autoplay(*model, quasar::play::HumanPolicy::adversarial);
   bool saw = false;
   for (const auto& s : p.steps)
-    for (const auto& o : model->robot_options(s.before))
-      if (s.before.u + o.cost > b) {
+    for (const auto& o : quasar::play::robot_options(*model, s.before))
+      if (s.before.memory.word[0] + o.cost > b) {
         saw = true;
         EXPECT_EQ(o.value, quasar::dd::kInf);
         EXPECT_FALSE(o.optimal);

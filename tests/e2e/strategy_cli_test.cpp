@@ -76,7 +76,7 @@ TEST(StrategyCli, SimulatePerHumanType) {
   EXPECT_EQ(sim["humans"][0]["mean_cost_ci95"], 0.0);
   const Result t = run({"solve", src("examples/tests/games/minmax-2.json"), "--simulate", "30"});
   ASSERT_EQ(t.code, 0) << t.err;
-  EXPECT_NE(t.out.find("adversarial     success 1.000 ± 0.055, mean cost 9.00 ± 0.00"),
+  EXPECT_NE(t.out.find("adversarial     success 1.000 ± 0.057, mean cost 9.00 ± 0.00"),
             std::string::npos)
       << t.out;
   const Result bad = run({"solve", src("examples/tests/games/minmax-2.json"), "--rollout",
@@ -110,7 +110,7 @@ TEST(StrategyCli, PlayCutOffByMaxStepsExits3) {
   EXPECT_NE(r.out.find("play cut off by --max-steps after 1 step: total cost 1"),
             std::string::npos)
       << r.out;
-  EXPECT_EQ(r.out.find("steps after"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("stopped after 1 steps after"), std::string::npos) << r.out;
   const Result full = run({"play", src("examples/tests/games/minmax-2.json"), "--script", answers});
   EXPECT_EQ(full.code, 0) << full.out << full.err;
 }

@@ -189,7 +189,9 @@ PYBIND11_MODULE(_quasar, m) {
       .def("strategy_json", &R::strategy_json, nogil)
       .def("explanation_json", &R::explanation_json, py::arg("conjuncts"), nogil)
       .def("rollout_json", &R::rollout_json, py::arg("policy"), py::arg("seed"),
-           py::arg("max_steps"), nogil)
+           py::arg("max_steps"), py::arg("epsilon") = 0.1, nogil)
+      .def("simulation_json", &R::simulation_json, py::arg("runs"), py::arg("seed"),
+           py::arg("max_steps"), py::arg("epsilon") = 0.1, nogil)
       .def("play_json", &R::play_json, py::arg("policy"), py::arg("seed"), py::arg("max_steps"),
            nogil)
       .def("play_html", &R::play_html, py::arg("policy"), py::arg("seed"), py::arg("max_steps"),

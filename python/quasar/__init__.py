@@ -58,6 +58,12 @@ def _integer(name, value, lo=0, hi=2**64 - 1):
     return v
 
 
+def _epsilon(epsilon):
+    if isinstance(epsilon, bool) or not isinstance(epsilon, (int, float)) or not 0 <= epsilon <= 1:
+        raise ValueError(f"epsilon must be a number in [0, 1], not {epsilon!r}")
+    return float(epsilon)
+
+
 def _play_args(policy, seed, max_steps):
     return str(policy), _integer("seed", seed), _integer("max_steps", max_steps, 0, 2**32 - 1)
 
@@ -97,10 +103,11 @@ def solve(scenario=None, *, domain=None, problem=None, task=None, aliases=None,
 
     Keyword arguments override the scenario file's settings, as the flags of
     `quasar solve` do: aliases={"p01": "on(b0,l1)"}, facts=["top(l2)"], set={"weight": 3},
-    objective="minmax"|"coop"|"qual"|"regret", engine="explicit"|"symbolic",
+    objective="minmax"|"coop"|"qual"|"regret"|"admissible"|"admissible-winning"|"best-effort",
+    engine="explicit"|"symbolic",
     tr="monolithic"|"partitioned", algorithm="vi"|"dijkstra"|"cost-layered"|"fast",
     product="full"|"reachable", timeout=seconds, node_limit=nodes, verify=True;
-    regret: budget=B or reg_factor="1.25", count_graphs=True.
+    regret and admissible objectives: budget=B or reg_factor="1.25", count_graphs=True.
     Returns a Result; raises quasar.Error subclasses.
     """
     return Result(_quasar.solve(*_build(**locals())))
@@ -216,10 +223,20 @@ class Result:
             self.__dict__["_explanation"] = _json.loads(text) if text else None
         return self.__dict__["_explanation"]
 
-    def rollout(self, policy="adversarial", seed=0, max_steps=1000):
-        """A play of the strategy against a human policy (one of POLICIES), as a dict in
-        the "quasar-rollout/1" format."""
-        return _json.loads(self._core.rollout_json(*_play_args(policy, seed, max_steps)))
+    def rollout(self, policy="adversarial", seed=0, max_steps=1000, epsilon=0.1):
+        """A play of the strategy against a human policy (one of POLICIES, or
+        "epsilon-greedy": cooperative, but a random response with probability epsilon), as
+        a dict in the "quasar-rollout/1" format."""
+        return _json.loads(self._core.rollout_json(*_play_args(policy, seed, max_steps),
+                                                   _epsilon(epsilon)))
+
+    def simulate(self, runs, seed=0, max_steps=1000, epsilon=0.1):
+        """`quasar solve --simulate RUNS` as a dict ("quasar-simulation/1"): per human type
+        (adversarial, cooperative, random, epsilon-greedy) the success rate and the mean
+        cost with their 95% confidence half-widths."""
+        return _json.loads(self._core.simulation_json(
+            _integer("runs", runs, 1, 2**63 - 1), *_play_args("", seed, max_steps)[1:],
+            _epsilon(epsilon)))
 
     def rollouts(self, policies=POLICIES, seed=0, max_steps=1000):
         """{policy: rollout} for several human policies."""

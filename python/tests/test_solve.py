@@ -319,3 +319,29 @@ def test_sweep_equals_the_cli_and_independent_solves():
         example("tests/games/minmax-2.json"), objective="regret", budget=9).value}
     with pytest.raises(TypeError, match="sweep"):
         quasar.sweep(example("tests/games/minmax-2.json"), no_such_option=1)
+
+
+def test_admissible_objectives_through_the_strategy_contract():
+    # simple_problem: min budget 12, B = ceil(1.25 x 12) = 15 (issue 23).
+    r = quasar.solve(example("iros23/simple_problem.json"), objective="admissible-winning")
+    assert (r.objective, r.value, r.coop_value, r.budget) == ("admissible-winning", 12, 12, 15)
+    assert r.format == "quasar-admissible-result/1"
+    assert set(r.as_dict()) <= set(cli_json("solve", example("iros23/simple_problem.json"),
+                                            "--objective", "admissible-winning")) | {"warnings"}
+    strategy = r.strategy.json()
+    assert strategy["format"] == "quasar-strategy/1" and strategy["permissive"] is True
+    assert strategy["states"][0]["cost"] == 0 and strategy["states"][0]["lock"] == 0
+    for policy in quasar.POLICIES + ("epsilon-greedy",):
+        play = r.rollout(policy, seed=2, epsilon=0.5)
+        assert play["reached"] and play["total_cost"] <= 15, policy
+        assert all("promise" in st for st in play["steps"])
+    sim = r.simulate(40, seed=1)
+    assert sim["format"] == "quasar-simulation/1"
+    assert [h["successes"] for h in sim["humans"]] == [40, 40, 40, 40]
+    assert sim["humans"][0]["mean_cost"] == 12.0
+    with pytest.raises(ValueError):
+        r.rollout("epsilon-greedy", epsilon=1.5)
+    with pytest.raises(quasar.UsageError):
+        r.strategy.actions(strategy["states"][0]["atoms"])  # positions carry memory
+    be = quasar.solve(example("iros23/simple_problem.json"), objective="best-effort", budget=13)
+    assert be.rollout("adversarial")["reached"]

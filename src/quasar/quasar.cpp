@@ -345,11 +345,11 @@ std::string Result::explanation_json(bool conjuncts) const {
   return io::explanation_json(r, io::explain_lost_game(r, eo)).dump();
 }
 
-Rollout Result::rollout(const std::string& policy, std::uint64_t seed,
-                        std::uint32_t max_steps) const {
+Rollout Result::rollout(const std::string& policy, std::uint64_t seed, std::uint32_t max_steps,
+                        double epsilon) const {
   const io::RunResult& r = *state_->run;
   const play::HumanPolicy p = play::parse_policy(policy);
-  const play::Play ro = play::autoplay(*io::run_strategy(r), p, seed, max_steps);
+  const play::Play ro = play::autoplay(*io::run_strategy(r), p, seed, max_steps, epsilon);
   Rollout out;
   out.policy = play::to_string(p);
   for (const auto& s : ro.steps) {
@@ -374,11 +374,23 @@ Rollout Result::rollout(const std::string& policy, std::uint64_t seed,
 }
 
 std::string Result::rollout_json(const std::string& policy, std::uint64_t seed,
-                                 std::uint32_t max_steps) const {
+                                 std::uint32_t max_steps, double epsilon) const {
   const io::RunResult& r = *state_->run;
   const play::HumanPolicy p = play::parse_policy(policy);
-  const play::Play ro = play::autoplay(*io::run_strategy(r), p, seed, max_steps);
+  const play::Play ro = play::autoplay(*io::run_strategy(r), p, seed, max_steps, epsilon);
   return io::rollout_json(r.arena, *r.game, ro, p, seed).dump();
+}
+
+std::string Result::simulation_json(std::uint64_t runs, std::uint64_t seed, std::uint32_t max_steps,
+                                    double epsilon) const {
+  const io::RunResult& r = *state_->run;
+  if (runs == 0) throw Error(ErrorKind::usage, "simulate: runs must be at least 1");
+  const auto strategy = io::run_strategy(r);
+  std::vector<play::SimulationStats> stats;
+  for (const auto h : {play::HumanPolicy::adversarial, play::HumanPolicy::cooperative,
+                       play::HumanPolicy::random, play::HumanPolicy::epsilon_greedy})
+    stats.push_back(play::simulate(*strategy, h, runs, seed, max_steps, epsilon));
+  return io::simulation_json(stats, seed, epsilon).dump();
 }
 
 std::string Result::play_json(const std::string& policy, std::uint64_t seed,

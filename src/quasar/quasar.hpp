@@ -57,9 +57,11 @@ struct Problem {
 
 /// How to solve it; empty strings keep the scenario's setting (else the CLI's default).
 struct SolveOptions {
-  std::string objective;  ///< "minmax" | "coop" | "qual" | "regret" (as `solve --objective`)
-  std::string engine;     ///< "explicit" | "symbolic"
-  std::string tr;         ///< "monolithic" | "partitioned" (symbolic)
+  /// "minmax" | "coop" | "qual" | "regret" | "admissible" | "admissible-winning" |
+  /// "best-effort" (as `solve --objective`)
+  std::string objective;
+  std::string engine;  ///< "explicit" | "symbolic"
+  std::string tr;      ///< "monolithic" | "partitioned" (symbolic)
   /// explicit "vi" | "dijkstra" (regret: "vi" | "fast"); symbolic "vi" | "cost-layered"
   std::string algorithm;
   std::string product;       ///< "full" | "reachable"
@@ -67,12 +69,13 @@ struct SolveOptions {
   /// 0 = none; else a finite number of seconds > 0 (above 1e9: no practical limit), NaN,
   /// infinity and negatives are Error(usage); Error(time_limit) when it passes.
   double timeout_s = 0;
-  std::uint64_t node_limit = 0;        ///< decision-diagram nodes (symbolic); 0 = none
-  bool verify = false;                 ///< re-check the strategy with the independent checker
-  std::optional<std::int64_t> budget;  ///< regret: the budget B (>= the min budget)
-  std::string reg_factor;              ///< regret: B = ceil(F x min budget); "" = 1.25
-  bool count_graphs = false;           ///< regret, fast algorithm: also count G^u / G^br
-  Progress* progress = nullptr;        ///< phase / step reports (common/limits.hpp); not owned
+  std::uint64_t node_limit = 0;  ///< decision-diagram nodes (symbolic); 0 = none
+  bool verify = false;           ///< re-check the strategy with the independent checker
+  /// regret: the budget B (>= the min budget); admissible objectives: any B >= 0
+  std::optional<std::int64_t> budget;
+  std::string reg_factor;        ///< regret, admissible: B = ceil(F x min budget); "" = 1.25
+  bool count_graphs = false;     ///< regret, fast algorithm: also count G^u / G^br
+  Progress* progress = nullptr;  ///< phase / step reports (common/limits.hpp); not owned
 };
 
 /// The memory of a regret strategy: the robot's cost so far u and the best alternative so
@@ -172,12 +175,19 @@ class Result {
   /// as JSON text, or "" when the robot wins. conjuncts: also re-solve the task without
   /// each top-level conjunct (else "blockable_conjuncts" is null).
   std::string explanation_json(bool conjuncts = true) const;
-  /// A play against a human policy: "adversarial" | "cooperative" | "pass" | "random".
+  /// A play against a human policy: "adversarial" | "cooperative" | "pass" | "random" |
+  /// "epsilon-greedy" (cooperative, but a random response with probability epsilon).
+  /// Every objective, admissible ones included (their positions carry memory).
   Rollout rollout(const std::string& policy = "adversarial", std::uint64_t seed = 0,
-                  std::uint32_t max_steps = 1000) const;
+                  std::uint32_t max_steps = 1000, double epsilon = 0.1) const;
   /// The same play as JSON text ("quasar-rollout/1"; regret: "quasar-regret-rollout/1").
   std::string rollout_json(const std::string& policy = "adversarial", std::uint64_t seed = 0,
-                           std::uint32_t max_steps = 1000) const;
+                           std::uint32_t max_steps = 1000, double epsilon = 0.1) const;
+  /// `solve --simulate N` as JSON text ("quasar-simulation/1"): N rollouts per human type
+  /// (adversarial, cooperative, random, epsilon-greedy), success rate and mean cost with
+  /// their 95% confidence half-widths.
+  std::string simulation_json(std::uint64_t runs, std::uint64_t seed = 0,
+                              std::uint32_t max_steps = 1000, double epsilon = 0.1) const;
   /// The same play in the format `quasar play --record` writes and `quasar view` reads
   /// ("quasar-play/1", docs/formats.md), as JSON text. Throws Error(usage) when there is no
   /// winning strategy.

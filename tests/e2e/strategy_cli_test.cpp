@@ -44,8 +44,9 @@ TEST(StrategyCli, AdmissibleRunRollsOutAndWritesItsStrategy) {
 
 TEST(StrategyCli, BestEffortPlayFromAScript) {
   ScratchDir dir{"strategy-cli"};
-  const Result r = run({"play", src(kSimple), "--objective", "best-effort", "--budget", "13",
-                        "--script", src("examples/iros23/answers.txt"), "--record", dir / "p.json"});
+  const Result r =
+      run({"play", src(kSimple), "--objective", "best-effort", "--budget", "13", "--script",
+           src("examples/iros23/answers.txt"), "--record", dir / "p.json"});
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("least cooperative cost, then lowest operator index"), std::string::npos)
       << r.out;
@@ -70,8 +71,8 @@ TEST(StrategyCli, SimulatePerHumanType) {
     EXPECT_EQ(h["successes"], 30);  // a winning min-max strategy finishes against anyone
     EXPECT_LE(h["mean_cost"].get<double>(), 9.0);
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"adversarial", "cooperative", "random",
-                                             "epsilon-greedy"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"adversarial", "cooperative", "random", "epsilon-greedy"}));
   EXPECT_EQ(sim["humans"][0]["mean_cost"], 9.0);
   EXPECT_EQ(sim["humans"][0]["mean_cost_ci95"], 0.0);
   const Result t = run({"solve", src("examples/tests/games/minmax-2.json"), "--simulate", "30"});
@@ -104,11 +105,10 @@ TEST(StrategyCli, RegretRolloutCutOffExits3) {
 TEST(StrategyCli, PlayCutOffByMaxStepsExits3) {
   ScratchDir dir{"strategy-cli"};
   const std::string answers = dir.file("a.txt", "1\n1\n1\n1\n1\n1\n1\n1\n1\n1\n");
-  const Result r = run({"play", src("examples/tests/games/minmax-2.json"), "--script", answers,
-                        "--max-steps", "1"});
+  const Result r = run(
+      {"play", src("examples/tests/games/minmax-2.json"), "--script", answers, "--max-steps", "1"});
   EXPECT_EQ(r.code, 3) << r.out << r.err;
-  EXPECT_NE(r.out.find("play cut off by --max-steps after 1 step: total cost 1"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("play cut off by --max-steps after 1 step: total cost 1"), std::string::npos)
       << r.out;
   EXPECT_EQ(r.out.find("stopped after 1 steps after"), std::string::npos) << r.out;
   const Result full = run({"play", src("examples/tests/games/minmax-2.json"), "--script", answers});

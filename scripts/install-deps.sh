@@ -7,7 +7,8 @@ pkgs=(build-essential cmake ninja-build pkg-config git
       libbdd-dev mona nlohmann-json3-dev libcli11-dev ccache
       python3-matplotlib pybind11-dev python3-dev python3-pytest graphviz chromium tmux
       clang libclang-rt-14-dev  # clang++ and libFuzzer (a recommendation of clang, not a dependency)
-      clang-format)  # the clang_format test
+      clang-format  # the clang_format test
+      parallel)  # GNU parallel: the sharded analyze test (quasar analyze --jobs-file)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/limits.hpp"
@@ -54,6 +55,50 @@ struct Analysis {
 /// by_goal: each top-level conjunct alone, then the whole task. Regret points use
 /// the explicit fast algorithm; the others the scenario's engine.
 Analysis analyze(const Scenario& scenario, const AnalyzeOptions& options = {});
+
+/// The independent points of an analysis, for running it as shards (`quasar analyze --shard
+/// I/N`, one process or machine each, merged afterwards). Point 0 is the whole human-bound
+/// sweep (one game), then one point per top-level conjunct (when there are several), then
+/// one per budget from the min budget to B_max (every budget: a shard cannot know where
+/// the serial sweep would stop; the merge applies the serial stopping rule).
+struct AnalysisPlan {
+  std::string task;
+  dd::Value min_budget = dd::kInf;
+  std::optional<std::int64_t> default_budget;
+  std::int64_t top_budget = 0;     ///< B_max (meaningful when min_budget is finite)
+  std::vector<std::string> goals;  ///< the top-level conjuncts; empty for a single goal
+  std::size_t num_points() const;
+};
+
+/// One shard's share of the points: those whose index is ≡ index (mod count).
+struct AnalysisShard {
+  std::uint32_t index = 0, count = 1;
+  AnalysisPlan plan;
+  bool has_bounds = false;  ///< this shard holds point 0
+  std::vector<BoundPoint> by_human_bound;
+  bool bound_stable = false;
+  std::vector<std::pair<std::size_t, GoalPoint>> goals;  ///< (conjunct index, point)
+  std::vector<BudgetPoint> budgets;
+};
+
+/// The plan (one min-max solve of the scenario). Every shard computes it, so shards need
+/// nothing from each other.
+AnalysisPlan plan_analysis(const Scenario& scenario, const AnalyzeOptions& options = {});
+
+/// Computes shard `index` of `count` (0 ≤ index < count; Error(usage) otherwise).
+AnalysisShard analyze_shard(const Scenario& scenario, std::uint32_t index, std::uint32_t count,
+                            const AnalyzeOptions& options = {});
+
+/// A shard as the JSON object `quasar-analysis-shard/1` (docs/formats.md), and back;
+/// shard_from_json names `source` in its errors (Error(input)).
+nlohmann::json shard_json(const AnalysisShard& shard);
+AnalysisShard shard_from_json(const nlohmann::json& j, const std::string& source);
+
+/// The analysis the serial run gives, from all `count` shards of one plan (each once, in any
+/// order; `sources` names them in errors, parallel to `shards`). Error(input) for a missing,
+/// repeated or foreign shard.
+Analysis merge_shards(const std::vector<AnalysisShard>& shards,
+                      const std::vector<std::string>& sources);
 
 /// {"by_human_bound": [{"human_bound", "min_budget", "coop_value"}], "by_budget":
 /// [{"budget", "regret"}], "by_goal": [{"goal", "min_budget"}], "min_budget",

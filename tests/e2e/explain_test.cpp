@@ -6,6 +6,8 @@
 #endif
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -183,6 +185,39 @@ TEST(AnalyzeCli, JsonAndTable) {
   const Result e = run({"analyze", src("examples/explain/blockable.json"), "--timeout", "0"});
   EXPECT_EQ(e.code, 1);
   EXPECT_NE(e.err.find("--timeout"), std::string::npos) << e.err;
+}
+
+TEST(AnalyzeCli, JobsFileRunByGnuParallelMergesToTheSerialResult) {
+  // GNU parallel is installed by scripts/install-deps.sh; a machine without it fails here
+  // (the test must not pass without running the jobs).
+  ASSERT_EQ(std::system("parallel --version >/dev/null 2>&1"), 0) << "GNU parallel is missing";
+  ScratchDir d{"shards"};
+  const std::string world = src("examples/tests/games/minmax-arch1.json");
+  const Result serial = run({"analyze", world, "--max-human-bound", "2", "--json"});
+  ASSERT_EQ(serial.code, 0) << serial.err;
+  const std::string jobs = d / "jobs.txt";
+  const Result w =
+      run({"analyze", world, "--max-human-bound", "2", "--jobs-file", jobs, "--shards", "3"});
+  ASSERT_EQ(w.code, 0) << w.err;
+  EXPECT_NE(w.err.find("parallel < " + jobs), std::string::npos) << w.err;
+  const std::string lines = quasar::test::read_file(jobs);
+  EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 3) << lines;
+  EXPECT_NE(lines.find("--shard 2/3"), std::string::npos) << lines;
+  ASSERT_EQ(std::system(("parallel --will-cite -j2 < " + quote(jobs)).c_str()), 0) << lines;
+  std::vector<std::string> merge{"analyze", "--json", "--merge"};
+  for (int i = 0; i < 3; ++i)
+    merge.push_back(d / ("jobs.shard-" + std::to_string(i) + "-of-3.json"));
+  const Result m = run(merge);
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_EQ(json_of(m), json_of(serial));
+  // One shard missing: a clear error, exit 1 (with --json, the error object on stdout).
+  merge.pop_back();
+  const Result missing = run(merge);
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_EQ(json_of(missing)["error"]["message"], "--merge: shard 2/3 is missing") << missing.out;
+  const Result bad = run({"analyze", world, "--shard", "3/3"});
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("--shard '3/3'"), std::string::npos) << bad.err;
 }
 
 }  // namespace

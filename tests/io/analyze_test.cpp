@@ -132,3 +132,71 @@ TEST(Analyze, RegretScenarioWithTheFastAlgorithm) {
 }
 
 }  // namespace
+
+namespace {
+
+// Sharded analysis (quasar analyze --shard / --merge): for every shard count, the shards,
+// each computed on its own and passed through their JSON form, merge into exactly the
+// serial analysis — whichever order they come in.
+void expect_shards_merge_to_serial(const std::string& rel, std::uint32_t max_k) {
+  SCOPED_TRACE(rel);
+  const io::Scenario sc = scenario(rel);
+  const io::AnalyzeOptions o{max_k, {}};
+  const nlohmann::json serial = io::analysis_json(io::analyze(sc, o));
+  const std::size_t points = io::plan_analysis(sc, o).num_points();
+  for (std::uint32_t n = 1; n <= points + 1; ++n) {
+    std::vector<io::AnalysisShard> shards;
+    std::vector<std::string> names;
+    for (std::uint32_t i = n; i-- > 0;) {  // reversed: the merge does not rely on order
+      const nlohmann::json j = io::shard_json(io::analyze_shard(sc, i, n, o));
+      names.push_back("shard" + std::to_string(i));
+      shards.push_back(io::shard_from_json(nlohmann::json::parse(j.dump()), names.back()));
+    }
+    EXPECT_EQ(io::analysis_json(io::merge_shards(shards, names)), serial) << n << " shards";
+  }
+}
+
+TEST(AnalyzeShards, MergeEqualsTheSerialRun) {
+  expect_shards_merge_to_serial("tests/games/minmax-2.json", 3);      // budget points
+  expect_shards_merge_to_serial("tests/games/minmax-arch1.json", 2);  // two conjuncts
+  expect_shards_merge_to_serial("explain/blockable.json", 3);         // lost: no budgets
+}
+
+TEST(AnalyzeShards, MissingRepeatedOrForeignShardsAreErrors) {
+  const io::Scenario sc = scenario("tests/games/minmax-2.json");
+  const io::AnalyzeOptions o{2, {}};
+  const io::AnalysisShard s0 = io::analyze_shard(sc, 0, 2, o), s1 = io::analyze_shard(sc, 1, 2, o);
+  const auto message = [](const std::vector<io::AnalysisShard>& shards,
+                          const std::vector<std::string>& names) {
+    try {
+      io::merge_shards(shards, names);
+    } catch (const quasar::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({s0}, {"a"}).find("shard 1/2 is missing"), std::string::npos);
+  EXPECT_NE(message({s0, s0, s1}, {"a", "b", "c"}).find("b: shard 0/2 is also in a"),
+            std::string::npos);
+  io::Scenario other = sc;
+  other.task = "F(p01)";
+  const io::AnalysisShard f = io::analyze_shard(other, 1, 2, o);
+  EXPECT_NE(message({s0, f}, {"a", "f"}).find("f: analysis shard of another run"),
+            std::string::npos);
+  EXPECT_THROW(io::analyze_shard(sc, 2, 2, o), quasar::Error);
+  // A shard file with a wrong key names the file and the key.
+  nlohmann::json j = io::shard_json(s0);
+  j["plan"]["top_budget"] = "x";
+  try {
+    io::shard_from_json(j, "bad.json");
+    ADD_FAILURE() << "accepted";
+  } catch (const quasar::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json: analysis shard: key \"top_budget\""),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(io::shard_from_json(nlohmann::json{{"format", "quasar-result/1"}}, "r.json"),
+               quasar::Error);
+}
+
+}  // namespace

@@ -29,7 +29,7 @@ struct AnalyzeArgs {
   std::uint32_t max_human_bound = 10;
   std::string timeout;
   bool json = false;
-  std::string shard, jobs_file, out;
+  std::string shard, jobs_file, out, html;
   std::uint32_t shards = 0;
   std::vector<std::string> merge;
 };
@@ -82,7 +82,7 @@ std::vector<std::string> given_arguments(const CLI::App& app) {
     if (opt->count() == 0) continue;
     const std::string name = opt->get_lnames().empty() ? "" : "--" + opt->get_lnames().front();
     if (name == "--help" || name == "--jobs-file" || name == "--shards" || name == "--shard" ||
-        name == "--out" || name == "--merge" || name == "--json")
+        name == "--out" || name == "--merge" || name == "--json" || name == "--html")
       continue;
     if (!opt->nonpositional()) {
       for (const auto& r : opt->results()) args.push_back(r);
@@ -119,6 +119,10 @@ std::string shard_output(const std::string& jobs_file, std::uint32_t i, std::uin
 }
 
 int write_jobs(const AnalyzeArgs& a, const CLI::App& app, const io::Scenario& sc) {
+  for (const char* opt : {"--html", "--out", "--json"})
+    if (app.count(opt))
+      throw Error(ErrorKind::usage,
+                  std::string(opt) + " belongs to the --merge step, not to --jobs-file");
   if (a.shards == 0) throw Error(ErrorKind::usage, "--jobs-file needs --shards N (N >= 1)");
   std::vector<NamedPath> outs{{a.jobs_file, "--jobs-file"}};
   for (std::uint32_t i = 0; i < a.shards; ++i)
@@ -145,6 +149,8 @@ int write_jobs(const AnalyzeArgs& a, const CLI::App& app, const io::Scenario& sc
 }
 
 int print_analysis(const AnalyzeArgs& a, const io::Analysis& r, const std::string& name) {
+  if (!a.html.empty())
+    write_file_atomic(a.html, io::analysis_html(r, name.empty() ? r.by_goal.back().goal : name));
   emit(a, a.json ? dump(io::analysis_json(r))
                  : (name.empty() ? std::string() : "scenario: " + name + "\n") +
                        io::format_analysis(r));
@@ -157,11 +163,12 @@ int run_merge(const AnalyzeArgs& a, const CLI::App& app) {
       throw Error(ErrorKind::usage, std::string(opt) + " and --merge exclude each other");
   // The shards carry their plan; world options here would be silently ignored.
   if (!given_arguments(app).empty())
-    throw Error(ErrorKind::usage,
-                "--merge takes only shard files, --json and --out (the shards hold the rest)");
+    throw Error(
+        ErrorKind::usage,
+        "--merge takes only shard files, --json, --out and --html (the shards hold the rest)");
   std::vector<NamedPath> ins;
   for (const auto& f : a.merge) ins.push_back({f, "--merge"});
-  check_run_files({{a.out, "--out"}}, ins);
+  check_run_files({{a.out, "--out"}, {a.html, "--html"}}, ins);
   std::vector<io::AnalysisShard> shards;
   for (const auto& f : a.merge) {
     nlohmann::json j;
@@ -189,8 +196,10 @@ int run_analyze(const AnalyzeArgs& a, CLI::App* app) {
     return write_jobs(a, *app, sc);
   }
   if (app->count("--shards")) throw Error(ErrorKind::usage, "--shards needs --jobs-file");
-  check_run_files({{a.out, "--out"}}, scenario_inputs(sc));
+  check_run_files({{a.out, "--out"}, {a.html, "--html"}}, scenario_inputs(sc));
   if (!a.shard.empty()) {
+    if (!a.html.empty())
+      throw Error(ErrorKind::usage, "--html applies to a whole sweep (or --merge), not to --shard");
     const auto [i, n] = parse_shard(a.shard);
     emit(a, dump(io::shard_json(io::analyze_shard(sc, i, n, o))));
     return 0;
@@ -217,6 +226,8 @@ Command register_analyze(CLI::App& root) {
                 "One JSON object: by_human_bound, by_budget, by_goal (docs/formats.md)");
   app->add_option("--out", args->out,
                   "Write the result (or the shard) to this file instead of stdout (atomically)");
+  app->add_option("--html", args->html,
+                  "Also write the tables and a plot per sweep as a self-contained HTML page");
   app->add_option("--shard", args->shard,
                   "Compute only shard I of N (I/N, 0 <= I < N) of the sweep's points and "
                   "write it as a quasar-analysis-shard/1 JSON object, for --merge");

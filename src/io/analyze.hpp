@@ -108,4 +108,8 @@ nlohmann::json analysis_json(const Analysis& a);
 /// Three small tables for a terminal.
 std::string format_analysis(const Analysis& a);
 
+/// A self-contained HTML page of the same tables with a line plot per sweep (static: inline
+/// SVG, no script); `title` is HTML-escaped.
+std::string analysis_html(const Analysis& a, const std::string& title);
+
 }  // namespace quasar::io

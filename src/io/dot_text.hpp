@@ -1,10 +1,13 @@
-// Text that goes to Graphviz and back: DOT string literals, and the SVG Graphviz returns,
-// made safe to inline in a page.
+// Text that goes into pages and to Graphviz and back: HTML text, DOT string literals, and
+// the SVG Graphviz returns, made safe to inline in a page.
 #pragma once
 
 #include <string>
 
 namespace quasar::io {
+
+/// `text` as HTML text or attribute value: < > & " escaped.
+std::string html_escape(const std::string& text);
 
 /// A complete DOT string literal (with its quotes) for `text`: '\\' and '"' escaped, a
 /// newline becomes Graphviz's centred line break "\\n", other control characters are

@@ -187,6 +187,40 @@ TEST(AnalyzeCli, JsonAndTable) {
   EXPECT_NE(e.err.find("--timeout"), std::string::npos) << e.err;
 }
 
+TEST(AnalyzeCli, HtmlPageHasTheTablesAndPlots) {
+  ScratchDir d{"analyze-page"};
+  const std::string page = d / "what-if.html";
+  const Result r = run({"analyze", src("examples/tests/games/minmax-2.json"), "--max-human-bound",
+                        "3", "--html", page, "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string h = quasar::test::read_file(page);
+  // One row per point, with the values of the JSON; the default budget marked.
+  EXPECT_NE(h.find("<tr><td>1</td><td>9</td><td>5</td></tr>"), std::string::npos) << h;
+  EXPECT_NE(h.find("<tr class=\"default\"><td>12</td><td>4 (the default budget)</td></tr>"),
+            std::string::npos);
+  EXPECT_EQ(std::count(h.begin(), h.end(), '\n') > 10, true);
+  const auto svgs = [&] {
+    std::size_t n = 0;
+    for (auto p = h.find("<svg"); p != std::string::npos; p = h.find("<svg", p + 1)) ++n;
+    return n;
+  }();
+  EXPECT_EQ(svgs, 2u);
+  EXPECT_EQ(h.find("<script"), std::string::npos);  // static: nothing can fail in a browser
+  // A lost game: no budget table, the infinite min budget shown as such.
+  const Result l = run({"analyze", src("examples/explain/blockable.json"), "--html", page});
+  ASSERT_EQ(l.code, 0) << l.err;
+  const std::string lost = quasar::test::read_file(page);
+  EXPECT_NE(lost.find("None: no winning strategy, so no budget."), std::string::npos);
+  EXPECT_NE(lost.find("<td>&infin;</td><td class=\"goal\">the whole task: F(p00) &amp; G(!p17)"),
+            std::string::npos)
+      << lost;
+  // --html with --shard is refused (a shard is not the whole sweep).
+  EXPECT_EQ(
+      run({"analyze", src("examples/explain/blockable.json"), "--shard", "0/2", "--html", page})
+          .code,
+      1);
+}
+
 TEST(AnalyzeCli, JobsFileRunByGnuParallelMergesToTheSerialResult) {
   // GNU parallel is installed by scripts/install-deps.sh; a machine without it fails here
   // (the test must not pass without running the jobs).

@@ -31,16 +31,6 @@ dd::Value value_of(Scenario sc, synth::Objective objective, const Deadline& dead
   return run(sc, deadline)->solution->initial_value();
 }
 
-dd::Value regret_at(Scenario sc, std::int64_t budget, const Deadline& deadline) {
-  sc.objective = synth::Objective::regret;
-  sc.engine = synth::Engine::explicit_state;
-  sc.algorithm = Algorithm::fast;
-  sc.budget = budget;
-  sc.reg_factor.clear();
-  const auto r = run(sc, deadline);
-  return r->regret->report().min_budget == dd::kInf ? dd::kInf : r->regret->report().regret;
-}
-
 json value_json(dd::Value v) {
   return v == dd::kInf ? json(nullptr) : json(v);
 }
@@ -62,23 +52,43 @@ Scenario base_of(const Scenario& scenario) {
   return base;
 }
 
-/// Every K on one game: the scenario's world without an intervention counter (the pipeline
-/// with K = 0 gives the arena and the DFA; any turn model accepts K = 0).
-play::BoundSweep bound_sweep(const Scenario& base, const AnalyzeOptions& o) {
+/// The scenario's world solved once for min-max with its explicit game kept: the min
+/// budget, the game every regret point is solved on, and the arena of the bound sweep.
+struct World {
+  std::unique_ptr<RunResult> run;
+  dd::Value min_budget() const { return run->solution->initial_value(); }
+};
+
+World solve_world(const Scenario& base, const Deadline& deadline) {
   Scenario s = base;
-  s.human_bound = 0;
   s.objective = synth::Objective::minmax;
   RunOptions ro;
   ro.verify = false;
   ro.need_explicit_game = true;
-  ro.deadline = o.deadline;
-  const auto r = run_pipeline(s, ro);
-  game::Arena free = r->arena;
+  ro.deadline = deadline;
+  return World{run_pipeline(s, ro)};
+}
+
+/// The regret at budget B on the world's game (the explicit fast algorithm, as
+/// `solve --objective regret --algorithm fast --budget B` computes it).
+dd::Value regret_at(const World& w, std::int64_t budget, const Deadline& deadline) {
+  synth::RegretOptions ro;
+  ro.budget.budget = budget;
+  ro.algorithm = synth::RegretAlgorithm::fast;
+  ro.deadline = deadline;
+  const RunResult& r = *w.run;
+  const auto sol = synth::solve_regret_fast({r.arena, r.dfa, r.dfa_view, r.game}, ro);
+  return sol->report().min_budget == dd::kInf ? dd::kInf : sol->report().regret;
+}
+
+/// Every K on one game: the world without an intervention counter.
+play::BoundSweep bound_sweep(const World& w, const AnalyzeOptions& o) {
+  game::Arena free = w.run->arena;
   free.human_bound.reset();
   game::ExploreOptions eo;
   eo.deadline = o.deadline;
   const game::ExplicitGame g = game::explore(free, eo);
-  return play::sweep_human_bound(g, r->dfa_view, o.max_human_bound, o.deadline);
+  return play::sweep_human_bound(g, w.run->dfa_view, o.max_human_bound, o.deadline);
 }
 
 dd::Value goal_value(const Scenario& base, const std::string& goal, const Deadline& deadline) {
@@ -115,11 +125,12 @@ std::size_t AnalysisPlan::num_points() const {
   return 1 + goals.size() + budgets;
 }
 
-AnalysisPlan plan_analysis(const Scenario& scenario, const AnalyzeOptions& o) {
+namespace {
+
+AnalysisPlan plan_of(const Scenario& scenario, const World& w) {
   AnalysisPlan p;
-  const Scenario base = base_of(scenario);
   p.task = scenario.task;
-  p.min_budget = value_of(base, synth::Objective::minmax, o.deadline);
+  p.min_budget = w.min_budget();
   if (p.min_budget != dd::kInf) {
     synth::BudgetChoice choice;
     choice.budget = scenario.budget;
@@ -133,15 +144,22 @@ AnalysisPlan plan_analysis(const Scenario& scenario, const AnalyzeOptions& o) {
   return p;
 }
 
+}  // namespace
+
+AnalysisPlan plan_analysis(const Scenario& scenario, const AnalyzeOptions& o) {
+  return plan_of(scenario, solve_world(base_of(scenario), o.deadline));
+}
+
 Analysis analyze(const Scenario& scenario, const AnalyzeOptions& o) {
   Analysis a;
   const Scenario base = base_of(scenario);
-  set_bounds(bound_sweep(base, o), a.by_human_bound, a.bound_stable);
-  const AnalysisPlan p = plan_analysis(scenario, o);
+  const World w = solve_world(base, o.deadline);
+  set_bounds(bound_sweep(w, o), a.by_human_bound, a.bound_stable);
+  const AnalysisPlan p = plan_of(scenario, w);
   a.min_budget = p.min_budget;
   a.default_budget = p.default_budget;
   if (p.min_budget != dd::kInf)
-    a.by_budget = budget_sweep(p, [&](std::int64_t b) { return regret_at(base, b, o.deadline); });
+    a.by_budget = budget_sweep(p, [&](std::int64_t b) { return regret_at(w, b, o.deadline); });
   for (const auto& g : p.goals) a.by_goal.push_back({g, goal_value(base, g, o.deadline)});
   a.by_goal.push_back({scenario.task, a.min_budget});
   return a;
@@ -155,20 +173,21 @@ AnalysisShard analyze_shard(const Scenario& scenario, std::uint32_t index, std::
   AnalysisShard sh;
   sh.index = index;
   sh.count = count;
-  sh.plan = plan_analysis(scenario, o);
   const Scenario base = base_of(scenario);
+  const World w = solve_world(base, o.deadline);
+  sh.plan = plan_of(scenario, w);
   const std::size_t n = sh.plan.num_points();
   for (std::size_t point = index; point < n; point += count) {
     if (point == 0) {
       sh.has_bounds = true;
-      set_bounds(bound_sweep(base, o), sh.by_human_bound, sh.bound_stable);
+      set_bounds(bound_sweep(w, o), sh.by_human_bound, sh.bound_stable);
     } else if (point <= sh.plan.goals.size()) {
       const std::string& g = sh.plan.goals[point - 1];
       sh.goals.push_back({point - 1, {g, goal_value(base, g, o.deadline)}});
     } else {
       const std::int64_t b =
           sh.plan.min_budget + static_cast<std::int64_t>(point - 1 - sh.plan.goals.size());
-      sh.budgets.push_back({b, regret_at(base, b, o.deadline)});
+      sh.budgets.push_back({b, regret_at(w, b, o.deadline)});
     }
   }
   return sh;

@@ -47,13 +47,13 @@ std::string plot(const std::string& x_label, const std::vector<Series>& series,
   os << "<svg class=\"plot\" width=\"" << w << "\" height=\"" << h << "\" viewBox=\"0 0 " << w
      << ' ' << h << "\" role=\"img\">";
   os << "<line x1=\"" << left << "\" y1=\"" << h - bottom << "\" x2=\"" << w - right << "\" y2=\""
-     << h - bottom << "\" stroke=\"#888\"/><line x1=\"" << left << "\" y1=\"" << top
-     << "\" x2=\"" << left << "\" y2=\"" << h - bottom << "\" stroke=\"#888\"/>";
+     << h - bottom << "\" stroke=\"#888\"/><line x1=\"" << left << "\" y1=\"" << top << "\" x2=\""
+     << left << "\" y2=\"" << h - bottom << "\" stroke=\"#888\"/>";
   os << "<text x=\"" << left - 6 << "\" y=\"" << py(y1) + 4 << "\" text-anchor=\"end\">" << y1
      << "</text><text x=\"" << left - 6 << "\" y=\"" << py(0) + 4
      << "\" text-anchor=\"end\">0</text>";
-  os << "<text x=\"" << px(x0) << "\" y=\"" << h - bottom + 16 << "\" text-anchor=\"middle\">"
-     << x0 << "</text><text x=\"" << px(x1) << "\" y=\"" << h - bottom + 16
+  os << "<text x=\"" << px(x0) << "\" y=\"" << h - bottom + 16 << "\" text-anchor=\"middle\">" << x0
+     << "</text><text x=\"" << px(x1) << "\" y=\"" << h - bottom + 16
      << "\" text-anchor=\"middle\">" << x1 << "</text><text x=\"" << (left + w - right) / 2
      << "\" y=\"" << h - 4 << "\" text-anchor=\"middle\">" << html_escape(x_label) << "</text>";
   if (mark_x)
@@ -99,8 +99,7 @@ std::string analysis_html(const Analysis& a, const std::string& title) {
      << "border-radius:6px;font-size:11px}.legend{color:#555;margin:4px 0 8px}"
      << ".note{color:#555}</style></head><body>\n";
   os << "<h1>What if: " << html_escape(title) << "</h1>\n";
-  os << "<p class=\"note\">min budget of the scenario as given: " << cell(a.min_budget)
-     << "</p>\n";
+  os << "<p class=\"note\">min budget of the scenario as given: " << cell(a.min_budget) << "</p>\n";
   os << "<h2>By human bound K</h2>\n<table id=\"by-human-bound\"><tr><th>K</th><th>min "
         "budget</th><th>cooperative value</th></tr>\n";
   Series mb{"min budget", "#c0392b", {}}, coop{"cooperative value", "#2471a3", {}};

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <deque>
-#include <unordered_map>
+#include <utility>
 
 #include "common/error.hpp"
 #include "synth/admissible_values.hpp"
@@ -15,13 +15,51 @@ namespace {
 using admissible_detail::BudgetValues;
 using game::TurnGame;
 
-struct PositionHash {
-  std::size_t operator()(const Position& p) const {
-    std::size_t h = p.state;
-    h = h * 1000003u ^ std::size_t(p.cost);
-    h = h * 1000003u ^ std::size_t(p.promise);
-    return h * 2u + (p.lock ? 1u : 0u);
+/// The builder's index of positions: open addressing in one flat array (a node per
+/// position in a std::unordered_map cost more than the search itself on ARIA LAB, where
+/// there are millions of positions).
+class PositionIndex {
+ public:
+  /// The index of `p`, inserting it as `next` when absent (then `fresh`).
+  std::pair<std::uint32_t, bool> insert(const Position& p, std::uint32_t next) {
+    if (2 * (used_ + 1) > slots_.size()) grow();
+    std::size_t i = hash(p) & (slots_.size() - 1);
+    while (slots_[i].index != kEmpty) {
+      if (slots_[i].key == p) return {slots_[i].index, false};
+      i = (i + 1) & (slots_.size() - 1);
+    }
+    slots_[i] = {p, next};
+    ++used_;
+    return {next, true};
   }
+
+ private:
+  static constexpr std::uint32_t kEmpty = 0xffffffffu;
+  struct Slot {
+    Position key;
+    std::uint32_t index = kEmpty;
+  };
+  static std::size_t hash(const Position& p) {
+    // splitmix64's finaliser over the fields: every bit of each field reaches every bit.
+    std::uint64_t h = (std::uint64_t{p.state} << 1 | (p.lock ? 1u : 0u)) * 0x9e3779b97f4a7c15ull;
+    h ^= std::uint64_t(p.cost) + 0x632be59bd9b4e019ull + (h << 6) + (h >> 2);
+    h ^= std::uint64_t(p.promise) * 0xbf58476d1ce4e5b9ull;
+    h ^= h >> 31;
+    h *= 0x94d049bb133111ebull;
+    return std::size_t(h ^ (h >> 29));
+  }
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(old.empty() ? 1024 : 2 * old.size(), Slot{});
+    for (const Slot& s : old) {
+      if (s.index == kEmpty) continue;
+      std::size_t i = hash(s.key) & (slots_.size() - 1);
+      while (slots_[i].index != kEmpty) i = (i + 1) & (slots_.size() - 1);
+      slots_[i] = s;
+    }
+  }
+  std::vector<Slot> slots_;
+  std::size_t used_ = 0;
 };
 
 class Builder {
@@ -56,13 +94,13 @@ class Builder {
   }
 
   std::uint32_t intern(const Position& p) {
-    auto [it, fresh] = index_.emplace(p, std::uint32_t(out_.positions.size()));
+    const auto [index, fresh] = index_.insert(p, std::uint32_t(out_.positions.size()));
     if (fresh) {
       out_.positions.push_back(p);
       out_.moves.emplace_back();
-      work_.push_back(it->second);
+      work_.push_back(index);
     }
-    return it->second;
+    return index;
   }
 
   void expand(std::uint32_t i) {
@@ -172,7 +210,7 @@ class Builder {
   const AdmissibleOptions& o_;
   std::int64_t b_, none_;
   PermissiveStrategy out_;
-  std::unordered_map<Position, std::uint32_t, PositionHash> index_;
+  PositionIndex index_;
   std::deque<std::uint32_t> work_;
 };
 

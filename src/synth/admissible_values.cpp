@@ -41,23 +41,63 @@ Reverse reverse_of(const TurnGame& g) {
   return r;
 }
 
-/// Dijkstra from the targets; `adversarial`: a human state is settled when all its
-/// successors are, at the largest of their values (plus the edge cost).
-std::vector<std::int64_t> dijkstra(const TurnGame& g, const Reverse& r, bool adversarial,
-                                   std::uint64_t* settled) {
+/// Dial's bucket queue: distances pushed are never below the last one popped and at most
+/// `max_weight` above it (Dijkstra with integer weights), so C + 1 circular buckets hold
+/// them and push / pop are O(1) instead of a heap's O(log n).
+class BucketQueue {
+ public:
+  explicit BucketQueue(std::int64_t max_weight) : buckets_(std::size_t(max_weight) + 1) {}
+  void push(std::int64_t d, std::uint32_t v) {
+    buckets_[std::size_t(d % std::int64_t(buckets_.size()))].push_back({d, v});
+    ++size_;
+  }
+  bool empty() const { return size_ == 0; }
+  std::pair<std::int64_t, std::uint32_t> pop() {
+    for (;; ++cursor_) {
+      auto& b = buckets_[std::size_t(cursor_ % std::int64_t(buckets_.size()))];
+      if (b.empty()) continue;
+      const auto item = b.back();
+      b.pop_back();
+      --size_;
+      return item;
+    }
+  }
+
+ private:
+  std::vector<std::vector<std::pair<std::int64_t, std::uint32_t>>> buckets_;
+  std::int64_t cursor_ = 0;
+  std::size_t size_ = 0;
+};
+
+/// A binary heap with the same interface, for large weights.
+class HeapQueue {
+ public:
+  void push(std::int64_t d, std::uint32_t v) { heap_.push({d, v}); }
+  bool empty() const { return heap_.empty(); }
+  std::pair<std::int64_t, std::uint32_t> pop() {
+    const auto item = heap_.top();
+    heap_.pop();
+    return item;
+  }
+
+ private:
+  using Item = std::pair<std::int64_t, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap_;
+};
+
+template <class Queue>
+std::vector<std::int64_t> dijkstra_with(const TurnGame& g, const Reverse& r, bool adversarial,
+                                        std::uint64_t* settled, Queue& queue) {
   const std::uint32_t n = g.num_states();
   std::vector<std::int64_t> value(n, kNoValue), worst(n, 0);
   std::vector<std::uint32_t> pending(n);
   std::vector<std::uint8_t> done(n, 0);
   for (std::uint32_t s = 0; s < n; ++s) pending[s] = g.edge_begin[s + 1] - g.edge_begin[s];
-  using Item = std::pair<std::int64_t, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
   for (std::uint32_t s = 0; s < n; ++s)
-    if (g.target(s)) queue.push({0, s});
+    if (g.target(s)) queue.push(0, s);
   std::uint64_t count = 0;
   while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
+    const auto [d, v] = queue.pop();
     if (done[v]) continue;
     done[v] = 1;
     value[v] = d;
@@ -67,15 +107,29 @@ std::vector<std::int64_t> dijkstra(const TurnGame& g, const Reverse& r, bool adv
       if (done[u] || g.target(u)) continue;
       const std::int64_t through = add_checked(d, g.edge_weight[e]);
       if (g.eve[u] || !adversarial) {
-        queue.push({through, u});
+        queue.push(through, u);
       } else {
         worst[u] = std::max(worst[u], through);
-        if (--pending[u] == 0) queue.push({worst[u], u});
+        if (--pending[u] == 0) queue.push(worst[u], u);
       }
     }
   }
   if (settled) *settled = count;
   return value;
+}
+
+/// Dijkstra from the targets; `adversarial`: a human state is settled when all its
+/// successors are, at the largest of their values (plus the edge cost).
+std::vector<std::int64_t> dijkstra(const TurnGame& g, const Reverse& r, bool adversarial,
+                                   std::uint64_t* settled) {
+  std::int64_t max_weight = 0;
+  for (const std::int64_t w : g.edge_weight) max_weight = std::max(max_weight, w);
+  if (max_weight <= (std::int64_t{1} << 16)) {
+    BucketQueue queue(max_weight);
+    return dijkstra_with(g, r, adversarial, settled, queue);
+  }
+  HeapQueue queue;
+  return dijkstra_with(g, r, adversarial, settled, queue);
 }
 
 class FastValues : public BudgetValues {

@@ -5,10 +5,13 @@
 #include <fstream>
 #include <string>
 
-#include "cli_run.hpp"
+#include "tests/common/cli_run.hpp"
 
-namespace quasar_e2e {
+namespace fs = std::filesystem;
+
 namespace {
+
+using namespace quasar::test;
 
 const std::string kToys = std::string(QUASAR_SHARED_DIR) + "/reference/admissible/";
 
@@ -128,4 +131,3 @@ TEST(AdmissibleCli, BadGameFilesNameTheKey) {
 }
 
 }  // namespace
-}  // namespace quasar_e2e

@@ -13,15 +13,17 @@
 #include <regex>
 #include <sstream>
 
-#include "cli_run.hpp"
+#include "tests/common/cli_run.hpp"
 #include "tests/common/scratch.hpp"
+
+namespace fs = std::filesystem;
 
 namespace {
 
 using quasar::test::read_file;
 using quasar::test::ScratchDir;
 
-using namespace quasar_e2e;
+using namespace quasar::test;
 
 const std::string kBlockable = "examples/explain/blockable.json";
 
@@ -149,7 +151,7 @@ TEST(ExplainCli, ReplayPageMarksInHeadlessChromium) {
 
 namespace {
 
-using namespace quasar_e2e;
+using namespace quasar::test;
 
 TEST(AnalyzeCli, JsonAndTable) {
   const Result r = run(
@@ -258,7 +260,7 @@ TEST(AnalyzeCli, JobsFileRunByGnuParallelMergesToTheSerialResult) {
 
 namespace {
 
-using namespace quasar_e2e;
+using namespace quasar::test;
 
 TEST(PlayCli, QuestionMarkSaysWhichResponsesMatter) {
   ScratchDir d{"explain"};

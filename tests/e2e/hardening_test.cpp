@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "cli_run.hpp"
+#include "tests/common/cli_run.hpp"
 #include "tests/common/scratch.hpp"
 
 namespace {
@@ -22,7 +22,7 @@ namespace {
 using quasar::test::read_file;
 using quasar::test::ScratchDir;
 
-using namespace quasar_e2e;
+using namespace quasar::test;
 namespace fs = std::filesystem;
 
 /// minmax-2 (value 9 with weight 1) with some keys replaced, as a scenario file in `dir`.

@@ -23,14 +23,14 @@
 #include "io/pipeline.hpp"
 #include "io/play_record.hpp"
 #include "play/play.hpp"
-#include "run_util.hpp"
+#include "tests/common/cli_run.hpp"
 
 namespace {
 
-using quasar::e2e::quote;
-using quasar::e2e::Result;
-using quasar::e2e::run;
-using quasar::e2e::src;
+using quasar::test::quote;
+using quasar::test::Result;
+using quasar::test::run;
+using quasar::test::src;
 namespace fs = std::filesystem;
 
 fs::path temp_dir(const std::string& name) {

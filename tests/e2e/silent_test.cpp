@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "cli_run.hpp"
+#include "tests/common/cli_run.hpp"
 #include "tests/common/scratch.hpp"
 
 namespace {
@@ -22,7 +22,7 @@ namespace {
 using quasar::test::read_file;
 using quasar::test::ScratchDir;
 
-using namespace quasar_e2e;
+using namespace quasar::test;
 namespace fs = std::filesystem;
 
 /// Source file `rel` with `from` replaced by `to` (every occurrence), as `name` in `dir`.

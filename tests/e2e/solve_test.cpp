@@ -12,11 +12,11 @@
 #include <sstream>
 #include <string>
 
-#include "cli_run.hpp"
+#include "tests/common/cli_run.hpp"
 
 namespace {
 
-using namespace quasar_e2e;
+using namespace quasar::test;
 namespace fs = std::filesystem;
 
 TEST(SolveCli, WinningScenarioJsonKeysAndExitCode) {

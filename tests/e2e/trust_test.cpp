@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "cli_run.hpp"
+#include "tests/common/cli_run.hpp"
 #include "tests/common/scratch.hpp"
 
 namespace {
@@ -25,7 +25,7 @@ namespace {
 using quasar::test::read_file;
 using quasar::test::ScratchDir;
 
-using namespace quasar_e2e;
+using namespace quasar::test;
 namespace fs = std::filesystem;
 
 /// Sets an environment variable for the scope (the runs inherit it).

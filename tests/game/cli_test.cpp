@@ -2,33 +2,22 @@
 // reference problem, and the error cases (exit code 1, the message names the file position
 // or the option). Runs the built binary (QUASAR_BINARY); skipped when it was not built.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "tests/common/cli_run.hpp"
 
 namespace {
 
 const std::string kBinary = QUASAR_BINARY;
 const std::string kPddl = std::string(QUASAR_SHARED_DIR) + "/reference/pddl/";
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
-
-CliRun run(const std::string& args, bool merge_stderr = false) {
-  std::string cmd = "'" + kBinary + "' game " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+/// `quasar game ARGS` (ARGS is shell text); `merge_stderr` appends stderr to the output.
+quasar::test::Result run(const std::string& args, bool merge_stderr = false) {
+  quasar::test::Result r = quasar::test::run_line("game " + args);
+  if (merge_stderr) r.out += r.err;
   return r;
 }
 
@@ -40,7 +29,7 @@ class GameCli : public ::testing::Test {
 };
 
 TEST_F(GameCli, JsonKeysAndCounts) {
-  CliRun r = run(
+  quasar::test::Result r = run(
       "--problem " + kPddl +
       "tests/test_quantitative_games/problem.pddl --task 'F(p01 & XF(p17))' --alias-pij --json");
   ASSERT_EQ(r.code, 0) << r.out;
@@ -59,28 +48,30 @@ TEST_F(GameCli, JsonKeysAndCounts) {
   EXPECT_GT(j["product"]["accepting"].get<int>(), 0);
   EXPECT_TRUE(j["time_s"].is_object());
   // Quoted atoms and --alias give the same product.
-  CliRun q = run("--problem " + kPddl +
-                 "tests/test_quantitative_games/problem.pddl --task 'F(\"on(b0,l1)\" & XF(goal))' "
-                 "--alias goal='on(b1,l7)' --json");
+  quasar::test::Result q =
+      run("--problem " + kPddl +
+          "tests/test_quantitative_games/problem.pddl --task 'F(\"on(b0,l1)\" & XF(goal))' "
+          "--alias goal='on(b1,l7)' --json");
   ASSERT_EQ(q.code, 0) << q.out;
   EXPECT_EQ(nlohmann::json::parse(q.out)["product"], j["product"]);
 }
 
 TEST_F(GameCli, TurnModelsAndDefaults) {
   // --turns alternating picks the shipped alternating domain by default.
-  CliRun r = run("--problem " + kPddl +
-                 "tests/test_bnd_human_games/problem_arch.pddl --turns alternating --human-bound 3 "
-                 "--fact 'support(l0)' --fact 'support(l1)' --fact 'top(l2)' --json");
+  quasar::test::Result r =
+      run("--problem " + kPddl +
+          "tests/test_bnd_human_games/problem_arch.pddl --turns alternating --human-bound 3 "
+          "--fact 'support(l0)' --fact 'support(l1)' --fact 'top(l2)' --json");
   ASSERT_EQ(r.code, 0) << r.out;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["edges"], 28701);
   EXPECT_EQ(j["variables"].back()["size"], 4);  // the counter k in 0..3
-  CliRun a = run("--problem " + kPddl +
-                 "tests/test_quantitative_games/problem_arch2.pddl "
-                 "--fact 'support(l0)' --fact 'support(l1)' --fact 'top(l2)' --json");
+  quasar::test::Result a = run("--problem " + kPddl +
+                               "tests/test_quantitative_games/problem_arch2.pddl "
+                               "--fact 'support(l0)' --fact 'support(l1)' --fact 'top(l2)' --json");
   ASSERT_EQ(a.code, 0);
   EXPECT_EQ(nlohmann::json::parse(a.out)["edges"], 10188);
-  CliRun t =
+  quasar::test::Result t =
       run("--problem " + kPddl + "tests/test_quantitative_games/problem.pddl");  // text output
   ASSERT_EQ(t.code, 0);
   EXPECT_NE(t.out.find("edges             340"), std::string::npos) << t.out;
@@ -99,7 +90,7 @@ TEST_F(GameCli, EveryReferenceProblem) {
     for (const auto& s : skip) big |= p.find(s) != std::string::npos;
     if (big) continue;
     SCOPED_TRACE(p);
-    CliRun r = run("--problem " + p + " --json");
+    quasar::test::Result r = run("--problem " + p + " --json");
     EXPECT_EQ(r.code, 0);
     if (r.code == 0) {
       EXPECT_GT(nlohmann::json::parse(r.out)["edges"].get<long>(), 0);
@@ -112,7 +103,7 @@ TEST_F(GameCli, EveryReferenceProblem) {
 TEST_F(GameCli, Errors) {
   const std::string problem = kPddl + "tests/test_quantitative_games/problem.pddl";
   // Unknown atomic proposition: names the closest atoms.
-  CliRun r = run("--problem " + problem + " --task 'F(\"on(b0,l9)\")'", true);
+  quasar::test::Result r = run("--problem " + problem + " --task 'F(\"on(b0,l9)\")'", true);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.out.find("on(b0,l9)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("closest"), std::string::npos) << r.out;

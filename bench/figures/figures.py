@@ -20,11 +20,20 @@ error, not a data point.
 run.json in the output folder records per sweep the date, commit, wall time and load of
 the run that measured it; `--only` re-runs some sweeps and the page still shows every
 sweep whose CSV is in the folder, with its provenance.
+
+Beyond one process: the points are numbered in the order a serial run measures them;
+`--shard I/N --out DIR` measures those whose number is I mod N (CSV files plus
+shard.json), `--jobs-file F --shards N --out DIR` writes one such command per shard (run
+them with GNU parallel, `parallel < F`, or a job array), and `--merge DIR... --out OUT`
+writes the serial run's CSV files (rows in the serial order) from all the shards, then
+plots and writes the page as a serial run does. Points measured in parallel on one
+machine share its cores: their times are comparable only with care.
 """
 
 import argparse
 import csv
 import json
+import shlex
 import os
 import resource
 import signal
@@ -158,14 +167,38 @@ def progress(msg):
     print(f"[figures {time.strftime('%H:%M:%S')}] {msg}", file=sys.stderr, flush=True)
 
 
+def parse_shard(text):
+    """ "I/N" with 0 <= I < N, as (I, N)."""
+    try:
+        i, n = (int(v) for v in text.split("/"))
+    except ValueError:
+        raise SystemExit(f"figures: --shard {text!r}: expected I/N, e.g. 0/4")
+    if not 0 <= i < n:
+        raise SystemExit(f"figures: --shard {text!r}: expected I/N with 0 <= I < N")
+    return i, n
+
+
 class Runner:
+    """Runs the points of the sweeps in order; with a shard (I, N) only those whose running
+    index is I mod N (the others are None), each point remembering its index."""
+
     def __init__(self, args):
         self.quasar = args.quasar
         self.cap_s = args.cap_seconds
         self.cap_mb = args.cap_mb
         self.work = Path(tempfile.mkdtemp(prefix="quasar-figures-"))
+        self.shard = parse_shard(args.shard) if getattr(args, "shard", None) else None
+        self.count = 0
 
     def solve(self, sweep, name, x, engine, scenario_args, extra=()):
+        index, self.count = self.count, self.count + 1
+        if self.shard and index % self.shard[1] != self.shard[0]:
+            return None
+        p = self.measure(sweep, name, x, engine, scenario_args, extra)
+        p.index = index
+        return p
+
+    def measure(self, sweep, name, x, engine, scenario_args, extra=()):
         cmd = [self.quasar, "solve", *scenario_args, *ENGINES[engine][0], *extra, "--json"]
         status, cpu, rss, out, err, code = run_capped(cmd, self.cap_s, self.cap_mb)
         p = Point(sweep=sweep, name=name, x=x, engine=engine, status=status,
@@ -589,6 +622,93 @@ def ltlf_reading(summary):
     return text
 
 
+def write_jobs(args):
+    """One command line per shard: the same options with --shard I/N --out DIR/shard-I-of-N."""
+    if not args.shards or args.shards < 1 or not args.out:
+        raise SystemExit("figures: --jobs-file needs --shards N (N >= 1) and --out DIR")
+    argv = [a for a in sys.argv[1:]]
+    for opt in ("--jobs-file", "--shards", "--out"):
+        while opt in argv:
+            i = argv.index(opt)
+            del argv[i:i + 2]
+        argv = [a for a in argv if not a.startswith(opt + "=")]
+    out = Path(args.out).resolve()
+    lines = []
+    for i in range(args.shards):
+        cmd = [sys.executable, str(Path(__file__).resolve()), *argv, "--shard",
+               f"{i}/{args.shards}", "--out", str(out / f"shard-{i}-of-{args.shards}")]
+        lines.append(f"cd {shlex.quote(str(Path.cwd()))} && " + " ".join(map(shlex.quote, cmd)))
+    Path(args.jobs_file).write_text("\n".join(lines) + "\n")
+    progress(f"wrote {args.shards} jobs to {args.jobs_file}; run them (e.g. `parallel < "
+             f"{args.jobs_file}`), then: figures.py --merge {out}/shard-*-of-{args.shards} "
+             f"--out DIR")
+    return 0
+
+
+def run_shard(args):
+    """Measures this shard's points into --out: one CSV per sweep and shard.json (the
+    shard, the number of points of the whole run, each CSV row's index)."""
+    if not args.out:
+        raise SystemExit("figures: --shard needs --out DIR")
+    out_dir = Path(args.out)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    r = Runner(args)
+    order, wall = {}, {}
+    commit = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"],
+                            capture_output=True, text=True).stdout.strip() or "unknown"
+    for s in args.only or list(SWEEPS):
+        t0 = time.monotonic()
+        pts = [p for p in SWEEPS[s][0](r, args.quick) if p]
+        write_csv(out_dir / f"{s}.csv", pts)
+        order[s] = [p.index for p in pts]
+        wall[s] = round(time.monotonic() - t0, 1)
+    i, n = r.shard
+    (out_dir / "shard.json").write_text(json.dumps(
+        {"shard": i, "shards": n, "points": r.count, "quick": args.quick, "order": order,
+         "wall_s": wall, "commit": commit, "date": time.strftime("%Y-%m-%d")},
+        indent=1) + "\n")
+    return 0
+
+
+def merge_shards(args):
+    """Writes the serial run's CSV files into --out from every shard of one run."""
+    if not args.out:
+        raise SystemExit("figures: --merge needs --out DIR")
+    rows, seen, total, count = {}, {}, None, None
+    for d in map(Path, args.merge):
+        try:
+            info = json.loads((d / "shard.json").read_text())
+        except (OSError, ValueError) as e:
+            raise SystemExit(f"figures: {d}: not a shard folder ({e})")
+        if total is not None and (info["points"], info["shards"]) != (total, count):
+            raise SystemExit(f"figures: {d}: a shard of another run")
+        total, count = info["points"], info["shards"]
+        if info["shard"] in seen:
+            raise SystemExit(f"figures: {d}: shard {info['shard']}/{count} also in "
+                             f"{seen[info['shard']]}")
+        seen[info["shard"]] = d
+        for s, indices in info["order"].items():
+            for index, p in zip(indices, read_csv(d / f"{s}.csv")):
+                rows.setdefault(s, []).append((index, p))
+    missing = sorted(set(range(count)) - set(seen))
+    if missing:
+        raise SystemExit(f"figures: --merge: shard {missing[0]}/{count} is missing")
+    got = sorted(i for pts in rows.values() for i, _ in pts)
+    if got != list(range(total)):
+        raise SystemExit("figures: --merge: the shards do not hold every point once")
+    out_dir = Path(args.out)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for s, pts in rows.items():
+        write_csv(out_dir / f"{s}.csv", [p for _, p in sorted(pts, key=lambda t: t[0])])
+    # Provenance as a serial run records it; wall_s is the sum over the shards.
+    infos = [json.loads((d / "shard.json").read_text()) for d in map(Path, args.merge)]
+    runs = {s: {"wall_s": round(sum(i["wall_s"].get(s, 0) for i in infos), 1),
+                "date": infos[0]["date"], "commit": infos[0]["commit"],
+                "load_average_at_end": None, "shards": count} for s in rows}
+    (out_dir / "run.json").write_text(json.dumps({"sweeps": runs}, indent=1, sort_keys=True)
+                                      + "\n")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="small subset for CI (≤ 2 minutes)")
@@ -600,7 +720,22 @@ def main():
     ap.add_argument("--cap-mb", type=float, default=4096.0, help="RSS cap per point (MB)")
     ap.add_argument("--ltlf-csv", help="ltlf_bench --csv output to draw the cactus plot from")
     ap.add_argument("--plot-only", action="store_true", help="redraw from the CSV files")
+    ap.add_argument("--shard", help="run only shard I/N of the points (0 <= I < N) into --out "
+                    "(CSV files and shard.json; no plots), for --merge")
+    ap.add_argument("--jobs-file", help="write one command per shard to this file (with "
+                    "--shards N and --out DIR: shard I goes to DIR/shard-I-of-N)")
+    ap.add_argument("--shards", type=int, help="number of shards for --jobs-file")
+    ap.add_argument("--merge", nargs="+", metavar="DIR",
+                    help="merge these shard folders (every shard of one run) into --out, then "
+                    "plot and write the page as a serial run does")
     args = ap.parse_args()
+    if args.jobs_file:
+        return write_jobs(args)
+    if args.shard:
+        return run_shard(args)
+    if args.merge:
+        merge_shards(args)
+        args.plot_only = True
 
     if args.out:
         out_dir = Path(args.out)
@@ -624,7 +759,7 @@ def main():
         r = Runner(args)
         for s in sweeps:
             t0 = time.monotonic()
-            write_csv(out_dir / f"{s}.csv", SWEEPS[s][0](r, args.quick))
+            write_csv(out_dir / f"{s}.csv", [p for p in SWEEPS[s][0](r, args.quick) if p])
             runs[s] = {"wall_s": round(time.monotonic() - t0, 1),
                        "date": time.strftime("%Y-%m-%d"), "commit": commit,
                        "load_average_at_end": round(os.getloadavg()[1], 1)}

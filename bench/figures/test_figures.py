@@ -109,5 +109,53 @@ def test_page_keeps_every_sweep_with_its_commit(tmp_path):
         assert (tmp_path / f"{name}.svg").exists() and (tmp_path / f"{name}.png").exists()
 
 
+FAKE_QUASAR = """#!/usr/bin/env python3
+import json, sys
+args = sys.argv[1:]
+budget = int(args[args.index("--budget") + 1]) if "--budget" in args else 24
+print(json.dumps({"value": budget // 6, "min_budget": 24, "budget": budget,
+                  "product": {"states": 100 + budget}}))
+"""
+
+
+def fields(folder, sweep):
+    """The CSV rows without the measured times and memory (which differ run to run)."""
+    with open(folder / f"{sweep}.csv", newline="") as f:
+        return [{k: v for k, v in row.items() if k not in ("cpu_s", "rss_mb")}
+                for row in csv.DictReader(f)]
+
+
+def test_shards_merge_to_the_serial_run(tmp_path):
+    fake = tmp_path / "quasar"
+    fake.write_text(FAKE_QUASAR)
+    fake.chmod(0o755)
+    base = [sys.executable, str(SCRIPT), "--quick", "--only", "regret_budget", "--quasar",
+            str(fake)]
+    serial = tmp_path / "serial"
+    r = subprocess.run(base + ["--out", str(serial)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    jobs = tmp_path / "jobs.txt"
+    r = subprocess.run(base + ["--jobs-file", str(jobs), "--shards", "3", "--out",
+                               str(tmp_path / "sh")], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    lines = jobs.read_text().splitlines()
+    assert len(lines) == 3 and "--shard 2/3" in lines[2]
+    for line in reversed(lines):  # any order
+        assert subprocess.run(line, shell=True, capture_output=True).returncode == 0, line
+    merged = tmp_path / "merged"
+    shards = [str(tmp_path / "sh" / f"shard-{i}-of-3") for i in range(3)]
+    r = subprocess.run(base + ["--merge", *shards, "--out", str(merged)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rows = fields(merged, "regret_budget")
+    assert rows == fields(serial, "regret_budget")
+    assert len(rows) == 3 * len(figures.REGRET_ENGINES)  # quick: three budgets
+    assert [row["value"] for row in rows[:1]] == ["4"]  # B = 24 -> 24 // 6
+    # A missing shard is refused, naming it.
+    r = subprocess.run(base + ["--merge", *shards[:2], "--out", str(tmp_path / "bad")],
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and "shard 2/3 is missing" in r.stderr
+
+
 if __name__ == "__main__":
     sys.exit(pytest.main([__file__, "-q"]))

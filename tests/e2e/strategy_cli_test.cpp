@@ -5,14 +5,12 @@
 
 #include <string>
 
-#include "cli_run.hpp"
+#include "tests/common/cli_run.hpp"
 #include "tests/common/scratch.hpp"
 
-namespace quasar_e2e {
 namespace {
 
-using quasar::test::read_file;
-using quasar::test::ScratchDir;
+using namespace quasar::test;
 
 const std::string kSimple = "examples/iros23/simple_problem.json";  // min budget 12
 
@@ -129,4 +127,3 @@ TEST(StrategyCli, ViewOfARegretStrategyShowsTheMemoryAndTheRegret) {
 }
 
 }  // namespace
-}  // namespace quasar_e2e

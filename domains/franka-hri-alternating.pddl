@@ -18,6 +18,10 @@
 ;;; Reproduces the bounded tests' edge counts: 2113 (problem.pddl), 28701 (problem_arch.pddl
 ;;; with --fact support(l0) --fact support(l1) --fact top(l2)).
 
+;;; quasar-also-named: bounded_dynamic_franka_box_world
+;;;   (the reference's names for this domain: its problem files, used unchanged, name them;
+;;;   quasar then raises no name-mismatch warning. A comment, so other planners ignore it.)
+
 (define (domain franka-hri-alternating)
   (:requirements :strips :typing :negative-preconditions :equality
                  :universal-preconditions :disjunctive-preconditions

@@ -16,6 +16,10 @@
 ;;;
 ;;; Use it for the demo only; the benchmarks use master semantics (franka-hri.pddl).
 
+;;; quasar-also-named: dynamic_franka_box_world
+;;;   (the reference's names for this domain: its problem files, used unchanged, name them;
+;;;   quasar then raises no name-mismatch warning. A comment, so other planners ignore it.)
+
 (define (domain franka-hri-aria)
   (:requirements :strips :typing :negative-preconditions :equality
                  :universal-preconditions :disjunctive-preconditions

@@ -6,7 +6,7 @@
 ;;;   effects applied to t (conditional-effect conditions read t).
 ;;;
 ;;; On the reference's unmodified problem files (shared/reference/pddl/*, which name the
-;;; domain dynamic_franka_box_world; quasar only warns) this reproduces the reference game
+;;; domain dynamic_franka_box_world, a name this file declares below) this reproduces the reference game
 ;;; exactly: the same reachable states, the same edges (REFERENCE-SEMANTICS.md §2.1 ecount)
 ;;; and the same costs (§3). The comments below say which reference rule each precondition
 ;;; reproduces; "rule 2.3.k" = REFERENCE-SEMANTICS.md §2.3 rule k.
@@ -28,6 +28,10 @@
 ;;;
 ;;; Which actions are the human's: every action whose name starts with "human".
 ;;; For the bounded (alternating) games use franka-hri-alternating.pddl.
+
+;;; quasar-also-named: dynamic_franka_box_world dynamic_regret_franka_box_world
+;;;   (the reference's names for this domain: its problem files, used unchanged, name them;
+;;;   quasar then raises no name-mismatch warning. A comment, so other planners ignore it.)
 
 (define (domain franka-hri)
   (:requirements :strips :typing :negative-preconditions :equality

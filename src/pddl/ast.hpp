@@ -130,6 +130,9 @@ struct Domain {
   /// Action indices named by the (:human-actions ...) section; `declares_human` iff present.
   bool declares_human = false;
   std::vector<int> human_actions;
+  /// Other names a problem may give in (:domain NAME) without a warning, from the
+  /// domain's `; quasar-also-named: NAME ...` comment lines (see docs/formats.md).
+  std::vector<std::string> also_named;
 };
 
 struct Problem {

@@ -2,11 +2,13 @@
 // error names file:line:column of the offending token and, for unknown names, the closest
 // known name.
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <set>
+#include <sstream>
 
 #include "pddl/ast.hpp"
 #include "pddl/pddl.hpp"
@@ -686,18 +688,12 @@ void add_fact(Parser& p, const Domain& d, Problem& pr, const std::string& fact) 
   pr.init_atoms.emplace_back(pred, std::move(args));
 }
 
-}  // namespace
+/// The domain's sections by kind: requirements, types, constants, predicates, functions,
+/// actions, human-actions (only :action may repeat).
+using Sections = std::array<std::vector<const SExpr*>, 7>;
 
-Domain parse_domain(const std::string& text, const std::string& file) {
-  Domain d;
-  d.file = file;
-  auto top = read_sexprs(text, file);
-  const SExpr& def = expect_define(top, file, "domain", &d.name);
-  d.types.push_back({"object", -1});
-  Parser p(file, d);
-
-  // requirements, types, constants, predicates, functions, actions, human-actions
-  std::vector<const SExpr*> by_kind[7];
+Sections sort_sections(const SExpr& def, const std::string& file) {
+  Sections by_kind;
   for (std::size_t i = 2; i < def.items.size(); ++i) {
     const SExpr& sec = def.items[i];
     if (!sec.is_list || sec.items.empty() || sec.items[0].is_list)
@@ -723,138 +719,191 @@ Domain parse_domain(const std::string& text, const std::string& file) {
       fail(file, sec.items[0], "duplicate section '" + k + "'");
     by_kind[slot].push_back(&sec);
   }
+  return by_kind;
+}
+
+void declare_types(Parser& p, Domain& d, const std::string& file, const SExpr& s) {
+  auto entries = typed_list(file, s, 1, false);
+  // Declare every name first (children, then parents not declared as children).
+  std::vector<std::pair<const SExpr*, const SExpr*>> child_parent;
+  for (const auto& tn : entries) {
+    if (tn.name->text == "object") fail(file, *tn.name, "type 'object' is predefined");
+    if (p.type_index(tn.name->text) >= 0)
+      fail(file, *tn.name, "duplicate definition of type '" + tn.name->text + "'");
+    if (tn.type && tn.type->is_list)
+      fail(file, *tn.type, "(either ...) is not supported as a supertype");
+    d.types.push_back({tn.name->text, 0});
+    child_parent.emplace_back(tn.name, tn.type);
+  }
+  for (const auto& [child, parent] : child_parent) {
+    if (!parent) continue;
+    int pt = p.type_index(parent->text);
+    if (pt < 0) {  // a supertype mentioned only as a parent: declared implicitly
+      d.types.push_back({parent->text, 0});
+      pt = static_cast<int>(d.types.size()) - 1;
+    }
+    int ct = p.type_index(child->text);
+    if (is_subtype(d, pt, ct))
+      fail(file, *parent,
+           "cyclic type hierarchy: '" + child->text + "' and '" + parent->text + "'");
+    d.types[ct].parent = pt;
+  }
+}
+
+void declare_predicates(Parser& p, Domain& d, const std::string& file, const SExpr& s) {
+  for (std::size_t i = 1; i < s.items.size(); ++i) {
+    const SExpr& pe = s.items[i];
+    if (!pe.is_list || pe.items.empty() || pe.items[0].is_list)
+      fail(file, pe, "expected a predicate declaration (name ?params...), found " + describe(pe));
+    const std::string& name = pe.items[0].text;
+    if (p.predicate_index(name) >= 0)
+      fail(file, pe.items[0], "duplicate definition of predicate '" + name + "'");
+    if (name == "=" || name == "and" || name == "or" || name == "not")
+      fail(file, pe.items[0], "'" + name + "' cannot be a predicate name");
+    PredicateDef pd;
+    pd.name = name;
+    pd.params = p.params(pe, 1);
+    pd.line = pe.line;
+    pd.column = pe.column;
+    d.predicates.push_back(std::move(pd));
+  }
+}
+
+void declare_functions(Parser& p, Domain& d, const std::string& file, const SExpr& s) {
+  for (std::size_t i = 1; i < s.items.size(); ++i) {
+    const SExpr& fe = s.items[i];
+    if (!fe.is_list && fe.text == "-") {  // "- number" after a group of functions
+      if (i + 1 >= s.items.size() || s.items[i + 1].is_list || s.items[i + 1].text != "number")
+        fail(file, fe, "only numeric functions ('- number') are supported");
+      ++i;
+      continue;
+    }
+    if (!fe.is_list || fe.items.empty() || fe.items[0].is_list)
+      fail(file, fe, "expected a function declaration (name ?params...), found " + describe(fe));
+    const std::string& name = fe.items[0].text;
+    if (p.function_index(name) >= 0)
+      fail(file, fe.items[0], "duplicate definition of function '" + name + "'");
+    FunctionDef fd;
+    fd.name = name;
+    fd.params = p.params(fe, 1);
+    if (name == "total-cost") {
+      if (!fd.params.empty()) fail(file, fe, "'total-cost' takes no arguments");
+      d.total_cost = static_cast<int>(d.functions.size());
+    }
+    d.functions.push_back(std::move(fd));
+  }
+}
+
+void define_action(Parser& p, Domain& d, const std::string& file, const SExpr& s) {
+  ActionDef a;
+  if (s.items.size() < 2 || s.items[1].is_list)
+    fail(file, s, "expected an action name after :action");
+  a.name = s.items[1].text;
+  a.line = s.line;
+  a.column = s.column;
+  for (const auto& other : d.actions)
+    if (other.name == a.name)
+      fail(file, s.items[1], "duplicate definition of action '" + a.name + "'");
+  const SExpr *params = nullptr, *pre = nullptr, *eff = nullptr;
+  for (std::size_t i = 2; i < s.items.size(); i += 2) {
+    const SExpr& key = s.items[i];
+    if (key.is_list || i + 1 >= s.items.size())
+      fail(file, key, "expected :parameters, :precondition or :effect followed by a value");
+    const SExpr** target = key.text == ":parameters"     ? &params
+                           : key.text == ":precondition" ? &pre
+                           : key.text == ":effect"       ? &eff
+                                                         : nullptr;
+    if (!target)
+      fail(file, key,
+           "unknown action field '" + key.text + "'" +
+               suggestion(key.text, {":parameters", ":precondition", ":effect"}));
+    if (*target) fail(file, key, "duplicate action field '" + key.text + "'");
+    *target = &s.items[i + 1];
+  }
+  p.slots_ = &a.slots;
+  p.objects_ = &d.constants;
+  p.in_problem_ = false;
+  p.scope_.clear();
+  if (params) {
+    if (!params->is_list) fail(file, *params, "expected a parameter list");
+    a.slots = p.params(*params, 0);
+    for (std::size_t k = 0; k < a.slots.size(); ++k)
+      p.scope_.emplace_back(a.slots[k].name, static_cast<int>(k));
+  }
+  a.num_params = static_cast<int>(a.slots.size());
+  if (pre) a.pre = p.condition(*pre);
+  if (eff) a.eff = p.effect(*eff);
+  p.slots_ = nullptr;
+  d.actions.push_back(std::move(a));
+}
+
+/// (:human-actions NAME ...): the actions the human owns, stated by the domain itself.
+void declare_human_actions(Domain& d, const std::string& file, const SExpr& s) {
+  d.declares_human = true;
+  std::vector<std::string> names;
+  for (const auto& a : d.actions) names.push_back(a.name);
+  for (std::size_t i = 1; i < s.items.size(); ++i) {
+    const SExpr& n = s.items[i];
+    if (n.is_list) fail(file, n, "expected an action name, found " + describe(n));
+    auto it = std::find(names.begin(), names.end(), n.text);
+    if (it == names.end())
+      fail(file, n,
+           "(:human-actions ...) names undefined action '" + n.text + "'" +
+               suggestion(n.text, names));
+    int idx = static_cast<int>(it - names.begin());
+    if (std::find(d.human_actions.begin(), d.human_actions.end(), idx) != d.human_actions.end())
+      fail(file, n, "action '" + n.text + "' is listed twice in (:human-actions ...)");
+    d.human_actions.push_back(idx);
+  }
+}
+
+/// The names problems may give this domain besides its own, from comment lines
+/// `; quasar-also-named: NAME ...` (a comment, so other planners read the file unchanged).
+/// The shipped domains name the reference's domain this way: its problem files, used
+/// unchanged, then raise no name-mismatch warning.
+std::vector<std::string> also_named(const std::string& text) {
+  static const std::string kTag = "quasar-also-named:";
+  std::vector<std::string> names;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    std::size_t i = at;
+    while (i < end && (text[i] == ' ' || text[i] == '\t')) ++i;
+    if (i < end && text[i] == ';') {
+      while (i < end && text[i] == ';') ++i;
+      while (i < end && (text[i] == ' ' || text[i] == '\t')) ++i;
+      if (text.compare(i, kTag.size(), kTag) == 0) {
+        std::istringstream words(text.substr(i + kTag.size(), end - i - kTag.size()));
+        for (std::string w; words >> w;) {
+          for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+          names.push_back(w);
+        }
+      }
+    }
+    at = end + 1;
+  }
+  return names;
+}
+
+}  // namespace
+
+Domain parse_domain(const std::string& text, const std::string& file) {
+  Domain d;
+  d.file = file;
+  auto top = read_sexprs(text, file);
+  const SExpr& def = expect_define(top, file, "domain", &d.name);
+  d.also_named = also_named(text);
+  d.types.push_back({"object", -1});
+  Parser p(file, d);
+  const Sections by_kind = sort_sections(def, file);
   for (auto* s : by_kind[0]) p.requirements(*s);
-  for (auto* s : by_kind[1]) {
-    auto entries = typed_list(file, *s, 1, false);
-    // Declare every name first (children, then parents not declared as children).
-    std::vector<std::pair<const SExpr*, const SExpr*>> child_parent;
-    for (const auto& tn : entries) {
-      if (tn.name->text == "object") fail(file, *tn.name, "type 'object' is predefined");
-      if (p.type_index(tn.name->text) >= 0)
-        fail(file, *tn.name, "duplicate definition of type '" + tn.name->text + "'");
-      if (tn.type && tn.type->is_list)
-        fail(file, *tn.type, "(either ...) is not supported as a supertype");
-      d.types.push_back({tn.name->text, 0});
-      child_parent.emplace_back(tn.name, tn.type);
-    }
-    for (const auto& [child, parent] : child_parent) {
-      if (!parent) continue;
-      int pt = p.type_index(parent->text);
-      if (pt < 0) {  // a supertype mentioned only as a parent: declared implicitly
-        d.types.push_back({parent->text, 0});
-        pt = static_cast<int>(d.types.size()) - 1;
-      }
-      int ct = p.type_index(child->text);
-      if (is_subtype(d, pt, ct))
-        fail(file, *parent,
-             "cyclic type hierarchy: '" + child->text + "' and '" + parent->text + "'");
-      d.types[ct].parent = pt;
-    }
-  }
+  for (auto* s : by_kind[1]) declare_types(p, d, file, *s);
   for (auto* s : by_kind[2]) d.constants = p.objects(*s, true, {});
-  for (auto* s : by_kind[3]) {
-    for (std::size_t i = 1; i < s->items.size(); ++i) {
-      const SExpr& pe = s->items[i];
-      if (!pe.is_list || pe.items.empty() || pe.items[0].is_list)
-        fail(file, pe, "expected a predicate declaration (name ?params...), found " + describe(pe));
-      const std::string& name = pe.items[0].text;
-      if (p.predicate_index(name) >= 0)
-        fail(file, pe.items[0], "duplicate definition of predicate '" + name + "'");
-      if (name == "=" || name == "and" || name == "or" || name == "not")
-        fail(file, pe.items[0], "'" + name + "' cannot be a predicate name");
-      PredicateDef pd;
-      pd.name = name;
-      pd.params = p.params(pe, 1);
-      pd.line = pe.line;
-      pd.column = pe.column;
-      d.predicates.push_back(std::move(pd));
-    }
-  }
-  for (auto* s : by_kind[4]) {
-    for (std::size_t i = 1; i < s->items.size(); ++i) {
-      const SExpr& fe = s->items[i];
-      if (!fe.is_list && fe.text == "-") {  // "- number" after a group of functions
-        if (i + 1 >= s->items.size() || s->items[i + 1].is_list || s->items[i + 1].text != "number")
-          fail(file, fe, "only numeric functions ('- number') are supported");
-        ++i;
-        continue;
-      }
-      if (!fe.is_list || fe.items.empty() || fe.items[0].is_list)
-        fail(file, fe, "expected a function declaration (name ?params...), found " + describe(fe));
-      const std::string& name = fe.items[0].text;
-      if (p.function_index(name) >= 0)
-        fail(file, fe.items[0], "duplicate definition of function '" + name + "'");
-      FunctionDef fd;
-      fd.name = name;
-      fd.params = p.params(fe, 1);
-      if (name == "total-cost") {
-        if (!fd.params.empty()) fail(file, fe, "'total-cost' takes no arguments");
-        d.total_cost = static_cast<int>(d.functions.size());
-      }
-      d.functions.push_back(std::move(fd));
-    }
-  }
-  for (auto* s : by_kind[5]) {
-    ActionDef a;
-    if (s->items.size() < 2 || s->items[1].is_list)
-      fail(file, *s, "expected an action name after :action");
-    a.name = s->items[1].text;
-    a.line = s->line;
-    a.column = s->column;
-    for (const auto& other : d.actions)
-      if (other.name == a.name)
-        fail(file, s->items[1], "duplicate definition of action '" + a.name + "'");
-    const SExpr *params = nullptr, *pre = nullptr, *eff = nullptr;
-    for (std::size_t i = 2; i < s->items.size(); i += 2) {
-      const SExpr& key = s->items[i];
-      if (key.is_list || i + 1 >= s->items.size())
-        fail(file, key, "expected :parameters, :precondition or :effect followed by a value");
-      const SExpr** target = key.text == ":parameters"     ? &params
-                             : key.text == ":precondition" ? &pre
-                             : key.text == ":effect"       ? &eff
-                                                           : nullptr;
-      if (!target)
-        fail(file, key,
-             "unknown action field '" + key.text + "'" +
-                 suggestion(key.text, {":parameters", ":precondition", ":effect"}));
-      if (*target) fail(file, key, "duplicate action field '" + key.text + "'");
-      *target = &s->items[i + 1];
-    }
-    p.slots_ = &a.slots;
-    p.objects_ = &d.constants;
-    p.in_problem_ = false;
-    p.scope_.clear();
-    if (params) {
-      if (!params->is_list) fail(file, *params, "expected a parameter list");
-      a.slots = p.params(*params, 0);
-      for (std::size_t k = 0; k < a.slots.size(); ++k)
-        p.scope_.emplace_back(a.slots[k].name, static_cast<int>(k));
-    }
-    a.num_params = static_cast<int>(a.slots.size());
-    if (pre) a.pre = p.condition(*pre);
-    if (eff) a.eff = p.effect(*eff);
-    p.slots_ = nullptr;
-    d.actions.push_back(std::move(a));
-  }
-  // (:human-actions NAME ...): the actions the human owns, stated by the domain itself.
-  for (auto* s : by_kind[6]) {
-    d.declares_human = true;
-    std::vector<std::string> names;
-    for (const auto& a : d.actions) names.push_back(a.name);
-    for (std::size_t i = 1; i < s->items.size(); ++i) {
-      const SExpr& n = s->items[i];
-      if (n.is_list) fail(file, n, "expected an action name, found " + describe(n));
-      auto it = std::find(names.begin(), names.end(), n.text);
-      if (it == names.end())
-        fail(file, n,
-             "(:human-actions ...) names undefined action '" + n.text + "'" +
-                 suggestion(n.text, names));
-      int idx = static_cast<int>(it - names.begin());
-      if (std::find(d.human_actions.begin(), d.human_actions.end(), idx) != d.human_actions.end())
-        fail(file, n, "action '" + n.text + "' is listed twice in (:human-actions ...)");
-      d.human_actions.push_back(idx);
-    }
-  }
+  for (auto* s : by_kind[3]) declare_predicates(p, d, file, *s);
+  for (auto* s : by_kind[4]) declare_functions(p, d, file, *s);
+  for (auto* s : by_kind[5]) define_action(p, d, file, *s);
+  for (auto* s : by_kind[6]) declare_human_actions(d, file, *s);
   return d;
 }
 

@@ -65,7 +65,9 @@ class Encoder {
     t.has_costs = d_.uses_costs;
     t.declares_human = d_.declares_human;
     for (int a : d_.human_actions) t.human_actions.push_back(d_.actions[a].name);
-    if (!p_.domain_name.empty() && p_.domain_name != d_.name)
+    if (!p_.domain_name.empty() && p_.domain_name != d_.name &&
+        std::find(d_.also_named.begin(), d_.also_named.end(), p_.domain_name) ==
+            d_.also_named.end())
       t.warnings.push_back("problem '" + p_.name + "' names domain '" + p_.domain_name +
                            "', used with domain '" + d_.name + "'");
     for (const auto& o : p_.objects) {

@@ -303,13 +303,24 @@ TEST(HostileSilent, WorldWarningsEverywhere) {
                          problem, "--task", "F(p01)", "--alias-pij"});
   EXPECT_EQ(json_of(ok)["warnings"], nlohmann::json::array());
   EXPECT_EQ(ok.err.find("warning"), std::string::npos) << ok.err;
-  // The reference's problem names the reference's domain: said by solve as by game.
+  // The reference's problem names the reference's domain, which the shipped domain declares
+  // (`; quasar-also-named:`): quiet. A problem naming some other domain still warns, in
+  // solve as in game.
   const Result ref = run({"solve", src("examples/tests/games/minmax-2.json"), "--json"});
-  ASSERT_EQ(json_of(ref)["warnings"].size(), 1u);
-  EXPECT_NE(ref.err.find("warning: problem 'dynamic_only_franka_world' names domain "
-                         "'dynamic_franka_box_world', used with domain 'franka-hri'"),
+  EXPECT_EQ(json_of(ref)["warnings"], nlohmann::json::array());
+  EXPECT_EQ(ref.err.find("warning"), std::string::npos) << ref.err;
+  const std::string foreign = patched(dir, "examples/tests/games/problem.pddl", "foreign.pddl",
+                                      "dynamic_franka_box_world", "blocks_world");
+  const Result mis = run({"solve", "--json", "--domain", src("domains/franka-hri.pddl"),
+                          "--problem", foreign, "--task", "F(p01)", "--alias-pij"});
+  ASSERT_EQ(json_of(mis)["warnings"].size(), 1u) << mis.out;
+  EXPECT_NE(mis.err.find("warning: problem 'dynamic_only_franka_world' names domain "
+                         "'blocks_world', used with domain 'franka-hri'"),
             std::string::npos)
-      << ref.err;
+      << mis.err;
+  const Result mis_game = run({"game", "--domain", src("domains/franka-hri.pddl"), "--problem",
+                               foreign, "--task", "F(p01)", "--alias-pij"});
+  EXPECT_NE(mis_game.err.find("names domain 'blocks_world'"), std::string::npos) << mis_game.err;
 }
 
 // A FIFO as an input file is refused before it is opened (opening would block).

@@ -188,6 +188,27 @@ TEST(PddlFeatures, FrankaLikeDomain) {
   expect_same_semantics(kFranka, kFrankaProblem);
 }
 
+// A domain may declare other names problems give it (`; quasar-also-named: ...`, a comment):
+// those raise no name-mismatch warning; any other name still does.
+TEST(PddlFeatures, AlsoNamedSilencesOnlyTheDeclaredNames) {
+  const std::string declared =
+      std::string("  ;;; quasar-also-named: Other_World dynamic_franka_box_world\n") + kFranka;
+  EXPECT_TRUE(tr(declared, kFrankaProblem).warnings.empty());
+  std::string other = kFrankaProblem;
+  other.replace(other.find("dynamic_franka_box_world"), 24, "other_world");
+  EXPECT_TRUE(tr(declared, other).warnings.empty());  // names are case-insensitive
+  std::string foreign = kFrankaProblem;
+  foreign.replace(foreign.find("dynamic_franka_box_world"), 24, "blocks_world");
+  const Task t = tr(declared, foreign);
+  ASSERT_EQ(t.warnings.size(), 1u);
+  EXPECT_EQ(t.warnings[0],
+            "problem 'p' names domain 'blocks_world', used with domain 'franka-like'");
+  // The tag must open a comment line: the same words in a name or mid-comment do not count.
+  const std::string mid =
+      std::string("; see quasar-also-named: dynamic_franka_box_world\n") + kFranka;
+  EXPECT_EQ(tr(mid, kFrankaProblem).warnings.size(), 1u);
+}
+
 TEST(PddlFeatures, CostOverridesAndErrors) {
   TranslateOptions o;
   o.numeric_overrides["weight"] = 5;

@@ -22,6 +22,7 @@
 #include "io/json_text.hpp"
 #include "io/play_record.hpp"
 #include "io/strategy_writer.hpp"
+#include "io/view_check.hpp"
 
 namespace quasar::cli {
 namespace {
@@ -78,12 +79,13 @@ int run_view(const ViewArgs& a) {
   check_run_files({{a.output, "--output"}}, {{a.input, "the input file"}});
   const nlohmann::json j = io::read_json_file(a.input, "file");
   std::string page;
-  if (io::is_play_json(j)) {
-    page = io::play_html(io::load_play_json(a.input));
-  } else if (io::is_counter_strategy_json(j)) {
+  const io::ViewInput kind = io::check_view_input(j, a.input);
+  if (kind == io::ViewInput::play) {
+    page = io::play_html(j);
+  } else if (kind == io::ViewInput::counter_strategy) {
     // A lost game's counter-strategy: the page replays its witness, marked.
-    page = io::play_html(io::parse_play_json(j["witness_play"].dump(), a.input));
-  } else if (io::is_strategy_json(j)) {
+    page = io::play_html(j["witness_play"]);
+  } else {
     const std::size_t n = j["states"].size();
     std::string note, svg;
     if (a.no_graph) {
@@ -98,10 +100,6 @@ int run_view(const ViewArgs& a) {
     }
     if (!note.empty()) std::cerr << "quasar view: " << note << "\n";
     page = io::strategy_html(j, svg, note);
-  } else {
-    throw Error(ErrorKind::input, SourceLoc{a.input, 0, 0},
-                "neither a play file (quasar play --record) nor a strategy or counter-strategy "
-                "file (quasar solve --strategy-out)");
   }
   io::write_file_atomic(a.output, page);
   std::cout << "wrote " << a.output << "\n";

@@ -322,7 +322,7 @@ std::string play_html(const nlohmann::json& play) {
   if (play.contains("play_regret"))
     h += ", regret of this play <b id=\"play-regret\">" +
          (play["play_regret"].is_null() ? std::string("&infin;")
-                                        : std::to_string(play["play_regret"].get<long long>())) +
+                                        : html_escape(play["play_regret"].dump())) +
          "</b>";
   h += " &mdash; " + html_escape(play.value("end", std::string())) + "</div>\n";
   h += "<div id=\"why\" style=\"display:none\"></div>\n";

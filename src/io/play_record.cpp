@@ -6,6 +6,7 @@
 #include "common/error.hpp"
 #include "io/json_text.hpp"
 #include "io/scenario.hpp"
+#include "io/view_check.hpp"
 
 namespace quasar::io {
 namespace {
@@ -111,12 +112,6 @@ json human_json(const game::Arena& arena, std::uint32_t op, const json& before_b
                      {"to", atom.args[1]}});
   }
   return {{"name", game::operator_name(o)}, {"action", o.name}, {"args", o.args}, {"moves", moves}};
-}
-
-void require(const json& j, const char* key, const std::string& source) {
-  if (!j.contains(key))
-    throw Error(ErrorKind::input, SourceLoc{source, 0, 0},
-                std::string("not a quasar play file: missing \"") + key + "\"");
 }
 
 }  // namespace
@@ -235,12 +230,7 @@ void validate_play(const json& j, const std::string& source) {
   if (!is_play_json(j))
     throw Error(ErrorKind::input, SourceLoc{source, 0, 0},
                 "not a quasar play file (no \"format\": \"quasar-play\")");
-  for (const char* k : {"world", "initial", "steps", "total_cost", "objective"})
-    require(j, k, source);
-  if (!j["steps"].is_array())
-    throw Error(ErrorKind::input, SourceLoc{source, 0, 0}, "\"steps\" must be a list");
-  for (const auto& s : j["steps"])
-    for (const char* k : {"robot", "human", "cost_so_far", "after"}) require(s, k, source);
+  check_play_file(j, source);
 }
 }  // namespace
 

@@ -206,7 +206,9 @@ TEST(PlayCli, RecordViewAndErrors) {
   const Result other =
       run({"view", (dir / "other.json").string(), "-o", (dir / "o.html").string()});
   EXPECT_EQ(other.code, 1);
-  EXPECT_NE(other.err.find("neither a play file"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("other.json: no \"format\" key: view reads a play file"),
+            std::string::npos)
+      << other.err;
   const Result missing = run({"play", sc, "--script", (dir / "nope.txt").string()});
   EXPECT_EQ(missing.code, 1);
   EXPECT_NE(missing.err.find("cannot read script"), std::string::npos);

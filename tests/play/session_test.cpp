@@ -258,12 +258,19 @@ TEST(PlayRecord, JsonRoundTripAndPage) {
   EXPECT_NE(html.find("<svg id=\"scene\""), std::string::npos);
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // no fetches
   EXPECT_EQ(html.find("https://"), std::string::npos);
-  EXPECT_EQ(html.find("</script>", html.find("id=\"play-data\"")),
-            html.find("</script>", html.find("id=\"play-data\"")));
+  // The data element holds exactly the play: its text up to the first "</script>" is the
+  // JSON of j (a "</script>" inside a name would end it early and not parse).
+  const std::size_t open = html.find('>', html.find("id=\"play-data\"")) + 1;
+  const std::size_t close = html.find("</script>", open);
+  ASSERT_NE(close, std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(html.substr(open, close - open)), j);
   // Bad files name the problem.
   EXPECT_THROW(quasar::io::parse_play_json("{\"steps\": [}", "bad.json"), quasar::Error);
   try {
-    quasar::io::parse_play_json("{\"format\": \"quasar-play\"}", "bad.json");
+    quasar::io::parse_play_json(
+        "{\"format\": \"quasar-play\", \"version\": 1, \"objective\": \"minmax\", "
+        "\"total_cost\": 0}",
+        "bad.json");
     FAIL();
   } catch (const quasar::Error& e) {
     EXPECT_NE(std::string(e.what()).find("missing \"world\""), std::string::npos) << e.what();

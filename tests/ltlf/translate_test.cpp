@@ -1,3 +1,5 @@
+#include "ltlf/translate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,7 +14,6 @@
 #include "ltlf/dfa.hpp"
 #include "ltlf/mona.hpp"
 #include "ltlf/parser.hpp"
-#include "ltlf/translate.hpp"
 #include "ltlf/writers.hpp"
 #include "random_formula.hpp"
 #include "tests/common/workload.hpp"

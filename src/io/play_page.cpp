@@ -183,6 +183,11 @@ const char* kPlayJs = R"JS(
     $('robot-act').textContent = step ? step.robot.name + ' (cost ' + step.cost + ')' : '\u2014 (initial state)';
     $('human-act').textContent = step ? (step.human === 'pass' ? 'pass' : step.human.name) : '\u2014';
     $('cost-so-far').textContent = step ? String(step.cost_so_far) : '0';
+    // The human's responses at this step and which of them matter (play's `?`).
+    var rs = step && step.responses ? step.responses : [];
+    $('responses').textContent = rs.length ? rs.map(function (r) {
+      return r.human + ' \u2192 ' + val(r.value) + (r.matters ? ' (matters: +' + val(r.by) + ')' : '');
+    }).join('; ') : '\u2014';
     $('dfa').textContent = (step ? (cur > 1 ? data.steps[cur - 2].after.dfa : data.initial.dfa) + ' \u2192 ' : '') + st.dfa;
     $('value').textContent = val(st.value);
     $('optimal').textContent = cur < N ? data.steps[cur].optimal.join(', ') : '\u2014';
@@ -207,6 +212,8 @@ const char* kPlayJs = R"JS(
     });
     var note = '';
     if (s && s.matters) note = 'matters';
+    if (s && s.raises_by !== undefined && s.raises_by !== 0)
+      note = 'human move matters: +' + val(s.raises_by);
     if (st.dead) note += (note ? ', ' : '') + 'task dead';
     var td = document.createElement('td'); td.textContent = note; tr.appendChild(td);
     tr.dataset.mark = (s && s.matters ? ' matters' : '') + (st.dead ? ' dead' : '');
@@ -324,6 +331,7 @@ std::string play_html(const nlohmann::json& play) {
        "<tr><td>robot</td><td id=\"robot-act\"></td></tr>"
        "<tr><td>human</td><td id=\"human-act\"></td></tr>"
        "<tr><td>cost so far</td><td id=\"cost-so-far\"></td></tr>"
+       "<tr><td>human responses</td><td id=\"responses\"></td></tr>"
        "<tr><td>DFA state</td><td id=\"dfa\"></td></tr>"
        "<tr><td>value</td><td id=\"value\"></td></tr>"
        "<tr class=\"regret-row\" style=\"display:none\"><td>u (cost so far)</td><td "

@@ -206,7 +206,29 @@ std::unique_ptr<synth::Strategy> run_strategy(const RunResult& run) {
 
 json play_json(const RunResult& run, const play::Play& play) {
   const Scenario& sc = run.scenario;
-  return play_json(run.arena, *run.game, play, {sc.name, sc.task, sc.labels});
+  json j = play_json(run.arena, *run.game, play, {sc.name, sc.task, sc.labels});
+  if (!run.playable()) return j;
+  // What `play`'s `?` says, per step: each human response with the strategy's value after
+  // it, whether it matters (raises the value above what passing leads to) and by how much.
+  const auto strategy = run_strategy(run);
+  for (std::size_t i = 0; i < play.steps.size(); ++i) {
+    const play::Step& s = play.steps[i];
+    const auto resp = play::responses(*strategy, s.before, s.robot_op);
+    const auto fx = play::response_effects(resp);
+    json list = json::array();
+    json& step = j["steps"][i];
+    for (std::size_t r = 0; r < resp.size(); ++r) {
+      list.push_back({{"human", resp[r].human_op == game::kNoMove
+                                    ? std::string("pass")
+                                    : play::format_op(run.arena, resp[r].human_op)},
+                      {"value", value_json(resp[r].value)},
+                      {"matters", fx[r].matters},
+                      {"by", value_json(fx[r].by)}});
+      if (resp[r].human_op == s.human_op) step["raises_by"] = value_json(fx[r].by);
+    }
+    step["responses"] = list;
+  }
+  return j;
 }
 
 json autoplay_json(const RunResult& run, play::HumanPolicy policy, std::uint64_t seed,

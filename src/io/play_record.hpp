@@ -10,7 +10,8 @@
 //   "initial": STATE, "steps": [{"index", "robot": {"name", "action", "args", "cost"},
 //             "human": "pass" | {"name", "action", "args", "moves": [{"box","from","to"}]},
 //             "cost", "cost_so_far", "value_before", "robot_value", "value_after",
-//             "optimal": [names], "after": STATE}]
+//             "optimal": [names], "after": STATE,
+//             "responses"?: [{"human", "value", "matters", "by"}], "raises_by"?}]
 //   STATE = {"atoms": [...], "dfa", the strategy's memory words by name ("u", "b" for
 //            regret; "cost", "promise", "lock" for admissible objectives),
 //            "boxes"?: {box: location}, "robot"?: {"at", "holding", "heading_to"}}

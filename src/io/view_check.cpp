@@ -161,6 +161,19 @@ void check_step(const Checker& c, const json& s, const std::string& at, bool reg
     c.integer(c.need(s, k, at), Checker::key(at, k), false);
   c.optional(s, "optimal", at, [&](const json& v, const std::string& k) { c.strings(v, k); });
   c.optional(s, "matters", at, [&](const json& v, const std::string& k) { c.boolean(v, k); });
+  c.optional(s, "raises_by", at,
+             [&](const json& v, const std::string& k) { c.integer(v, k, true); });
+  c.optional(s, "responses", at, [&](const json& v, const std::string& k) {
+    c.array(v, k);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string ri = Checker::index(k, i);
+      c.object(v[i], ri);
+      c.string(c.need(v[i], "human", ri), Checker::key(ri, "human"));
+      c.integer(c.need(v[i], "value", ri), Checker::key(ri, "value"), true);
+      c.boolean(c.need(v[i], "matters", ri), Checker::key(ri, "matters"));
+      c.integer(c.need(v[i], "by", ri), Checker::key(ri, "by"), true);
+    }
+  });
   check_state(c, c.need(s, "after", at), Checker::key(at, "after"), regret, manip);
 }
 

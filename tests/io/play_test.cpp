@@ -100,6 +100,42 @@ TEST(Rollout, LosingGameStopsAtOnce) {
   EXPECT_TRUE(ro.steps.empty());
 }
 
+// The replay page's per-step responses (issue 22, what `play`'s `?` says): every response
+// to the robot's action, pass first, its value, and whether it raises the value above the
+// pass (by how much). Checked against the min-max identity robot_value = cost + the worst
+// response value, and the one human move of minmax-2's adversarial play that costs the robot.
+TEST(Writers, PlayJsonSaysWhichResponsesMatterPerStep) {
+  auto r = solve("tests/games/minmax-2.json");
+  const auto j = quasar::io::autoplay_json(*r, HumanPolicy::adversarial);
+  ASSERT_EQ(j["steps"].size(), 9u);
+  int raised = 0;
+  for (const auto& s : j["steps"]) {
+    const auto& rs = s["responses"];
+    ASSERT_FALSE(rs.empty());
+    EXPECT_EQ(rs[0]["human"], "pass");
+    long worst = 0;
+    for (const auto& x : rs) {
+      worst = std::max(worst, x["value"].get<long>());
+      EXPECT_EQ(x["matters"].get<bool>(), x["value"].get<long>() > rs[0]["value"].get<long>());
+      EXPECT_EQ(x["by"].get<long>(), x["value"].get<long>() - rs[0]["value"].get<long>() > 0
+                                         ? x["value"].get<long>() - rs[0]["value"].get<long>()
+                                         : 0);
+    }
+    EXPECT_EQ(s["robot_value"].get<long>(), s["cost"].get<long>() + worst) << s.dump();
+    if (s["raises_by"].get<long>() > 0) ++raised;
+  }
+  // Step 5: the human moves b1 back from l7 to l6 (pass would have finished the task).
+  const auto& s5 = j["steps"][4];
+  EXPECT_EQ(s5["human"]["name"], "human-move(b1,l7,l6)");
+  EXPECT_EQ(s5["raises_by"], 4);
+  EXPECT_EQ(s5["responses"][0]["value"], 0);
+  EXPECT_EQ(raised, 1);
+  // The page shows them.
+  const std::string page = quasar::io::play_html(j);
+  EXPECT_NE(page.find("id=\"responses\""), std::string::npos);
+  EXPECT_NE(page.find("\"raises_by\":4"), std::string::npos);
+}
+
 TEST(Writers, StrategyJsonAndDot) {
   auto r = solve("tests/games/minmax-4.json");  // min budget 4
   const auto strategy = quasar::io::run_strategy(*r);

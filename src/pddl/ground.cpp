@@ -134,6 +134,12 @@ class Grounder {
   GroundTask run();
 
  private:
+  // The phases of run(), in order.
+  std::vector<int> initial_atoms(GroundTask& gt);
+  void prune_unreachable(std::vector<GOperator>& ops, std::vector<char>& keep_atom);
+  void renumber(GroundTask& gt, std::vector<GOperator>& ops, const std::vector<char>& keep_atom,
+                const std::vector<int>& init_ids);
+
   const Domain& d_;
   const Problem& p_;
   const TranslateOptions& opt_;
@@ -680,14 +686,15 @@ bool simplify(GOperator& op) {
   return !op.effects.empty();
 }
 
-GroundTask Grounder::run() {
+/// Marks the fluent predicates (those some action adds or deletes) and returns the initial
+/// fluent atoms; initial atoms of static predicates go to gt.static_true.
+std::vector<int> Grounder::initial_atoms(GroundTask& gt) {
   fluent_.assign(d_.predicates.size(), 0);
   std::function<void(const Eff&)> mark = [&](const Eff& e) {
     if (e.kind == Eff::Kind::add || e.kind == Eff::Kind::del) fluent_[e.pred] = 1;
     for (const auto& k : e.kids) mark(k);
   };
   for (const auto& a : d_.actions) mark(a.eff);
-  GroundTask gt;
   std::vector<int> init_ids;
   for (const auto& [pred, args] : p_.init_atoms) {
     if (fluent_[pred]) {
@@ -698,78 +705,59 @@ GroundTask Grounder::run() {
       if (static_true_.insert(key).second) gt.static_true.emplace_back(pred, args);
     }
   }
-  parse_overrides();
+  return init_ids;
+}
 
-  std::vector<GOperator> ops;
-  for (const auto& a : d_.actions) instantiate(a, ops);
-  if (p_.has_goal) {  // validate the goal's grounding (it is not part of the task)
-    action_ = nullptr;
-    slot_cache_.clear();
-    binding_.assign(p_.goal_slots.size(), -1);
-    gt.goal = dnf(p_.goal, true);
+/// Delete relaxation: an operator applies once its positive preconditions are reached; a
+/// conditional add fires once its positive conditions are reached too. Keeps the reached
+/// atoms (keep_atom, seeded with the initial ones) and the operators that can apply, with
+/// unreachable atoms dropped from their clauses.
+void Grounder::prune_unreachable(std::vector<GOperator>& ops, std::vector<char>& keep_atom) {
+  bool changed = true;
+  auto reached = [&](const Clause& c) {
+    for (int l : c)
+      if (!lit_negated(l) && !keep_atom[lit_atom(l)]) return false;
+    return true;
+  };
+  while (changed) {
+    changed = false;
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      if ((i & 0xffff) == 0) opt_.deadline.check("PDDL reachability analysis");
+      if (!reached(ops[i].pre)) continue;
+      for (const auto& e : ops[i].effects)
+        if (e.add && !keep_atom[e.atom] && reached(e.cond)) {
+          keep_atom[e.atom] = 1;
+          changed = true;
+        }
+    }
   }
+  std::vector<GOperator> out;
+  for (auto& op : ops) {
+    if (!reached(op.pre)) continue;
+    Clause pre;
+    for (int l : op.pre)
+      if (keep_atom[lit_atom(l)]) pre.push_back(l);  // "not unreachable" is always true
+    op.pre = std::move(pre);
+    std::vector<GEffect> effs;
+    for (auto& e : op.effects) {
+      if (!reached(e.cond)) continue;
+      if (!e.add && !keep_atom[e.atom]) continue;  // deleting a never-true atom
+      Clause cond;
+      for (int l : e.cond)
+        if (keep_atom[lit_atom(l)]) cond.push_back(l);
+      effs.push_back({std::move(cond), e.atom, e.add});
+    }
+    op.effects = std::move(effs);
+    if (simplify(op) || opt_.keep_noop_operators || op.waits) out.push_back(std::move(op));
+  }
+  ops = std::move(out);
+}
 
-  std::vector<GOperator> kept;
-  for (auto& op : ops)
-    if (simplify(op) || opt_.keep_noop_operators || op.waits) kept.push_back(std::move(op));
-  ops = std::move(kept);
-
+/// Canonical atom order (predicate declaration order, then arguments in object order) over
+/// the kept atoms; operators, goal and initial state renumbered to it.
+void Grounder::renumber(GroundTask& gt, std::vector<GOperator>& ops,
+                        const std::vector<char>& keep_atom, const std::vector<int>& init_ids) {
   const std::size_t n = atoms_.size();
-  std::vector<char> keep_atom(n, 0);
-  for (int a : init_ids) keep_atom[a] = 1;
-  if (opt_.reachability_pruning) {
-    // Delete relaxation: an operator applies once its positive preconditions are reached;
-    // a conditional add fires once its positive conditions are reached too.
-    std::vector<char> op_done(ops.size(), 0);
-    bool changed = true;
-    auto reached = [&](const Clause& c) {
-      for (int l : c)
-        if (!lit_negated(l) && !keep_atom[lit_atom(l)]) return false;
-      return true;
-    };
-    while (changed) {
-      changed = false;
-      for (std::size_t i = 0; i < ops.size(); ++i) {
-        if ((i & 0xffff) == 0) opt_.deadline.check("PDDL reachability analysis");
-        if (!reached(ops[i].pre)) continue;
-        for (const auto& e : ops[i].effects)
-          if (e.add && !keep_atom[e.atom] && reached(e.cond)) {
-            keep_atom[e.atom] = 1;
-            changed = true;
-          }
-      }
-    }
-    std::vector<GOperator> out;
-    for (auto& op : ops) {
-      if (!reached(op.pre)) continue;
-      Clause pre;
-      for (int l : op.pre)
-        if (keep_atom[lit_atom(l)]) pre.push_back(l);  // "not unreachable" is always true
-      op.pre = std::move(pre);
-      std::vector<GEffect> effs;
-      for (auto& e : op.effects) {
-        if (!reached(e.cond)) continue;
-        if (!e.add && !keep_atom[e.atom]) continue;  // deleting a never-true atom
-        Clause cond;
-        for (int l : e.cond)
-          if (keep_atom[lit_atom(l)]) cond.push_back(l);
-        effs.push_back({std::move(cond), e.atom, e.add});
-      }
-      op.effects = std::move(effs);
-      if (simplify(op) || opt_.keep_noop_operators || op.waits) out.push_back(std::move(op));
-    }
-    ops = std::move(out);
-  } else {
-    for (const auto& op : ops) {
-      for (int l : op.pre) keep_atom[lit_atom(l)] = 1;
-      for (const auto& e : op.effects) {
-        keep_atom[e.atom] = 1;
-        for (int l : e.cond) keep_atom[lit_atom(l)] = 1;
-      }
-    }
-  }
-
-  // Canonical atom order: predicate declaration order, then arguments in object order.
   std::vector<int> order;
   for (std::size_t i = 0; i < n; ++i)
     if (keep_atom[i]) order.push_back(static_cast<int>(i));
@@ -809,6 +797,41 @@ GroundTask Grounder::run() {
   for (int a : init_ids) gt.init.push_back(remap[a]);
   std::sort(gt.init.begin(), gt.init.end());
   gt.init.erase(std::unique(gt.init.begin(), gt.init.end()), gt.init.end());
+}
+
+GroundTask Grounder::run() {
+  GroundTask gt;
+  const std::vector<int> init_ids = initial_atoms(gt);
+  parse_overrides();
+
+  std::vector<GOperator> ops;
+  for (const auto& a : d_.actions) instantiate(a, ops);
+  if (p_.has_goal) {  // validate the goal's grounding (it is not part of the task)
+    action_ = nullptr;
+    slot_cache_.clear();
+    binding_.assign(p_.goal_slots.size(), -1);
+    gt.goal = dnf(p_.goal, true);
+  }
+
+  std::vector<GOperator> kept;
+  for (auto& op : ops)
+    if (simplify(op) || opt_.keep_noop_operators || op.waits) kept.push_back(std::move(op));
+  ops = std::move(kept);
+
+  std::vector<char> keep_atom(atoms_.size(), 0);
+  for (int a : init_ids) keep_atom[a] = 1;
+  if (opt_.reachability_pruning) {
+    prune_unreachable(ops, keep_atom);
+  } else {
+    for (const auto& op : ops) {
+      for (int l : op.pre) keep_atom[lit_atom(l)] = 1;
+      for (const auto& e : op.effects) {
+        keep_atom[e.atom] = 1;
+        for (int l : e.cond) keep_atom[lit_atom(l)] = 1;
+      }
+    }
+  }
+  renumber(gt, ops, keep_atom, init_ids);
   gt.ops = std::move(ops);
   gt.has_goal = p_.has_goal;
   return gt;

@@ -53,9 +53,10 @@ std::string admissible_text(const json& j, bool by_state) {
 
 int solve_game_file(const std::string& path, const GameSolveArgs& args, const CLI::App& app) {
   for (const char* opt :
-       {"--domain", "--problem", "--task", "--alias", "--set", "--fact", "--turns", "--human-bound",
-        "--engine", "--tr", "--algorithm", "--rollout", "--html", "--strategy-out", "--explain",
-        "--all-optimal", "--product", "--explicit-store"})
+       {"--domain",       "--problem", "--task",        "--alias",   "--set",
+        "--fact",         "--turns",   "--human-bound", "--engine",  "--tr",
+        "--algorithm",    "--rollout", "--simulate",    "--epsilon", "--html",
+        "--strategy-out", "--explain", "--all-optimal", "--product", "--explicit-store"})
     if (app.count(opt) > 0)
       throw Error(ErrorKind::usage, std::string(opt) + " does not apply to a game file (" + path +
                                         " is " + io::kGameFormat + ")");
@@ -151,6 +152,8 @@ int report_admissible_run(const io::RunResult& run, const AdmissibleRunArgs& arg
     for (const auto& f : written.written) std::cout << "strategy:    written to " << f << "\n";
     if (!args.html.empty() && run.playable())
       std::cout << "replay page: written to " << args.html << "\n";
+    if ((args.plays.rollout || args.plays.simulate > 0) && !run.playable())
+      std::cout << "rollout:     none (no strategy wins within the budget)\n";
     std::cout << plays_text(plays, args.plays, run);
   }
   for (const auto& f : written.failed) std::cerr << "quasar: " << f << "\n";

@@ -78,6 +78,13 @@ TEST(StrategyCli, SimulatePerHumanType) {
   EXPECT_NE(t.out.find("adversarial     success 1.000 ± 0.057, mean cost 9.00 ± 0.00"),
             std::string::npos)
       << t.out;
+  // Game files (quasar-game/1) have no world to play: an error, not a silent no-op.
+  const Result game =
+      run({"solve", std::string(QUASAR_SHARED_DIR) + "/reference/admissible/example-1.json",
+           "--simulate", "5"});
+  EXPECT_EQ(game.code, 1);
+  EXPECT_NE(game.err.find("--simulate does not apply to a game file"), std::string::npos)
+      << game.err;
   const Result bad = run({"solve", src("examples/tests/games/minmax-2.json"), "--rollout",
                           "epsilon-greedy", "--epsilon", "2"});
   EXPECT_EQ(bad.code, 1);

@@ -82,6 +82,39 @@ TEST(AdmissiblePlay, StrategyFileCarriesTheMemory) {
   EXPECT_NE(dot.find("dfa 0, cost 0, promise inf, lock 0, value 12"), std::string::npos) << dot;
 }
 
+// The adapter maps the product's robot choices to the turn game's edges: every action it
+// allows at an outcome position leads (in the turn game) to a successor that the
+// permissive strategy allows at that product state, and the robot's deterministic action is
+// one of least cooperative cost among them.
+TEST(AdmissiblePlay, AllowedActionsAreThePermissiveStrategysMoves) {
+  for (auto objective : {Objective::admissible, Objective::best_effort}) {
+    auto r = solve("iros23/simple_problem.json", objective, 13);
+    const auto strategy = quasar::io::run_strategy(*r);
+    const auto by_state = quasar::synth::allowed_by_state(*r->turn_game, r->admissible->strategy);
+    const auto out = quasar::play::strategy_outcome(*strategy);
+    const auto& pg = r->product->graph;
+    std::size_t checked = 0;
+    for (const auto& n : out.nodes) {
+      if (n.accepting || n.allowed.empty()) continue;
+      // The product state of the node: the turn state of its permissive position.
+      const auto q = r->admissible->strategy.positions[std::size_t(n.position.memory.word[3])];
+      ASSERT_EQ(r->product->game_state[q.state], n.position.game_state);
+      ASSERT_EQ(r->product->dfa_state[q.state], n.position.dfa_state);
+      for (std::uint32_t op : n.allowed) {
+        std::uint32_t c = pg.choice_begin[q.state];
+        while (c < pg.choice_begin[q.state + 1] && pg.choice_op[c] != op) ++c;
+        ASSERT_LT(c, pg.choice_begin[q.state + 1]);
+        const std::uint32_t e = r->turn_game->edge_begin[q.state] + (c - pg.choice_begin[q.state]);
+        const auto& allowed = by_state[q.state];
+        EXPECT_NE(std::find(allowed.begin(), allowed.end(), r->turn_game->edge_dst[e]),
+                  allowed.end());
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 3u);
+  }
+}
+
 // Below the cooperative value every play is a loss: the admissible strategy still plays
 // (everything is equally bad), and a play that completes the task past B is reported so.
 TEST(AdmissiblePlay, PastTheBudgetIsALoss) {

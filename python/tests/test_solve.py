@@ -334,7 +334,7 @@ def test_admissible_objectives_through_the_strategy_contract():
     for policy in quasar.POLICIES + ("epsilon-greedy",):
         play = r.rollout(policy, seed=2, epsilon=0.5)
         assert play["reached"] and play["total_cost"] <= 15, policy
-        assert all("promise" in st for st in play["steps"])
+        assert all("promise" in st["memory"] for st in play["steps"])
     sim = r.simulate(40, seed=1)
     assert sim["format"] == "quasar-simulation/1"
     assert [h["successes"] for h in sim["humans"]] == [40, 40, 40, 40]

@@ -188,9 +188,12 @@ json rollout_json(const game::Arena& arena, const game::ExplicitGame& game, cons
     if (ro.regret) {
       out["utility"] = ps.memory.word[0];
       out["best_alternative"] = value_or_null(ps.memory.word[1]);
-    } else {
+    } else if (!ro.memory.empty()) {
+      // Nested: an admissible memory's "cost" is not the step's "cost".
+      json m = json::object();
       for (std::size_t w = 0; w < ro.memory.size(); ++w)
-        out[ro.memory[w]] = value_or_null(ps.memory.word[w]);
+        m[ro.memory[w]] = value_or_null(ps.memory.word[w]);
+      out["memory"] = m;
     }
     return out;
   };

@@ -45,7 +45,7 @@ nlohmann::json atoms_json(const game::Arena& arena, const game::ExplicitGame& ga
 /// {atoms, k?, dfa, memory?, value}, "steps": [{"state", "atoms", "k"?, "dfa", memory?,
 /// "robot", "human", "cost", "cost_so_far", "value"}], "final": {atoms, k?, dfa, memory?},
 /// "reached", "end", "total_cost", "cut_off"? (true when stopped at max_steps or by a
-/// cycle)}; memory = the strategy's memory words by name. A regret rollout
+/// cycle)}; memory = "memory": {the strategy's memory words by name}. A regret rollout
 /// ("quasar-regret-rollout/1") names its memory "utility" and "best_alternative", its values
 /// "regret_value", adds per step "robot_best_alternative" and ends with "regret" (the
 /// play's final regret) instead of "total_cost".

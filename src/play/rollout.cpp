@@ -86,11 +86,15 @@ const char* to_string(HumanPolicy p) {
 
 namespace {
 
-/// The response of highest (adversarial) or lowest value, the first on ties.
+/// The response of highest (adversarial) or lowest value, then of highest / lowest
+/// cooperative value, the first on ties. (The cooperative value only breaks ties where the
+/// strategy's value does not see the difference: an admissible strategy's hopeful region,
+/// where every response is a loss in the worst case; elsewhere it equals the value.)
 std::size_t extreme(std::span<const HumanOption> resp, bool highest) {
   std::size_t pick = 0;
+  auto key = [&](std::size_t i) { return std::pair{resp[i].value, resp[i].coop_value}; };
   for (std::size_t i = 1; i < resp.size(); ++i)
-    if (highest ? resp[i].value > resp[pick].value : resp[i].value < resp[pick].value) pick = i;
+    if (highest ? key(i) > key(pick) : key(i) < key(pick)) pick = i;
   return pick;
 }
 

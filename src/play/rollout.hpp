@@ -58,8 +58,9 @@ Outcome strategy_outcome(const synth::Strategy& strategy, std::uint64_t max_node
                          const Deadline& deadline = {});
 
 enum class HumanPolicy {
-  adversarial,     ///< the response whose successor has the highest value (first on ties)
-  cooperative,     ///< the lowest value (first on ties)
+  adversarial,     ///< the response whose successor has the highest value (then the highest
+                   ///< cooperative value; first on ties)
+  cooperative,     ///< the lowest value (then the lowest cooperative value; first on ties)
   pass,            ///< always pass (the no-move response; the first one if there is none)
   random,          ///< uniform, from a seeded generator
   epsilon_greedy,  ///< cooperative, but with probability ε a uniform random response

@@ -51,6 +51,7 @@ class GraphStrategy : public Strategy {
       const std::uint32_t t = gr.resp_target[r];
       s.to = {t, step_dfa(p.dfa_state, t), next_memory(p, std::uint32_t(c), r)};
       s.value = value(s.to);
+      s.coop_value = cooperative_value(s.to);
       out.push_back(s);
     }
     return out;
@@ -220,6 +221,13 @@ class AdmissibleStrategy final : public GraphStrategy {
     const std::int64_t a = minmax_[result_.strategy.positions[std::size_t(i)].state];
     if (a == admissible_detail::kNoValue || a > result_.budget - p.memory.word[0]) return dd::kInf;
     return a;
+  }
+  dd::Value cooperative_value(const Position& p) const override {
+    const std::int64_t i = index(p);
+    if (i < 0) return dd::kInf;
+    const std::int64_t c = coop_[result_.strategy.positions[std::size_t(i)].state];
+    if (c == admissible_detail::kNoValue || c > result_.budget - p.memory.word[0]) return dd::kInf;
+    return c;
   }
   std::vector<std::uint32_t> allowed(const Position& p) const override {
     const std::int64_t i = index(p);

@@ -57,6 +57,9 @@ struct Successor {
   std::uint32_t human_op = game::kNoMove;
   Position to;
   dd::Value value = dd::kInf;
+  /// Strategy::cooperative_value there: what a helping human ranks responses by after
+  /// `value` (it differs from `value` for admissible strategies only).
+  dd::Value coop_value = dd::kInf;
 };
 
 /// A robot action enabled at a position.
@@ -81,6 +84,9 @@ class Strategy {
   /// regret: the regret value; admissible: the adversarial value still to pay within the
   /// budget). kInf: the robot cannot guarantee the task from p.
   virtual dd::Value value(const Position& p) const = 0;
+  /// What the play still costs at p if the human helps (admissible: the cooperative value
+  /// within the budget, kInf beyond it); by default value(p).
+  virtual dd::Value cooperative_value(const Position& p) const { return value(p); }
   /// The robot actions the strategy allows at p, in preference order (the first is the
   /// deterministic choice). Empty at accepting positions and where the strategy gives up.
   virtual std::vector<std::uint32_t> allowed(const Position& p) const = 0;

@@ -26,7 +26,7 @@ TEST(StrategyCli, AdmissibleRunRollsOutAndWritesItsStrategy) {
   EXPECT_EQ(j["rollout"]["format"], "quasar-rollout/1");
   EXPECT_TRUE(j["rollout"]["reached"].get<bool>());
   EXPECT_LE(j["rollout"]["total_cost"].get<int>(), 15);
-  EXPECT_EQ(j["rollout"]["initial"]["cost"], 0);  // the memory, by name
+  EXPECT_EQ(j["rollout"]["initial"]["memory"]["cost"], 0);  // the memory, by name
   const auto s = nlohmann::json::parse(read_file(dir / "s.json"));
   EXPECT_EQ(s["format"], "quasar-strategy/1");
   EXPECT_EQ(s["objective"], "admissible-winning");

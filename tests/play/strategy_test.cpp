@@ -23,6 +23,8 @@ std::unique_ptr<quasar::io::RunResult> solve(const std::string& file, Objective 
   auto sc = quasar::io::load_scenario(std::string(QUASAR_SOURCE_DIR) + "/examples/" + file);
   sc.objective = objective;
   sc.budget = budget;
+  // The admissible engines have one algorithm (a regret scenario's "fast" does not apply).
+  if (quasar::settings::is_admissible(objective)) sc.algorithm = quasar::io::Algorithm::vi;
   quasar::io::RunOptions ro;
   ro.verify = false;
   return quasar::io::run_pipeline(sc, ro);
@@ -113,6 +115,24 @@ TEST(AdmissiblePlay, AllowedActionsAreThePermissiveStrategysMoves) {
     }
     EXPECT_GT(checked, 3u);
   }
+}
+
+// ARIA LAB demo, admissible at B = 24 (adversarial value 19, cooperative 14): the robot
+// takes a hopeful move at once, after which every response is a worst-case loss (value
+// inf). The cooperative human still helps — it ranks equal values by the cooperative value
+// — and the play costs the cooperative value; before, it passed and the robot shuttled a
+// box between two locations until the budget was gone.
+TEST(AdmissiblePlay, ACooperativeHumanHelpsInTheHopefulRegion) {
+  auto r = solve("aria-lab/demo.json", Objective::admissible);
+  ASSERT_EQ(r->admissible->budget, 24);
+  ASSERT_EQ(r->admissible->coop_value, 14);
+  const auto strategy = quasar::io::run_strategy(*r);
+  const Play p = quasar::play::autoplay(*strategy, HumanPolicy::cooperative);
+  ASSERT_TRUE(p.finished) << p.end;
+  EXPECT_EQ(p.total_cost(), 14);
+  bool hopeless = false;  // some position on the way is a worst-case loss
+  for (const auto& s : p.steps) hopeless = hopeless || s.value_after == quasar::dd::kInf;
+  EXPECT_TRUE(hopeless);
 }
 
 // Below the cooperative value every play is a loss: the admissible strategy still plays

@@ -239,7 +239,8 @@ void check_strategy_file(const json& j, const std::string& source) {
     c.optional(s, "atoms", at, [&](const json& v, const std::string& p) { c.strings(v, p); });
     c.integer(c.need(s, "dfa", at), Checker::key(at, "dfa"), false);
     c.optional(s, "accepting", at, [&](const json& v, const std::string& p) { c.boolean(v, p); });
-    for (const char* k : {"value", "regret", "u", "b", "k", "best_alternative"})
+    for (const char* k :
+         {"value", "regret", "u", "b", "k", "best_alternative", "cost", "promise", "lock"})
       c.optional(s, k, at, [&](const json& v, const std::string& p) { c.integer(v, p, true); });
     c.optional(s, "action", at, [&](const json& a, const std::string& p) {
       if (a.is_null()) return;

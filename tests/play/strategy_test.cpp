@@ -23,6 +23,8 @@ std::unique_ptr<quasar::io::RunResult> solve(const std::string& file, Objective 
   auto sc = quasar::io::load_scenario(std::string(QUASAR_SOURCE_DIR) + "/examples/" + file);
   sc.objective = objective;
   sc.budget = budget;
+  // The admissible engines have one algorithm (a regret scenario's "fast" does not apply).
+  if (quasar::settings::is_admissible(objective)) sc.algorithm = quasar::io::Algorithm::vi;
   quasar::io::RunOptions ro;
   ro.verify = false;
   return quasar::io::run_pipeline(sc, ro);
@@ -80,6 +82,57 @@ TEST(AdmissiblePlay, StrategyFileCarriesTheMemory) {
   EXPECT_FALSE(s0["optimal"].empty());
   const std::string dot = quasar::io::strategy_dot(r->arena, *r->game, out, *strategy);
   EXPECT_NE(dot.find("dfa 0, cost 0, promise inf, lock 0, value 12"), std::string::npos) << dot;
+}
+
+// The adapter maps the product's robot choices to the turn game's edges: every action it
+// allows at an outcome position leads (in the turn game) to a successor that the
+// permissive strategy allows at that product state, and the robot's deterministic action is
+// one of least cooperative cost among them.
+TEST(AdmissiblePlay, AllowedActionsAreThePermissiveStrategysMoves) {
+  for (auto objective : {Objective::admissible, Objective::best_effort}) {
+    auto r = solve("iros23/simple_problem.json", objective, 13);
+    const auto strategy = quasar::io::run_strategy(*r);
+    const auto by_state = quasar::synth::allowed_by_state(*r->turn_game, r->admissible->strategy);
+    const auto out = quasar::play::strategy_outcome(*strategy);
+    const auto& pg = r->product->graph;
+    std::size_t checked = 0;
+    for (const auto& n : out.nodes) {
+      if (n.accepting || n.allowed.empty()) continue;
+      // The product state of the node: the turn state of its permissive position.
+      const auto q = r->admissible->strategy.positions[std::size_t(n.position.memory.word[3])];
+      ASSERT_EQ(r->product->game_state[q.state], n.position.game_state);
+      ASSERT_EQ(r->product->dfa_state[q.state], n.position.dfa_state);
+      for (std::uint32_t op : n.allowed) {
+        std::uint32_t c = pg.choice_begin[q.state];
+        while (c < pg.choice_begin[q.state + 1] && pg.choice_op[c] != op) ++c;
+        ASSERT_LT(c, pg.choice_begin[q.state + 1]);
+        const std::uint32_t e = r->turn_game->edge_begin[q.state] + (c - pg.choice_begin[q.state]);
+        const auto& allowed = by_state[q.state];
+        EXPECT_NE(std::find(allowed.begin(), allowed.end(), r->turn_game->edge_dst[e]),
+                  allowed.end());
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 3u);
+  }
+}
+
+// ARIA LAB demo, admissible at B = 24 (adversarial value 19, cooperative 14): the robot
+// takes a hopeful move at once, after which every response is a worst-case loss (value
+// inf). The cooperative human still helps — it ranks equal values by the cooperative value
+// — and the play costs the cooperative value; before, it passed and the robot shuttled a
+// box between two locations until the budget was gone.
+TEST(AdmissiblePlay, ACooperativeHumanHelpsInTheHopefulRegion) {
+  auto r = solve("aria-lab/demo.json", Objective::admissible);
+  ASSERT_EQ(r->admissible->budget, 24);
+  ASSERT_EQ(r->admissible->coop_value, 14);
+  const auto strategy = quasar::io::run_strategy(*r);
+  const Play p = quasar::play::autoplay(*strategy, HumanPolicy::cooperative);
+  ASSERT_TRUE(p.finished) << p.end;
+  EXPECT_EQ(p.total_cost(), 14);
+  bool hopeless = false;  // some position on the way is a worst-case loss
+  for (const auto& s : p.steps) hopeless = hopeless || s.value_after == quasar::dd::kInf;
+  EXPECT_TRUE(hopeless);
 }
 
 // Below the cooperative value every play is a loss: the admissible strategy still plays

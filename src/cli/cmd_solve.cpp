@@ -19,6 +19,7 @@
 #include "cli/resources.hpp"
 #include "cli/solve_game.hpp"
 #include "cli/solve_outputs.hpp"
+#include "cli/solve_stochastic.hpp"
 #include "cli/world_options.hpp"
 #include "common/error.hpp"
 #include "io/explain.hpp"
@@ -47,6 +48,7 @@ struct SolveArgs {
   std::string reg_factor;
   bool count_graphs = false;
   bool utility_zero_code = false;
+  std::uint64_t simulate = 0;
 };
 
 std::string value_text(dd::Value v) {
@@ -222,8 +224,17 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   if (given("--all-optimal") && !a.verify)
     throw Error(ErrorKind::usage, "--all-optimal is a --verify setting (add --verify)");
   std::vector<std::string> notes;  // option warnings: printed now, listed under --json
-  if (given("--seed") && !(policy && *policy == play::HumanPolicy::random))
-    notes.push_back("--seed is ignored (it seeds --rollout random)");
+  const bool stochastic = settings::is_stochastic(sc.objective);
+  if (stochastic && (policy || !a.out.strategy_out.empty() || !a.html.empty() || a.explain))
+    throw Error(ErrorKind::usage,
+                "--rollout, --strategy-out, --html and --explain are not available for "
+                "--objective " + std::string(io::to_string(sc.objective)) +
+                    " yet (use --simulate N for sampled plays)");
+  if (given("--simulate") && !stochastic)
+    throw Error(ErrorKind::usage,
+                "--simulate samples the stochastic human (--objective expected or probability)");
+  if (given("--seed") && !(policy && *policy == play::HumanPolicy::random) && !given("--simulate"))
+    notes.push_back("--seed is ignored (it seeds --rollout random and --simulate)");
   if (given("--max-steps") && !policy) notes.push_back("--max-steps is ignored without --rollout");
   if (given("--dot-max-states") &&
       std::none_of(a.out.strategy_out.begin(), a.out.strategy_out.end(),
@@ -256,6 +267,8 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   print_warnings(io::world_warnings(r->arena));
   if (r->regret) return report_regret(a, sc, *r, policy, ro.deadline, notes);
   if (r->admissible) return report_admissible_run(*r, a.json, a.verify);
+  if (r->expected || r->budget_probability)
+    return report_stochastic_run(*r, {a.json, a.simulate, a.seed, notes});
   const synth::Solution& sol = *r->solution;
   const bool win = r->winning();
   const auto stats = sol.stats();
@@ -411,7 +424,11 @@ Command register_solve(CLI::App& root) {
   app->add_option("--html", args->html,
                   "Write the replay page (HTML) of a rollout (--rollout policy, default "
                   "adversarial); in a lost game, of the explanation's witness");
-  app->add_option("--seed", args->seed, "Seed for --rollout random")
+  app->add_option("--simulate", args->simulate,
+                  "Stochastic objectives: sample N plays against the stochastic human and "
+                  "report the mean energy and the success rate with 95% confidence intervals")
+      ->check(integer_range(1, UINT32_MAX));
+  app->add_option("--seed", args->seed, "Seed for --rollout random and --simulate")
       ->check(integer_range(0, UINT64_MAX));
   app->add_option("--max-steps", args->max_steps, "Rollout length limit (default 1000)")
       ->check(integer_range(0, UINT32_MAX));
@@ -426,8 +443,9 @@ Command register_solve(CLI::App& root) {
                 "Verify every optimal action, not only the chosen one");
   app->add_option("--budget", args->budget,
                   "Regret: the budget B every play must stay within (>= the min budget); "
-                  "admissible objectives: plays costing more than B are losses (any B >= 0). "
-                  "At most 2^31-1, the largest any regret engine represents")
+                  "admissible objectives: plays costing more than B are losses (any B >= 0); "
+                  "probability: the energy budget. At most 2^31-1, the largest any regret "
+                  "engine represents")
       ->check(integer_range(0, io::kMaxBudget));
   app->add_option("--reg-factor", args->reg_factor,
                   "Regret and admissible objectives: B = ceil(F x min budget), F a decimal >= 1 "

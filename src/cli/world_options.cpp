@@ -2,6 +2,7 @@
 #include "cli/world_options.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -78,7 +79,17 @@ void add_world_options(CLI::App* app, WorldArgs& a, TaskUse task) {
 void add_solver_options(CLI::App* app, SolverArgs& a) {
   app->add_option("--objective", a.objective,
                   "minmax | coop | qual | regret | admissible | admissible-winning | best-effort "
-                  "(default minmax)");
+                  "| expected | probability (default minmax; the last two: a stochastic human)");
+  app->add_option("--human-model", a.human_model,
+                  "adversarial (default) | stochastic: the human passes with probability 1 - P, "
+                  "else applies an enabled intervention chosen by weight (--objective expected "
+                  "or probability, which imply it)");
+  app->add_option("--intervention-probability", a.intervention_probability,
+                  "P of the stochastic human, a decimal or a fraction read exactly (default "
+                  "0.5)");
+  app->add_option("--human-weight", a.human_weights,
+                  "SCHEMA=W: weight of a human action schema for the stochastic human "
+                  "(default 1; W a decimal >= 0, repeatable)");
   app->add_option("--engine", a.engine, "explicit | symbolic (default explicit)");
   app->add_option("--tr", a.tr,
                   "Symbolic transition relation: monolithic | partitioned (default partitioned)");
@@ -155,6 +166,19 @@ void print_warnings(const std::vector<std::string>& warnings) {
 void apply_solver_options(const SolverArgs& a, const CLI::App& app, io::Scenario& sc) {
   auto given = [&](const char* name) { return app.count(name) > 0; };
   if (given("--objective")) sc.objective = io::parse_objective(a.objective);
+  if (given("--human-model"))
+    sc.human_model = settings::parse<settings::HumanModel>(a.human_model);
+  if (given("--intervention-probability"))
+    sc.intervention_probability =
+        Rational::parse(a.intervention_probability, "--intervention-probability");
+  for (const auto& spec : a.human_weights) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw Error(ErrorKind::usage, "--human-weight '" + spec + "': write SCHEMA=W");
+    std::string name = spec.substr(0, eq);
+    for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    sc.human_weights[name] = Rational::parse(spec.substr(eq + 1), "--human-weight " + name);
+  }
   if (given("--engine")) sc.engine = io::parse_engine(a.engine);
   if (given("--tr")) sc.tr = io::parse_tr(a.tr);
   if (given("--algorithm")) sc.algorithm = io::parse_algorithm(a.algorithm);

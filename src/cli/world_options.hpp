@@ -37,6 +37,8 @@ void add_world_options(CLI::App* app, WorldArgs& args, TaskUse task);
 struct SolverArgs {
   std::string objective, engine, tr, algorithm, product, explicit_store;
   std::string state_order;
+  std::string human_model, intervention_probability;
+  std::vector<std::string> human_weights;
 };
 
 /// Registers the solver options on `app`.

@@ -18,11 +18,27 @@ namespace quasar::settings {
 /// regret: see synth/regret.hpp (its engines return a RegretSolution, not a Solution).
 /// admissible, admissible_winning, best_effort: see synth/admissible.hpp (permissive
 /// strategies on an explicit game with a budget).
-enum class Objective { minmax, coop, qual, regret, admissible, admissible_winning, best_effort };
+/// expected, probability: see synth/stochastic.hpp (the stochastic human's objectives).
+enum class Objective {
+  minmax,
+  coop,
+  qual,
+  regret,
+  admissible,
+  admissible_winning,
+  best_effort,
+  expected,
+  probability
+};
 inline bool is_admissible(Objective o) {
   return o == Objective::admissible || o == Objective::admissible_winning ||
          o == Objective::best_effort;
 }
+inline bool is_stochastic(Objective o) {
+  return o == Objective::expected || o == Objective::probability;
+}
+/// How the human acts: as an adversary (or helper, for coop), or with known probabilities.
+enum class HumanModel { adversarial, stochastic };
 enum class Engine { explicit_state, symbolic };
 /// The symbolic engine's robot transition relation: one relation per ground robot operator
 /// (partitioned) or one per distinct cost (monolithic). A performance choice only.
@@ -49,14 +65,22 @@ struct Table;
 template <>
 struct Table<Objective> {
   static constexpr const char* what = "objective";
-  static constexpr std::array<Entry<Objective>, 7> entries{
+  static constexpr std::array<Entry<Objective>, 9> entries{
       {{Objective::minmax, "minmax", "min-max"},
        {Objective::coop, "coop", "cooperative"},
        {Objective::qual, "qual", "qualitative"},
        {Objective::regret, "regret"},
        {Objective::admissible, "admissible"},
        {Objective::admissible_winning, "admissible-winning", "admissible_winning"},
-       {Objective::best_effort, "best-effort", "best_effort"}}};
+       {Objective::best_effort, "best-effort", "best_effort"},
+       {Objective::expected, "expected"},
+       {Objective::probability, "probability"}}};
+};
+template <>
+struct Table<HumanModel> {
+  static constexpr const char* what = "human model";
+  static constexpr std::array<Entry<HumanModel>, 2> entries{
+      {{HumanModel::adversarial, "adversarial"}, {HumanModel::stochastic, "stochastic"}}};
 };
 template <>
 struct Table<Engine> {

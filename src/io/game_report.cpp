@@ -117,6 +117,9 @@ json solve_game_json(const game::TurnGame& game, const GameSolveOptions& options
   const auto o = options.objective;
   if (o == settings::Objective::regret)
     throw Error(ErrorKind::usage, "--objective regret is not available for game files");
+  if (settings::is_stochastic(o))
+    throw Error(ErrorKind::usage, "--objective " + std::string(settings::name(o)) +
+                                      " needs a world (a game file has no human distribution)");
   if (o == settings::Objective::minmax || o == settings::Objective::coop ||
       o == settings::Objective::qual) {
     if (options.budget || !options.reg_factor.empty())

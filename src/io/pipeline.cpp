@@ -51,6 +51,8 @@ std::string canonical(std::string s) {
 
 bool RunResult::winning() const {
   if (regret) return regret->report().regret != dd::kInf;
+  if (expected) return expected->initial_almost_sure;
+  if (budget_probability) return !budget_probability->value().is_zero();
   return solution && solution->initial_value() != dd::kInf;
 }
 
@@ -143,6 +145,69 @@ void solve_admissible_run(RunResult& r, const game::ExploreOptions& eo, const Ru
   r.admissible = synth::solve_admissible(*r.turn_game, ao);
 }
 
+/// The stochastic human's settings: only with the stochastic objectives, which need it.
+void check_stochastic_settings(const Scenario& sc) {
+  const bool stochastic = settings::is_stochastic(sc.objective);
+  const std::string objective = settings::name(sc.objective);
+  if (stochastic && sc.human_model == settings::HumanModel::adversarial)
+    throw Error(ErrorKind::usage, "--objective " + objective +
+                                      " is about a human who acts with known probabilities: "
+                                      "it needs --human-model stochastic");
+  if (!stochastic && sc.human_model == settings::HumanModel::stochastic)
+    throw Error(ErrorKind::usage,
+                "--human-model stochastic applies to --objective expected and probability (" +
+                    objective + " ranges over every human behaviour)");
+  if (!stochastic && (sc.intervention_probability || !sc.human_weights.empty()))
+    throw Error(ErrorKind::usage,
+                "--intervention-probability / \"human_weights\" describe the stochastic human "
+                "(--objective expected or probability)");
+  if (stochastic && sc.engine == synth::Engine::symbolic)
+    throw Error(ErrorKind::usage, "--objective " + objective +
+                                      " runs on the explicit engine only (no symbolic engine "
+                                      "for the stochastic objectives yet)");
+  if (stochastic && sc.algorithm != Algorithm::vi)
+    throw Error(ErrorKind::usage, "--objective " + objective +
+                                      " has one algorithm (exact policy iteration); drop "
+                                      "--algorithm");
+  if (sc.objective == synth::Objective::probability && !sc.budget)
+    throw Error(ErrorKind::usage, "--objective probability needs --budget B (the energy budget)");
+  if (sc.objective == synth::Objective::probability && !sc.reg_factor.empty())
+    throw Error(ErrorKind::usage, "--objective probability takes --budget, not --reg-factor");
+  if (sc.objective == synth::Objective::expected && (sc.budget || !sc.reg_factor.empty()))
+    throw Error(ErrorKind::usage,
+                "--objective expected has no budget (use --objective probability --budget B)");
+}
+
+/// Stochastic objectives: the reachable product as an MDP under the human's distribution.
+void solve_stochastic_run(RunResult& r, const game::ExploreOptions& eo, const RunOptions& opt) {
+  const Scenario& sc = r.scenario;
+  r.human.intervention = sc.intervention_probability.value_or(Rational(1, 2));
+  r.human.weights = sc.human_weights;
+  r.human.validate(r.arena, sc.human_weights.empty() ? "--intervention-probability"
+                                                     : "\"human_weights\"");
+  {
+    Timer t(r, "product", nullptr);
+    r.product = std::make_shared<game::ProductGame>(game::build_product(*r.game, r.dfa_view, eo));
+    r.mdp = std::make_shared<synth::StochasticMdp>(
+        synth::stochastic_mdp(*r.product, r.arena, r.human));
+  }
+  synth::StochasticOptions so;
+  so.deadline = opt.deadline;
+  {
+    Timer t(r, "solve", opt.progress);
+    if (sc.objective == synth::Objective::expected)
+      r.expected = synth::solve_expected(*r.mdp, so);
+    else
+      r.budget_probability = synth::solve_budget_probability(*r.mdp, *sc.budget, so);
+  }
+  if (!opt.verify) return;
+  Timer t(r, "verify", opt.progress);
+  r.stochastic_check =
+      r.expected ? synth::check_expected(*r.product, r.arena, r.human, *r.expected, opt.deadline)
+                 : synth::check_budget(*r.product, r.arena, r.human, *r.budget_probability,
+                                       opt.deadline);
+}
+
 }  // namespace
 
 std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& opt) {
@@ -173,7 +238,9 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   if (admissible && symbolic)
     throw Error(ErrorKind::usage, "--objective " + std::string(settings::name(sc.objective)) +
                                       " runs on the explicit engine only");
-  if (!regret && !admissible && (sc.budget || !sc.reg_factor.empty()))
+  const bool stochastic = settings::is_stochastic(sc.objective);
+  check_stochastic_settings(sc);
+  if (!regret && !admissible && !stochastic && (sc.budget || !sc.reg_factor.empty()))
     throw Error(ErrorKind::usage,
                 "--budget / --reg-factor need --objective regret, admissible, "
                 "admissible-winning or best-effort");
@@ -243,7 +310,8 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     r->dfa_view = game::dfa_view(r->dfa, r->arena.task, aliases);
   }
   const bool need_game =
-      (!symbolic && !compact) || regret || admissible || opt.verify || opt.need_explicit_game;
+      (!symbolic && !compact) || regret || admissible || stochastic || opt.verify ||
+      opt.need_explicit_game;
   game::ExploreOptions eo;
   eo.deadline = opt.deadline;
   eo.progress = opt.progress;
@@ -253,6 +321,10 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   }
   if (admissible) {
     solve_admissible_run(*r, eo, opt);
+    return r;
+  }
+  if (stochastic) {
+    solve_stochastic_run(*r, eo, opt);
     return r;
   }
   if (regret) {

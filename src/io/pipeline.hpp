@@ -23,6 +23,8 @@
 #include "synth/regret.hpp"
 #include "synth/regret_checker.hpp"
 #include "synth/solution.hpp"
+#include "synth/stochastic.hpp"
+#include "synth/stochastic_check.hpp"
 
 namespace quasar::io {
 
@@ -62,6 +64,13 @@ struct RunResult {
   std::shared_ptr<game::TurnGame> turn_game;
   std::optional<synth::AdmissibleResult> admissible;
   std::optional<synth::CheckResult> check;
+  /// Stochastic objectives (expected / probability): the human's distribution, the MDP
+  /// (over the reachable product's states and choices), the result and its check.
+  synth::HumanDistribution human;
+  std::shared_ptr<synth::StochasticMdp> mdp;
+  std::optional<synth::ExpectedResult> expected;
+  std::optional<synth::BudgetResult> budget_probability;
+  std::optional<synth::StochasticCheck> stochastic_check;
   std::vector<std::pair<std::string, double>> times;  ///< phase -> seconds, in order
   std::uint64_t bool_vars = 0;  ///< bits of one product state (symbolic: its own count)
   /// Task propositions that are well-formed atoms with a constant value (false: no

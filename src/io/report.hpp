@@ -35,6 +35,11 @@ RunSizes run_sizes(const RunResult& run);
 /// optimality_certified? (docs/formats.md).
 nlohmann::json result_json(const RunResult& run);
 
+/// The `solve --json` object of a stochastic run (--objective expected / probability;
+/// "quasar-stochastic-result/1", docs/formats.md); result_json returns it for such runs.
+nlohmann::json stochastic_result_json(const RunResult& run);
+inline constexpr const char* kStochasticResultFormat = "quasar-stochastic-result/1";
+
 /// The true atoms of a game state, as a list of spellings ("on(b0,l1)").
 nlohmann::json atoms_json(const game::Arena& arena, const game::ExplicitGame& game,
                           std::uint32_t game_state);

@@ -289,6 +289,38 @@ std::string default_domain(const std::string& turns) {
          (turns == "alternating" ? "/franka-hri-alternating.pddl" : "/franka-hri.pddl");
 }
 
+namespace {
+
+/// A number or a string ("1/3"), read exactly as a Rational.
+Rational exact_rational(const json& v, const std::string& key, const std::string& source) {
+  if (!v.is_number() && !v.is_string())
+    bad(source, "\"" + key + "\" must be a number or a string such as \"1/3\"");
+  // A JSON number prints as its shortest decimal ("0.1"), parsed exactly.
+  const std::string text = v.is_string() ? v.get<std::string>() : v.dump();
+  return as_usage_input(source, [&] { return Rational::parse(text, "\"" + key + "\""); });
+}
+
+void read_human_model(const json& j, Scenario& sc, const std::string& source) {
+  if (j.contains("human_model")) {
+    const std::string m = get_string(j, "human_model", source);
+    sc.human_model = as_usage_input(source, [&] { return settings::parse<settings::HumanModel>(m); });
+  }
+  if (j.contains("intervention_probability"))
+    sc.intervention_probability =
+        exact_rational(j["intervention_probability"], "intervention_probability", source);
+  if (j.contains("human_weights")) {
+    if (!j["human_weights"].is_object())
+      bad(source, "\"human_weights\" must be an object {\"action\": weight}");
+    for (auto it = j["human_weights"].begin(); it != j["human_weights"].end(); ++it) {
+      std::string name = it.key();
+      for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      sc.human_weights[name] = exact_rational(it.value(), "human_weights." + it.key(), source);
+    }
+  }
+}
+
+}  // namespace
+
 Scenario parse_scenario(const std::string& text, const std::string& base_dir,
                         const std::string& source_name) {
   const KeyPositions where = scan_json(text, source_name);
@@ -299,7 +331,8 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
       "human",       "turns",          "human_bound", "weight",    "facts",     "set",
       "unit_costs",  "objective",      "engine",      "tr",        "algorithm", "ltlf_backend",
       "product",     "expect",         "comment",     "reference", "budget",    "reg_factor",
-      "empty_trace", "explicit_store", "labels"};
+      "empty_trace", "explicit_store", "labels",    "human_model", "intervention_probability",
+      "human_weights"};
   check_keys(j, known, "", source_name, where);
 
   Scenario sc;
@@ -403,6 +436,7 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
       as_usage_input(source_name,
                      [&] { return synth::parse_reg_factor(sc.reg_factor, "\"reg_factor\""); });
     }
+    read_human_model(j, sc, source_name);
     if (j.contains("expect")) {
       const json& e = j["expect"];
       if (!e.is_object()) bad(source_name, "\"expect\" must be an object");
@@ -452,6 +486,8 @@ void settle_algorithm(Scenario& sc, bool engine_changed, bool objective_changed)
       sc.algorithm = Algorithm::vi;
     if (regret && sc.algorithm == Algorithm::dijkstra) sc.algorithm = Algorithm::fast;
     if (regret && sc.algorithm == Algorithm::cost_layered) sc.algorithm = Algorithm::vi;
+    // The stochastic objectives have one algorithm.
+    if (settings::is_stochastic(sc.objective)) sc.algorithm = Algorithm::vi;
   }
 }
 

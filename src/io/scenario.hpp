@@ -15,9 +15,15 @@
 //                                             (typed, of static predicates: docs/modelling.md)
 //   "set": {"weight": 3}                      numeric overrides (as --set NAME=VALUE)
 //   "unit_costs": true                        every robot action costs 1 (§8.1 games)
-//   "objective": "minmax" | "coop" | "qual" | "regret"
+//   "objective": "minmax" | "coop" | "qual" | "regret" | "expected" | "probability" | ...
 //   "budget": 10  |  "reg_factor": 1.25      regret budget B, or B = ceil(F x min budget)
-//                                             (default F = 1.25; not both)
+//                                             (default F = 1.25; not both); probability:
+//                                             the energy budget B
+//   "human_model": "adversarial" | "stochastic"   stochastic: the human passes with
+//                                             probability 1 - P, else picks an enabled
+//                                             intervention by weight (expected / probability)
+//   "intervention_probability": 0.5           P (a decimal or "1/3", read exactly)
+//   "human_weights": {"human-move": 2}        weight per human action schema (default 1)
 //   "engine": "explicit" | "symbolic", "tr": "monolithic" | "partitioned"
 //   "algorithm": explicit "vi" | "dijkstra"; symbolic "vi" | "cost-layered";
 //                regret: "vi" (the reference pipeline) | "fast" (explicit only)
@@ -44,6 +50,7 @@
 #include <string>
 #include <vector>
 
+#include "common/rational.hpp"
 #include "synth/solution.hpp"
 
 namespace quasar::io {
@@ -90,6 +97,11 @@ struct Scenario {
   /// Where the budget came from, for messages: "--budget" or "\"budget\" (FILE)".
   std::string budget_name = "--budget";
   std::string reg_factor;      ///< regret factor as written; "" = 1.25
+  /// The human model (unset: adversarial, or stochastic for the stochastic objectives),
+  /// P (unset: 1/2) and the weights per human action schema (lower case).
+  std::optional<settings::HumanModel> human_model;
+  std::optional<Rational> intervention_probability;
+  std::map<std::string, Rational> human_weights;
   std::string explicit_store;  ///< "compact" | "graph" | "" (compact for vi, graph for dijkstra)
   /// Symbolic state-bit order (command line only): "automatic" | "by-variable" |
   /// "interleaved" | "" (automatic).

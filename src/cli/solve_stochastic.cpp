@@ -67,7 +67,9 @@ int report_stochastic_run(const io::RunResult& r, const StochasticReportArgs& a)
     const io::Scenario& sc = r.scenario;
     if (!sc.name.empty()) os << "scenario:    " << sc.name << "\n";
     os << "objective:   " << io::to_string(sc.objective) << " (stochastic human: P = "
-       << r.human.intervention.to_string() << "), engine explicit, exact policy iteration\n";
+       << r.human.intervention.to_string() << "), engine explicit, "
+       << (r.expected ? "exact policy iteration" : "exact backward recursion over the energy spent")
+       << "\n";
     if (r.expected && r.expected->initial_almost_sure) {
       os << "value:       " << approx(r.expected->value())
          << " (least expected energy over the strategies that finish with probability 1)\n";

@@ -1,14 +1,16 @@
-// quasar::Rational — an exact rational number over checked 128-bit integers, for the
-// stochastic human's probabilities and the values computed from them. Always normalized
-// (gcd(num, den) = 1, den > 0). Every operation that would leave the 128-bit range throws
-// Error(memory_limit) naming the operation: a value is exact or it is an error, never a
-// silently wrapped or rounded number.
+// quasar::Rational — an exact rational number for the stochastic human's probabilities
+// and the values computed from them. Always normalized (gcd(num, den) = 1, den > 0).
+// 128-bit integers with overflow checks on every operation; a result that does not fit
+// is recomputed in arbitrary precision (common/bignat.hpp) and stays there until it fits
+// again. Never a wrapped or rounded number.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 
+#include "common/bignat.hpp"
 #include "common/error.hpp"
 
 namespace quasar {
@@ -17,50 +19,84 @@ class Rational {
  public:
   using Int = __int128;
 
-  constexpr Rational() = default;
-  constexpr Rational(std::int64_t n) : num_(n) {}  // NOLINT: integers convert exactly
+  Rational() = default;
+  Rational(std::int64_t n) : num_(n) {}  // NOLINT: integers convert exactly
   /// n / d; Error(usage) for d = 0.
   Rational(Int n, Int d) {
     if (d == 0) throw Error(ErrorKind::usage, "rational with denominator 0");
     if (d < 0) {
-      n = neg(n);
-      d = neg(d);
+      if (n == kMin || d == kMin) {
+        *this = from_big(n > 0, BigNat(magnitude(n)), BigNat(magnitude(d)));
+        return;
+      }
+      n = -n;
+      d = -d;
     }
     const Int g = gcd(n, d);
     num_ = n / g;
     den_ = d / g;
   }
 
-  Int num() const { return num_; }
-  Int den() const { return den_; }
-  bool is_zero() const { return num_ == 0; }
-  bool is_integer() const { return den_ == 1; }
+  bool is_zero() const { return !big_ && num_ == 0; }
+  bool is_integer() const { return big_ ? big_->den == BigNat(1) : den_ == 1; }
+  bool is_big() const { return big_ != nullptr; }
 
   friend Rational operator+(const Rational& a, const Rational& b) {
-    if (a.den_ == b.den_) return Rational(add(a.num_, b.num_), a.den_);
-    const Int g = gcd(a.den_, b.den_);
-    const Int bd = b.den_ / g, ad = a.den_ / g;
-    return Rational(add(mul(a.num_, bd), mul(b.num_, ad)), mul(a.den_, bd));
+    if (!a.big_ && !b.big_) {
+      Int r = 0;
+      if (a.den_ == b.den_) {
+        if (!__builtin_add_overflow(a.num_, b.num_, &r)) return Rational(r, a.den_);
+      } else {
+        const Int g = gcd(a.den_, b.den_);
+        const Int bd = b.den_ / g, ad = a.den_ / g;
+        Int x = 0, y = 0, d = 0;
+        if (!__builtin_mul_overflow(a.num_, bd, &x) && !__builtin_mul_overflow(b.num_, ad, &y) &&
+            !__builtin_add_overflow(x, y, &r) && !__builtin_mul_overflow(a.den_, bd, &d))
+          return Rational(r, d);
+      }
+    }
+    return big_add(a.to_big(), b.to_big());
   }
-  friend Rational operator-(const Rational& a) { return raw(neg(a.num_), a.den_); }
+  friend Rational operator-(const Rational& a) {
+    if (!a.big_ && a.num_ != kMin) return raw(-a.num_, a.den_);
+    Big b = a.to_big();
+    b.negative = !b.negative && !b.num.is_zero();
+    return from_big(b.negative, std::move(b.num), std::move(b.den));
+  }
   friend Rational operator-(const Rational& a, const Rational& b) { return a + (-b); }
   friend Rational operator*(const Rational& a, const Rational& b) {
-    if (a.num_ == 0 || b.num_ == 0) return Rational();
-    const Int g1 = gcd(a.num_, b.den_), g2 = gcd(b.num_, a.den_);
-    return raw(mul(a.num_ / g1, b.num_ / g2), mul(a.den_ / g2, b.den_ / g1));
+    if (a.is_zero() || b.is_zero()) return Rational();
+    if (!a.big_ && !b.big_) {
+      const Int g1 = gcd(a.num_, b.den_), g2 = gcd(b.num_, a.den_);
+      Int n = 0, d = 0;
+      if (!__builtin_mul_overflow(a.num_ / g1, b.num_ / g2, &n) &&
+          !__builtin_mul_overflow(a.den_ / g2, b.den_ / g1, &d) && n != kMin)
+        return raw(n, d);
+    }
+    const Big x = a.to_big(), y = b.to_big();
+    return from_big(x.negative != y.negative, x.num * y.num, x.den * y.den);
   }
   friend Rational operator/(const Rational& a, const Rational& b) {
-    if (b.num_ == 0) throw Error(ErrorKind::usage, "rational division by 0");
-    return a * Rational(b.den_, b.num_);
+    if (b.is_zero()) throw Error(ErrorKind::usage, "rational division by 0");
+    return a * b.reciprocal();
   }
   Rational& operator+=(const Rational& b) { return *this = *this + b; }
   Rational& operator-=(const Rational& b) { return *this = *this - b; }
   Rational& operator*=(const Rational& b) { return *this = *this * b; }
 
-  /// Exact three-way comparison without any product (continued-fraction expansion of both
-  /// numbers until they differ), so comparing never overflows.
-  friend int compare(const Rational& a, const Rational& b) { return cmp(a.num_, a.den_, b.num_, b.den_); }
+  /// Exact three-way comparison. Small numbers: continued-fraction expansion of both until
+  /// they differ (no product, so no overflow); otherwise cross products in big integers.
+  friend int compare(const Rational& a, const Rational& b) {
+    if (!a.big_ && !b.big_) return cmp(a.num_, a.den_, b.num_, b.den_);
+    const Big x = a.to_big(), y = b.to_big();
+    const int sx = x.num.is_zero() ? 0 : x.negative ? -1 : 1;
+    const int sy = y.num.is_zero() ? 0 : y.negative ? -1 : 1;
+    if (sx != sy) return sx < sy ? -1 : 1;
+    const int c = BigNat::cmp(x.num * y.den, y.num * x.den);
+    return sx < 0 ? -c : c;
+  }
   friend bool operator==(const Rational& a, const Rational& b) {
+    if (a.big_ || b.big_) return compare(a, b) == 0;
     return a.num_ == b.num_ && a.den_ == b.den_;
   }
   friend bool operator<(const Rational& a, const Rational& b) { return compare(a, b) < 0; }
@@ -68,35 +104,42 @@ class Rational {
   friend bool operator<=(const Rational& a, const Rational& b) { return compare(a, b) <= 0; }
   friend bool operator>=(const Rational& a, const Rational& b) { return compare(a, b) >= 0; }
 
-  /// The nearest double (num and den converted separately when they do not fit 2^53: the
-  /// result is then within a few ulps, which is all a report needs).
+  /// The nearest double (within a few ulps when num and den exceed 64 bits).
   double to_double() const {
-    return static_cast<double>(static_cast<long double>(num_) / static_cast<long double>(den_));
+    if (!big_)
+      return static_cast<double>(static_cast<long double>(num_) / static_cast<long double>(den_));
+    const long double v = big_->num.to_long_double() / big_->den.to_long_double();
+    return static_cast<double>(big_->negative ? -v : v);
   }
   /// "n" or "n/d" in decimal digits.
   std::string to_string() const {
+    if (big_) {
+      const std::string n = (big_->negative ? "-" : "") + big_->num.to_string();
+      return big_->den == BigNat(1) ? n : n + "/" + big_->den.to_string();
+    }
     return den_ == 1 ? int_string(num_) : int_string(num_) + "/" + int_string(den_);
   }
   /// A decimal "0.125", "3", "-2.5" or a fraction "1/3", read exactly; Error(usage) naming
-  /// `what` when the text is neither (or too long for 128 bits).
+  /// `what` when the text is neither (or longer than 36 digits).
   static Rational parse(std::string_view text, const std::string& what);
 
   static std::string int_string(Int v) {
     if (v == 0) return "0";
     const bool negative = v < 0;
-    unsigned __int128 u = negative ? static_cast<unsigned __int128>(-(v + 1)) + 1
-                                   : static_cast<unsigned __int128>(v);
-    std::string s;
-    while (u) {
-      s.insert(s.begin(), char('0' + int(u % 10)));
-      u /= 10;
-    }
-    return negative ? "-" + s : s;
+    return (negative ? "-" : "") + BigNat(magnitude(v)).to_string();
   }
 
  private:
+  static constexpr Int kMin = Int(1) << 127;  // the one value whose negation overflows
+  struct Big {
+    bool negative = false;
+    BigNat num, den;
+  };
+  // Small form (num_, den_) when big_ is null; big_ only for values that do not fit in
+  // 126 bits (so the small form is unique and == can compare fields).
   Int num_ = 0;
   Int den_ = 1;
+  std::shared_ptr<const Big> big_;
 
   static Rational raw(Int n, Int d) {  // already normalized
     Rational r;
@@ -104,37 +147,48 @@ class Rational {
     r.den_ = d;
     return r;
   }
-  [[noreturn]] static void overflow(const char* op) {
-    throw Error(ErrorKind::memory_limit,
-                std::string("exact rational arithmetic overflowed 128-bit integers (") + op +
-                    "): the probabilities' denominators multiply along the plays beyond "
-                    "what quasar represents exactly; try a simpler intervention probability "
-                    "(e.g. 1/2) or weights, or a smaller budget");
+  static BigNat::U128 magnitude(Int v) {
+    return v < 0 ? BigNat::U128(-(v + 1)) + 1 : BigNat::U128(v);
   }
-  static Int neg(Int a) {
-    Int r = 0;
-    if (__builtin_sub_overflow(Int(0), a, &r)) overflow("negation");
+  Big to_big() const {
+    if (big_) return *big_;
+    return Big{num_ < 0, BigNat(magnitude(num_)), BigNat(magnitude(den_))};
+  }
+  Rational reciprocal() const {
+    if (!big_) return num_ < 0 ? Rational(-den_, -num_) : Rational(den_, num_);
+    return from_big(big_->negative, big_->den, big_->num);
+  }
+  /// Normalizes and demotes to the small form when both parts fit.
+  static Rational from_big(bool negative, BigNat num, BigNat den) {
+    if (num.is_zero()) return Rational();
+    const BigNat g = BigNat::gcd(num, den);
+    if (!(g == BigNat(1))) {
+      num = num / g;
+      den = den / g;
+    }
+    if (num.fits(126) && den.fits(126)) {
+      const Int n = Int(num.to_u128());
+      return raw(negative ? -n : n, Int(den.to_u128()));
+    }
+    Rational r;
+    r.big_ = std::make_shared<const Big>(Big{negative, std::move(num), std::move(den)});
     return r;
   }
-  static Int add(Int a, Int b) {
-    Int r = 0;
-    if (__builtin_add_overflow(a, b, &r)) overflow("sum");
-    return r;
-  }
-  static Int mul(Int a, Int b) {
-    Int r = 0;
-    if (__builtin_mul_overflow(a, b, &r)) overflow("product");
-    return r;
+  static Rational big_add(const Big& a, const Big& b) {
+    BigNat x = a.num * b.den, y = b.num * a.den, d = a.den * b.den;
+    if (a.negative == b.negative) return from_big(a.negative, x + y, std::move(d));
+    const int c = BigNat::cmp(x, y);
+    if (c == 0) return Rational();
+    return c > 0 ? from_big(a.negative, x - y, std::move(d)) : from_big(b.negative, y - x, std::move(d));
   }
   static Int gcd(Int a, Int b) {
-    if (a < 0) a = neg(a);
-    if (b < 0) b = neg(b);
-    while (b) {
-      const Int t = a % b;
-      a = b;
-      b = t;
+    BigNat::U128 x = magnitude(a), y = magnitude(b);
+    while (y) {
+      const BigNat::U128 t = x % y;
+      x = y;
+      y = t;
     }
-    return a == 0 ? 1 : a;
+    return x == 0 ? 1 : Int(x);  // both operands nonzero here or x <= 2^127 - 1
   }
   /// floor(a / b) for b > 0.
   static Int floor_div(Int a, Int b) {

@@ -44,6 +44,9 @@ class Tally {
       const double centre = (p + z * z / (2 * n)) / (1 + z * z / n);
       const double half = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n);
       s.success_ci = {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+      // At 0 or 1 the interval ends there exactly (rounding could miss it by an ulp).
+      if (n_ == 0) s.success_ci.low = 0;
+      if (n_ == plays) s.success_ci.high = 1;
     }
     return s;
   }

@@ -86,9 +86,34 @@ TEST(Rational, ExactArithmeticAndParsing) {
   // Comparing never overflows, even when cross products would.
   const Rational::Int big = (Rational::Int(1) << 100) + 1;
   EXPECT_LT(Rational(big - 1, big), Rational(big, big + 1));
-  // A product that leaves 128 bits is an error, not a wrapped number.
+  // Beyond 128 bits the arithmetic goes on in big integers, exactly, and comes back.
   const Rational huge(Rational::Int(1) << 120, 1);
-  EXPECT_THROW(huge * huge, Error);
+  const Rational square = huge * huge;
+  EXPECT_TRUE(square.is_big());
+  EXPECT_EQ(square / huge, huge);
+  EXPECT_FALSE((square / huge).is_big());
+  EXPECT_EQ((huge * Rational(256)).to_string(), "340282366920938463463374607431768211456");
+  const Rational third = Rational(1) / (square * Rational(3));
+  EXPECT_LT(third, Rational(1) / square);
+  EXPECT_GT(third, Rational(0));
+  EXPECT_EQ(third * square * Rational(3), Rational(1));
+  EXPECT_EQ((square + Rational(1)) - square, Rational(1));
+  EXPECT_EQ(-(square - square), Rational(0));
+  EXPECT_LT(-square, Rational(-5));
+  EXPECT_NEAR(square.to_double(), std::ldexp(1.0, 240), std::ldexp(1.0, 200));
+  // Long division against 128-bit arithmetic on values near the limit.
+  const Rational odd = square * Rational(3) + Rational(7), odd2 = odd * odd + Rational(12345);
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 2000; ++i) {
+    const Rational::Int a = Rational::Int(rng() >> 1) << 60 | Rational::Int(rng() >> 4);
+    const Rational::Int b = Rational::Int(rng() >> (i % 60)) + 1;
+    const Rational x(a, b);
+    EXPECT_EQ(x * square / square, x);
+    EXPECT_EQ(x * odd / odd, x);
+    EXPECT_EQ((x + odd2) * odd / odd - odd2, x);
+    EXPECT_EQ(x / odd2 * odd2, x);
+    EXPECT_EQ(x + square - square, x);
+  }
   EXPECT_EQ(Rational(3, 4).to_string(), "3/4");
 }
 

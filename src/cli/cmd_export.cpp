@@ -4,9 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <cctype>
 #include <filesystem>
-#include <optional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -88,8 +88,8 @@ int run_export(const ExportArgs& a, CLI::App* app) {
     for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     sc.human_weights[name] = Rational::parse(spec.substr(eq + 1), "--human-weight " + name);
   }
-  const bool stochastic = sc.human_model == settings::HumanModel::stochastic ||
-                          settings::is_stochastic(sc.objective);
+  const bool stochastic =
+      sc.human_model == settings::HumanModel::stochastic || settings::is_stochastic(sc.objective);
   if (!stochastic && (a.format == "prism-explicit" || app->count("--budget") ||
                       sc.intervention_probability || !sc.human_weights.empty()))
     throw Error(ErrorKind::usage,

@@ -228,7 +228,8 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   if (stochastic && (policy || !a.out.strategy_out.empty() || !a.html.empty() || a.explain))
     throw Error(ErrorKind::usage,
                 "--rollout, --strategy-out, --html and --explain are not available for "
-                "--objective " + std::string(io::to_string(sc.objective)) +
+                "--objective " +
+                    std::string(io::to_string(sc.objective)) +
                     " yet (use --simulate N for sampled plays)");
   if (given("--simulate") && !stochastic)
     throw Error(ErrorKind::usage,

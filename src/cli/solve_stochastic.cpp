@@ -66,8 +66,8 @@ int report_stochastic_run(const io::RunResult& r, const StochasticReportArgs& a)
     std::ostringstream os;
     const io::Scenario& sc = r.scenario;
     if (!sc.name.empty()) os << "scenario:    " << sc.name << "\n";
-    os << "objective:   " << io::to_string(sc.objective) << " (stochastic human: P = "
-       << r.human.intervention.to_string() << "), engine explicit, "
+    os << "objective:   " << io::to_string(sc.objective)
+       << " (stochastic human: P = " << r.human.intervention.to_string() << "), engine explicit, "
        << (r.expected ? "exact policy iteration" : "exact backward recursion over the energy spent")
        << "\n";
     if (r.expected && r.expected->initial_almost_sure) {
@@ -85,11 +85,14 @@ int report_stochastic_run(const io::RunResult& r, const StochasticReportArgs& a)
     os << "game:        " << r.game->graph.num_states() << " states; product "
        << r.product->graph.num_states() << " states, " << r.mdp->num_choices() << " choices, "
        << r.mdp->out_target.size() << " outcomes (DFA: " << r.dfa.num_states() << " states)\n";
-    if (r.expected) os << "iterations:  " << r.expected->policy_iterations << " exact policy evaluations\n";
+    if (r.expected)
+      os << "iterations:  " << r.expected->policy_iterations << " exact policy evaluations\n";
     os << "time:        ";
-    for (const auto& [k, v] : r.times) os << k << " " << std::fixed << std::setprecision(3) << v << "s, ";
+    for (const auto& [k, v] : r.times)
+      os << k << " " << std::fixed << std::setprecision(3) << v << "s, ";
     os << "total " << std::fixed << std::setprecision(3) << r.total_seconds() << "s\n";
-    if (check) os << "verified:    " << (check->ok ? "yes" : "NO") << " (" << check->message << ")\n";
+    if (check)
+      os << "verified:    " << (check->ok ? "yes" : "NO") << " (" << check->message << ")\n";
     if (sim) os << simulation_text(*sim);
     std::cout << os.str();
   }

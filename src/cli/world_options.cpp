@@ -166,8 +166,7 @@ void print_warnings(const std::vector<std::string>& warnings) {
 void apply_solver_options(const SolverArgs& a, const CLI::App& app, io::Scenario& sc) {
   auto given = [&](const char* name) { return app.count(name) > 0; };
   if (given("--objective")) sc.objective = io::parse_objective(a.objective);
-  if (given("--human-model"))
-    sc.human_model = settings::parse<settings::HumanModel>(a.human_model);
+  if (given("--human-model")) sc.human_model = settings::parse<settings::HumanModel>(a.human_model);
   if (given("--intervention-probability"))
     sc.intervention_probability =
         Rational::parse(a.intervention_probability, "--intervention-probability");

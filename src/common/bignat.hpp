@@ -128,7 +128,8 @@ class BigNat {
       std::int64_t borrow = 0;
       for (std::size_t i = 0; i < n; ++i) {
         const std::uint64_t p = qhat * v.limbs_[i];
-        const std::int64_t t = std::int64_t(u.limbs_[i + j]) - borrow - std::int64_t(p & 0xFFFFFFFFu);
+        const std::int64_t t =
+            std::int64_t(u.limbs_[i + j]) - borrow - std::int64_t(p & 0xFFFFFFFFu);
         u.limbs_[i + j] = std::uint32_t(t);
         borrow = std::int64_t(p >> 32) - (t >> 32);
       }

@@ -179,7 +179,8 @@ class Rational {
     if (a.negative == b.negative) return from_big(a.negative, x + y, std::move(d));
     const int c = BigNat::cmp(x, y);
     if (c == 0) return Rational();
-    return c > 0 ? from_big(a.negative, x - y, std::move(d)) : from_big(b.negative, y - x, std::move(d));
+    return c > 0 ? from_big(a.negative, x - y, std::move(d))
+                 : from_big(b.negative, y - x, std::move(d));
   }
   static Int gcd(Int a, Int b) {
     BigNat::U128 x = magnitude(a), y = magnitude(b);
@@ -216,9 +217,8 @@ class Rational {
 
 inline Rational Rational::parse(std::string_view text, const std::string& what) {
   auto bad = [&](const std::string& why) -> Error {
-    return Error(ErrorKind::usage,
-                 what + ": '" + std::string(text) + "' is not " + why +
-                     " (write a decimal such as 0.25 or a fraction such as 1/3)");
+    return Error(ErrorKind::usage, what + ": '" + std::string(text) + "' is not " + why +
+                                       " (write a decimal such as 0.25 or a fraction such as 1/3)");
   };
   const auto slash = text.find('/');
   auto integer = [&](std::string_view digits, bool allow_sign) -> Int {

@@ -183,13 +183,13 @@ void solve_stochastic_run(RunResult& r, const game::ExploreOptions& eo, const Ru
   const Scenario& sc = r.scenario;
   r.human.intervention = sc.intervention_probability.value_or(Rational(1, 2));
   r.human.weights = sc.human_weights;
-  r.human.validate(r.arena, sc.human_weights.empty() ? "--intervention-probability"
-                                                     : "\"human_weights\"");
+  r.human.validate(r.arena,
+                   sc.human_weights.empty() ? "--intervention-probability" : "\"human_weights\"");
   {
     Timer t(r, "product", nullptr);
     r.product = std::make_shared<game::ProductGame>(game::build_product(*r.game, r.dfa_view, eo));
-    r.mdp = std::make_shared<synth::StochasticMdp>(
-        synth::stochastic_mdp(*r.product, r.arena, r.human));
+    r.mdp =
+        std::make_shared<synth::StochasticMdp>(synth::stochastic_mdp(*r.product, r.arena, r.human));
   }
   synth::StochasticOptions so;
   so.deadline = opt.deadline;
@@ -203,9 +203,9 @@ void solve_stochastic_run(RunResult& r, const game::ExploreOptions& eo, const Ru
   if (!opt.verify) return;
   Timer t(r, "verify", opt.progress);
   r.stochastic_check =
-      r.expected ? synth::check_expected(*r.product, r.arena, r.human, *r.expected, opt.deadline)
-                 : synth::check_budget(*r.product, r.arena, r.human, *r.budget_probability,
-                                       opt.deadline);
+      r.expected
+          ? synth::check_expected(*r.product, r.arena, r.human, *r.expected, opt.deadline)
+          : synth::check_budget(*r.product, r.arena, r.human, *r.budget_probability, opt.deadline);
 }
 
 }  // namespace
@@ -309,9 +309,8 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     if (!fixed.empty()) r->dfa = ltlf::fix_propositions(r->dfa, fixed);
     r->dfa_view = game::dfa_view(r->dfa, r->arena.task, aliases);
   }
-  const bool need_game =
-      (!symbolic && !compact) || regret || admissible || stochastic || opt.verify ||
-      opt.need_explicit_game;
+  const bool need_game = (!symbolic && !compact) || regret || admissible || stochastic ||
+                         opt.verify || opt.need_explicit_game;
   game::ExploreOptions eo;
   eo.deadline = opt.deadline;
   eo.progress = opt.progress;

@@ -160,7 +160,7 @@ json minmax_result_json(const RunResult& r) {
 }  // namespace
 
 json result_json(const RunResult& r) {
-  json j = r.regret                                 ? regret_result_json(r)
+  json j = r.regret                               ? regret_result_json(r)
            : (r.expected || r.budget_probability) ? stochastic_result_json(r)
                                                   : minmax_result_json(r);
   j["warnings"] = world_warnings(r.arena);

@@ -303,7 +303,8 @@ Rational exact_rational(const json& v, const std::string& key, const std::string
 void read_human_model(const json& j, Scenario& sc, const std::string& source) {
   if (j.contains("human_model")) {
     const std::string m = get_string(j, "human_model", source);
-    sc.human_model = as_usage_input(source, [&] { return settings::parse<settings::HumanModel>(m); });
+    sc.human_model =
+        as_usage_input(source, [&] { return settings::parse<settings::HumanModel>(m); });
   }
   if (j.contains("intervention_probability"))
     sc.intervention_probability =
@@ -326,13 +327,36 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
   const KeyPositions where = scan_json(text, source_name);
   const json j = parse_json_text(text, source_name);
   if (!j.is_object()) bad(source_name, "a scenario must be a JSON object");
-  static const std::set<std::string> known = {
-      "name",        "domain",         "problem",     "task",      "aliases",   "alias_pij",
-      "human",       "turns",          "human_bound", "weight",    "facts",     "set",
-      "unit_costs",  "objective",      "engine",      "tr",        "algorithm", "ltlf_backend",
-      "product",     "expect",         "comment",     "reference", "budget",    "reg_factor",
-      "empty_trace", "explicit_store", "labels",    "human_model", "intervention_probability",
-      "human_weights"};
+  static const std::set<std::string> known = {"name",
+                                              "domain",
+                                              "problem",
+                                              "task",
+                                              "aliases",
+                                              "alias_pij",
+                                              "human",
+                                              "turns",
+                                              "human_bound",
+                                              "weight",
+                                              "facts",
+                                              "set",
+                                              "unit_costs",
+                                              "objective",
+                                              "engine",
+                                              "tr",
+                                              "algorithm",
+                                              "ltlf_backend",
+                                              "product",
+                                              "expect",
+                                              "comment",
+                                              "reference",
+                                              "budget",
+                                              "reg_factor",
+                                              "empty_trace",
+                                              "explicit_store",
+                                              "labels",
+                                              "human_model",
+                                              "intervention_probability",
+                                              "human_weights"};
   check_keys(j, known, "", source_name, where);
 
   Scenario sc;

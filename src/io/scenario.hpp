@@ -96,7 +96,7 @@ struct Scenario {
   std::optional<std::int64_t> budget;  ///< regret budget B (wins over reg_factor)
   /// Where the budget came from, for messages: "--budget" or "\"budget\" (FILE)".
   std::string budget_name = "--budget";
-  std::string reg_factor;      ///< regret factor as written; "" = 1.25
+  std::string reg_factor;  ///< regret factor as written; "" = 1.25
   /// The human model (unset: adversarial, or stochastic for the stochastic objectives),
   /// P (unset: 1/2) and the weights per human action schema (lower case).
   std::optional<settings::HumanModel> human_model;

@@ -24,7 +24,8 @@ namespace quasar::synth {
 
 void HumanDistribution::validate(const game::Arena& arena, const std::string& where) const {
   if (intervention < Rational(0) || intervention > Rational(1))
-    throw Error(ErrorKind::usage, where + ": the intervention probability must lie in [0, 1] (got " +
+    throw Error(ErrorKind::usage, where +
+                                      ": the intervention probability must lie in [0, 1] (got " +
                                       intervention.to_string() + ")");
   std::set<std::string> schemas;
   for (std::uint32_t op : arena.human_ops) schemas.insert(arena.task.operators[op].name);
@@ -68,8 +69,9 @@ StochasticMdp stochastic_mdp(const game::ProductGame& product, const game::Arena
         total += human.weight_of(arena.task.operators[g.resp_op[r]].name);
     }
     const bool intervene = !total.is_zero();
-    const Rational pass = !intervene ? Rational(1) : has_pass ? Rational(1) - human.intervention
-                                                               : Rational(0);
+    const Rational pass = !intervene ? Rational(1)
+                          : has_pass ? Rational(1) - human.intervention
+                                     : Rational(0);
     const Rational share = !intervene ? Rational(0)
                            : has_pass ? human.intervention / total
                                       : Rational(1) / total;
@@ -233,7 +235,8 @@ class ChainSolver {
       }
       const std::uint32_t done = s;
       frames.pop_back();
-      if (!frames.empty()) low_[frames.back().first] = std::min(low_[frames.back().first], low_[done]);
+      if (!frames.empty())
+        low_[frames.back().first] = std::min(low_[frames.back().first], low_[done]);
       if (low_[done] != index_[done]) continue;
       std::vector<std::uint32_t> component;
       std::uint32_t w = 0;
@@ -379,7 +382,8 @@ std::vector<std::uint32_t> float_policy(const StochasticMdp& m, const Attractor&
   std::vector<std::uint32_t> sigma = as.choice;
   auto q = [&](std::uint32_t c) {
     double s = double(m.choice_cost[c]);
-    for (std::uint32_t o = m.out_begin[c]; o < m.out_begin[c + 1]; ++o) s += prob[o] * v[m.out_target[o]];
+    for (std::uint32_t o = m.out_begin[c]; o < m.out_begin[c + 1]; ++o)
+      s += prob[o] * v[m.out_target[o]];
     return s;
   };
   auto best_q = [&](std::uint32_t s) {

@@ -30,7 +30,7 @@ namespace quasar::synth {
 /// weight 0 on all of them) it passes with probability 1; where the game has no pass (the
 /// alternating model's robot has no action) the interventions share probability 1.
 struct HumanDistribution {
-  Rational intervention = Rational(1, 2);  ///< P, in [0, 1]
+  Rational intervention = Rational(1, 2);   ///< P, in [0, 1]
   std::map<std::string, Rational> weights;  ///< action schema (lower case) -> weight >= 0
 
   /// Error(usage) naming `where` when P is outside [0, 1], a weight is negative, or a

@@ -145,8 +145,8 @@ Rational dense_solve(const Chain& ch, const std::vector<std::uint8_t>& unknown,
 }
 
 std::string fail_value(const char* what, const Rational& got, const Rational& want) {
-  return std::string(what) + " of the strategy is " + got.to_string() + " on its chain, but the engine reports " +
-         want.to_string();
+  return std::string(what) + " of the strategy is " + got.to_string() +
+         " on its chain, but the engine reports " + want.to_string();
 }
 
 }  // namespace
@@ -238,7 +238,8 @@ StochasticCheck check_budget(const game::ProductGame& pg, const game::Arena& are
       }
       const std::int64_t after = e + pg.graph.choice_cost[c];
       if (pg.graph.choice_cost[c] < 1 || after > res.budget) continue;  // out of budget: lost
-      for (const auto& [t, q] : responses(pg, arena, human, c)) mass[std::size_t(after)][t] += p * q;
+      for (const auto& [t, q] : responses(pg, arena, human, c))
+        mass[std::size_t(after)][t] += p * q;
     }
     mass[std::size_t(e)].clear();
   }
@@ -248,7 +249,8 @@ StochasticCheck check_budget(const game::ProductGame& pg, const game::Arena& are
   }
   out.ok = true;
   out.message = "the probability to finish within " + std::to_string(res.budget) + ", " +
-                finished.to_string() + ", recomputed by pushing the probability mass forward over " +
+                finished.to_string() +
+                ", recomputed by pushing the probability mass forward over " +
                 std::to_string(out.chain_states) + " (state, energy) positions";
   return out;
 }

@@ -115,7 +115,8 @@ inline Mdp parse_language(const std::string& text) {
       if (c.e_max >= 0 && e > c.e_max) continue;
       Choice ch;
       ch.cost = cost;
-      for (const auto& [t, p] : c.out) ch.out.emplace_back(std::size_t(t) * levels + std::size_t(e + c.de), p);
+      for (const auto& [t, p] : c.out)
+        ch.out.emplace_back(std::size_t(t) * levels + std::size_t(e + c.de), p);
       m.choices[std::size_t(c.s) * levels + std::size_t(e)].push_back(ch);
     }
   }

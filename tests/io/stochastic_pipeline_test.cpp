@@ -177,11 +177,12 @@ TEST(StochasticWorlds, ScenarioKeys) {
   EXPECT_EQ(sc.intervention_probability, Rational(1, 10));
   EXPECT_EQ(sc.human_weights.at("human-move"), Rational(2, 3));
   EXPECT_EQ(sc.human_model, settings::HumanModel::stochastic);
-  EXPECT_THROW(parse_scenario(R"js({"problem": "p", "task": "F(a)", "intervention_probability": "x"})js",
+  EXPECT_THROW(
+      parse_scenario(R"js({"problem": "p", "task": "F(a)", "intervention_probability": "x"})js",
+                     "/tmp", "s.json"),
+      Error);
+  EXPECT_THROW(parse_scenario(R"js({"problem": "p", "task": "F(a)", "human_model": "kind"})js",
                               "/tmp", "s.json"),
-               Error);
-  EXPECT_THROW(parse_scenario(R"js({"problem": "p", "task": "F(a)", "human_model": "kind"})js", "/tmp",
-                              "s.json"),
                Error);
 }
 

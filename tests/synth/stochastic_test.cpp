@@ -1,12 +1,13 @@
 // The stochastic human's objectives on hand-made games (values derived by hand in the
 // comments) and on random games against brute force over every memoryless strategy.
+#include "synth/stochastic.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "common/rational.hpp"
-#include "synth/stochastic.hpp"
 #include "synth/stochastic_check.hpp"
 
 namespace quasar::synth {
@@ -163,8 +164,8 @@ TEST(StochasticHand, BudgetProbability) {
 
 TEST(StochasticHand, NoAlmostSureStrategyGivesTheBestProbability) {
   // 0: A (1): pass -> goal 1, human-a -> 2 (dead: loops). Best probability 1/2.
-  World w = make_world({{{1, {{kPass, 1}, {kHa, 2}}}}, {}, {{1, {{kPass, 2}}}}},
-                       {false, true, false});
+  World w =
+      make_world({{{1, {{kPass, 1}, {kHa, 2}}}}, {}, {{1, {{kPass, 2}}}}}, {false, true, false});
   const HumanDistribution h = human(Rational(1, 2));
   const ExpectedResult r = solve_expected(stochastic_mdp(w.pg, w.arena, h));
   EXPECT_FALSE(r.initial_almost_sure);

@@ -6,20 +6,24 @@
 #endif
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 
-#include "cli_run.hpp"
+#include "tests/common/cli_run.hpp"
 #include "tests/common/scratch.hpp"
+
+namespace fs = std::filesystem;
 
 namespace {
 
 using quasar::test::read_file;
 using quasar::test::ScratchDir;
 
-using namespace quasar_e2e;
+using namespace quasar::test;
 
 const std::string kBlockable = "examples/explain/blockable.json";
 
@@ -147,7 +151,7 @@ TEST(ExplainCli, ReplayPageMarksInHeadlessChromium) {
 
 namespace {
 
-using namespace quasar_e2e;
+using namespace quasar::test;
 
 TEST(AnalyzeCli, JsonAndTable) {
   const Result r = run(
@@ -185,11 +189,78 @@ TEST(AnalyzeCli, JsonAndTable) {
   EXPECT_NE(e.err.find("--timeout"), std::string::npos) << e.err;
 }
 
+TEST(AnalyzeCli, HtmlPageHasTheTablesAndPlots) {
+  ScratchDir d{"analyze-page"};
+  const std::string page = d / "what-if.html";
+  const Result r = run({"analyze", src("examples/tests/games/minmax-2.json"), "--max-human-bound",
+                        "3", "--html", page, "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string h = quasar::test::read_file(page);
+  // One row per point, with the values of the JSON; the default budget marked.
+  EXPECT_NE(h.find("<tr><td>1</td><td>9</td><td>5</td></tr>"), std::string::npos) << h;
+  EXPECT_NE(h.find("<tr class=\"default\"><td>12</td><td>4 (the default budget)</td></tr>"),
+            std::string::npos);
+  EXPECT_EQ(std::count(h.begin(), h.end(), '\n') > 10, true);
+  const auto svgs = [&] {
+    std::size_t n = 0;
+    for (auto p = h.find("<svg"); p != std::string::npos; p = h.find("<svg", p + 1)) ++n;
+    return n;
+  }();
+  EXPECT_EQ(svgs, 2u);
+  EXPECT_EQ(h.find("<script"), std::string::npos);  // static: nothing can fail in a browser
+  // A lost game: no budget table, the infinite min budget shown as such.
+  const Result l = run({"analyze", src("examples/explain/blockable.json"), "--html", page});
+  ASSERT_EQ(l.code, 0) << l.err;
+  const std::string lost = quasar::test::read_file(page);
+  EXPECT_NE(lost.find("None: no winning strategy, so no budget."), std::string::npos);
+  EXPECT_NE(lost.find("<td>&infin;</td><td class=\"goal\">the whole task: F(p00) &amp; G(!p17)"),
+            std::string::npos)
+      << lost;
+  // --html with --shard is refused (a shard is not the whole sweep).
+  EXPECT_EQ(
+      run({"analyze", src("examples/explain/blockable.json"), "--shard", "0/2", "--html", page})
+          .code,
+      1);
+}
+
+TEST(AnalyzeCli, JobsFileRunByGnuParallelMergesToTheSerialResult) {
+  // GNU parallel is installed by scripts/install-deps.sh; a machine without it fails here
+  // (the test must not pass without running the jobs).
+  ASSERT_EQ(std::system("parallel --version >/dev/null 2>&1"), 0) << "GNU parallel is missing";
+  ScratchDir d{"shards"};
+  const std::string world = src("examples/tests/games/minmax-arch1.json");
+  const Result serial = run({"analyze", world, "--max-human-bound", "2", "--json"});
+  ASSERT_EQ(serial.code, 0) << serial.err;
+  const std::string jobs = d / "jobs.txt";
+  const Result w =
+      run({"analyze", world, "--max-human-bound", "2", "--jobs-file", jobs, "--shards", "3"});
+  ASSERT_EQ(w.code, 0) << w.err;
+  EXPECT_NE(w.err.find("parallel < " + jobs), std::string::npos) << w.err;
+  const std::string lines = quasar::test::read_file(jobs);
+  EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 3) << lines;
+  EXPECT_NE(lines.find("--shard 2/3"), std::string::npos) << lines;
+  ASSERT_EQ(std::system(("parallel --will-cite -j2 < " + quote(jobs)).c_str()), 0) << lines;
+  std::vector<std::string> merge{"analyze", "--json", "--merge"};
+  for (int i = 0; i < 3; ++i)
+    merge.push_back(d / ("jobs.shard-" + std::to_string(i) + "-of-3.json"));
+  const Result m = run(merge);
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_EQ(json_of(m), json_of(serial));
+  // One shard missing: a clear error, exit 1 (with --json, the error object on stdout).
+  merge.pop_back();
+  const Result missing = run(merge);
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_EQ(json_of(missing)["error"]["message"], "--merge: shard 2/3 is missing") << missing.out;
+  const Result bad = run({"analyze", world, "--shard", "3/3"});
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("--shard '3/3'"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 
 namespace {
 
-using namespace quasar_e2e;
+using namespace quasar::test;
 
 TEST(PlayCli, QuestionMarkSaysWhichResponsesMatter) {
   ScratchDir d{"explain"};

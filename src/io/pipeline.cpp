@@ -183,8 +183,9 @@ void solve_stochastic_run(RunResult& r, const game::ExploreOptions& eo, const Ru
   const Scenario& sc = r.scenario;
   r.human.intervention = sc.intervention_probability.value_or(Rational(1, 2));
   r.human.weights = sc.human_weights;
-  r.human.validate(r.arena,
-                   sc.human_weights.empty() ? "--intervention-probability" : "\"human_weights\"");
+  r.human.validate(r.arena, sc.human_weights.empty()
+                                ? "--intervention-probability"
+                                : "the human weights (--human-weight / \"human_weights\")");
   {
     Timer t(r, "product", nullptr);
     r.product = std::make_shared<game::ProductGame>(game::build_product(*r.game, r.dfa_view, eo));

@@ -67,7 +67,7 @@ TEST(StochasticCli, ExportWritesTheMdpAndTheExplicitFiles) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   Result r = run({"export", kWorld, "--human-model", "stochastic", "--budget", "9", "--out",
-           (dir / "m.prism").string()});
+                  (dir / "m.prism").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(dir / "m.prism");
   std::stringstream text;

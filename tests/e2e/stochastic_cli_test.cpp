@@ -55,9 +55,9 @@ TEST(StochasticCli, ErrorsNameTheOption) {
   r = run({"solve", kWorld, "--objective", "expected", "--human-weight", "human-fly=2"});
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("human-fly"), std::string::npos) << r.err;
-  r = run({"solve", kWorld, "--simulate", "5"});
+  r = run({"solve", kWorld, "--objective", "expected", "--rollout", "random"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("--simulate"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--rollout"), std::string::npos) << r.err;
   r = run({"export", kWorld, "--format", "prism-explicit"});
   EXPECT_EQ(r.code, 1);
 }

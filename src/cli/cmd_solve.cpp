@@ -19,6 +19,7 @@
 #include "cli/resources.hpp"
 #include "cli/solve_game.hpp"
 #include "cli/solve_outputs.hpp"
+#include "cli/solve_stochastic.hpp"
 #include "cli/world_options.hpp"
 #include "common/error.hpp"
 #include "io/explain.hpp"
@@ -218,6 +219,13 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   if (given("--all-optimal") && !a.verify)
     throw Error(ErrorKind::usage, "--all-optimal is a --verify setting (add --verify)");
   std::vector<std::string> notes;  // option warnings: printed now, listed under --json
+  const bool stochastic = settings::is_stochastic(sc.objective);
+  if (stochastic && (policy || !a.out.strategy_out.empty() || !a.html.empty() || a.explain))
+    throw Error(ErrorKind::usage,
+                "--rollout, --strategy-out, --html and --explain are not available for "
+                "--objective " +
+                    std::string(io::to_string(sc.objective)) +
+                    " yet (use --simulate N for sampled plays)");
   const bool sampled = a.simulate > 0 || (policy && (*policy == play::HumanPolicy::random ||
                                                      *policy == play::HumanPolicy::epsilon_greedy));
   if (given("--seed") && !sampled)
@@ -259,6 +267,8 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   if (r->regret) return report_regret(a, sc, *r, q, ro.deadline, notes);
   if (r->admissible)
     return report_admissible_run(*r, {a.json, a.verify, a.out, q, a.html}, ro.deadline);
+  if (r->expected || r->budget_probability)
+    return report_stochastic_run(*r, {a.json, a.simulate, a.seed, notes});
   const synth::Solution& sol = *r->solution;
   const bool win = r->winning();
   const auto stats = sol.stats();
@@ -400,7 +410,8 @@ Command register_solve(CLI::App& root) {
                   "objective); cooperative (coop) strategies finish only with a helping human");
   app->add_option("--simulate", args->simulate,
                   "Play N rollouts against each human type (adversarial, cooperative, random, "
-                  "epsilon-greedy): success rate and mean cost with 95% confidence half-widths")
+                  "epsilon-greedy): success rate and mean cost with 95% confidence half-widths; "
+                  "--objective expected / probability: N plays against the stochastic human")
       ->check(integer_range(1, 100000000));
   app->add_option("--epsilon", args->epsilon,
                   "epsilon-greedy human: cooperative, but a uniformly random response with "
@@ -426,8 +437,9 @@ Command register_solve(CLI::App& root) {
                 "Verify every optimal action, not only the chosen one");
   app->add_option("--budget", args->budget,
                   "Regret: the budget B every play must stay within (>= the min budget); "
-                  "admissible objectives: plays costing more than B are losses (any B >= 0). "
-                  "At most 2^31-1, the largest any regret engine represents")
+                  "admissible objectives: plays costing more than B are losses (any B >= 0); "
+                  "probability: the energy budget. At most 2^31-1, the largest any regret "
+                  "engine represents")
       ->check(integer_range(0, io::kMaxBudget));
   app->add_option("--reg-factor", args->reg_factor,
                   "Regret and admissible objectives: B = ceil(F x min budget), F a decimal >= 1 "

@@ -172,7 +172,9 @@ json result_json(const RunResult& r) {
                     {"turn_game_edges", r.turn_game->num_edges()}};
     j["time_s"] = r.total_seconds();
   } else {
-    j = r.regret ? regret_result_json(r) : minmax_result_json(r);
+    j = r.regret                               ? regret_result_json(r)
+        : (r.expected || r.budget_probability) ? stochastic_result_json(r)
+                                               : minmax_result_json(r);
   }
   j["warnings"] = world_warnings(r.arena);
   return j;

@@ -29,14 +29,14 @@ test-release: build
 test-asan: build-asan
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -LE e2e
 
-# libFuzzer smoke run in CI: 5 s per target (15 s in all) after building only the fuzz
+# libFuzzer smoke run in CI: 5 s per target (25 s in all) after building only the fuzz
 # targets (clang++, preset fuzz); fails on a crash, hang, leak or sanitizer report.
 test-fuzz: deps
 	JOBS=$(JOBS) bash tests/fuzz/run.sh 5
 
 test: test-release test-asan test-fuzz
 
-# A longer smoke run (15 s per target, 45 s in all): docs/fuzzing.md.
+# A longer smoke run (15 s per target, 75 s in all): docs/fuzzing.md.
 fuzz: deps
 	@JOBS=$(JOBS) bash tests/fuzz/run.sh 15
 

@@ -17,7 +17,11 @@ add_executable(fuzz_scenario fuzz_scenario.cpp
 # tests' independent evaluator of the model text (tests/io/prism_eval.hpp).
 add_executable(fuzz_prism fuzz_prism.cpp "${CMAKE_SOURCE_DIR}/src/io/prism.cpp")
 target_include_directories(fuzz_prism PRIVATE "${CMAKE_SOURCE_DIR}/tests/io")
-foreach(_t pddl ltlf scenario prism)
+# The readers of `quasar view`: the input checks and the pages (no engine, no Graphviz).
+add_executable(fuzz_view fuzz_view.cpp "${CMAKE_SOURCE_DIR}/src/io/view_check.cpp"
+  "${CMAKE_SOURCE_DIR}/src/io/play_page.cpp" "${CMAKE_SOURCE_DIR}/src/io/dot_text.cpp"
+  "${CMAKE_SOURCE_DIR}/src/io/json_text.cpp")
+foreach(_t pddl ltlf scenario prism view)
   target_include_directories(fuzz_${_t} PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
   target_link_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer)
 endforeach()
@@ -25,4 +29,5 @@ target_link_libraries(fuzz_pddl PRIVATE quasar_pddl)
 target_link_libraries(fuzz_ltlf PRIVATE quasar_ltlf)
 target_link_libraries(fuzz_scenario PRIVATE quasar_pddl quasar_dd nlohmann_json::nlohmann_json)
 target_link_libraries(fuzz_prism PRIVATE quasar_game nlohmann_json::nlohmann_json)
-add_custom_target(fuzz DEPENDS fuzz_pddl fuzz_ltlf fuzz_scenario fuzz_prism)
+target_link_libraries(fuzz_view PRIVATE quasar_dd nlohmann_json::nlohmann_json)
+add_custom_target(fuzz DEPENDS fuzz_pddl fuzz_ltlf fuzz_scenario fuzz_prism fuzz_view)

@@ -2,7 +2,7 @@
 # Runs each libFuzzer target of tests/fuzz for a fixed time on a scratch copy of its seed
 # corpus and fails on the first crash, hang (> 60 s per input: the machine may be loaded), leak or sanitizer report.
 #   tests/fuzz/run.sh [SECONDS_PER_TARGET] [BUILD_DIR] [TARGETS...]
-# Defaults: 15 s each (make fuzz; CI, make test-fuzz, passes 5), build-fuzz, all four targets. Builds
+# Defaults: 15 s each (make fuzz; CI, make test-fuzz, passes 5), build-fuzz, all five targets. Builds
 # the targets first (cmake --preset fuzz). Prints one "target: N runs" line per target.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -10,7 +10,7 @@ secs=${1:-15}
 build=${2:-build-fuzz}
 shift $(( $# > 2 ? 2 : $# ))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(pddl ltlf scenario prism)
+[ ${#targets[@]} -gt 0 ] || targets=(pddl ltlf scenario prism view)
 if [ "$build" = build-fuzz ]; then
   cmake --preset fuzz >/dev/null
   cmake --build --preset fuzz -j "${JOBS:-2}" >/dev/null

@@ -83,6 +83,15 @@ struct BudgetChoice {
 /// (Error(usage) on overflow).
 std::int64_t resolve_budget(dd::Value min_budget, const BudgetChoice& choice);
 
+/// The largest B the unrolling engines take (the reference pipeline `vi` and the symbolic
+/// engine build one utility layer per unit of budget: their work grows with B itself).
+inline constexpr std::int64_t kMaxUnrolledBudget = std::int64_t{1} << 12;
+
+/// Error(usage) naming how B was chosen (choice.budget_name or --reg-factor) when B exceeds
+/// kMaxUnrolledBudget; `engine` names the unrolling engine, `instead` what to use instead.
+void check_unrolled_budget(std::int64_t budget, const BudgetChoice& choice,
+                           const std::string& engine, const std::string& instead);
+
 struct RegretOptions {
   BudgetChoice budget;
   Engine engine = Engine::explicit_state;

@@ -61,6 +61,19 @@ std::int64_t resolve_budget(dd::Value min_budget, const BudgetChoice& choice) {
   return prod / f.den + (prod % f.den != 0 ? 1 : 0);
 }
 
+void check_unrolled_budget(std::int64_t budget, const BudgetChoice& choice,
+                           const std::string& engine, const std::string& instead) {
+  if (budget <= kMaxUnrolledBudget) return;
+  const std::string how = choice.budget
+                              ? choice.budget_name + " " + std::to_string(budget)
+                              : "B = ceil(--reg-factor x min budget) = " + std::to_string(budget);
+  throw Error(ErrorKind::usage,
+              how + ": " + engine + " unrolls the game by utility, one layer per unit of budget (" +
+                  std::to_string(budget + 1) +
+                  " layers), and takes at most B = " + std::to_string(kMaxUnrolledBudget) +
+                  "; use " + instead + " (its work does not grow with B), or a smaller budget");
+}
+
 namespace regret_detail {
 
 using dd::kInf;

@@ -107,6 +107,8 @@ std::unique_ptr<RegretSolution> solve_regret_explicit(const RegretInput& in,
   }
   if (rep.min_budget == kInf) return sol;
   const Value budget = resolve_budget(rep.min_budget, opt.budget);
+  check_unrolled_budget(budget, opt.budget, "the reference pipeline (--algorithm vi)",
+                        "--algorithm fast");
   rep.budget = budget;
   const std::int64_t c_max = max_robot_cost(in.arena, game.graph);
 

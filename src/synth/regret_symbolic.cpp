@@ -401,6 +401,8 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
   }
   if (report.min_budget == kInf) return std::make_unique<SymbolicRegretSolution>(std::move(report));
   const Value budget = resolve_budget(report.min_budget, options.budget);
+  check_unrolled_budget(budget, options.budget, "the symbolic regret engine",
+                        "--engine explicit --algorithm fast");
   if (budget >= (Value{1} << 30))
     throw Error(ErrorKind::usage, "budget B = " + std::to_string(budget) +
                                       " is too large for the symbolic regret engine (< 2^30)");

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
+#include <iterator>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -250,6 +251,7 @@ struct Solved {
   Add w;               ///< values (qualitative: attractor ranks), inf outside the domain
   std::vector<Add> v;  ///< V*(x, t, z) per group, for strategy recovery (empty: on demand)
   std::uint32_t iterations = 0;
+  std::uint64_t layers_computed = 0;  ///< cost_layered: the candidate values computed
 };
 
 class SymbolicSolution final : public Solution {
@@ -377,42 +379,61 @@ Solved solve_value_iteration(const game::SymbolicGame& g, const Ops& ops,
 }
 
 /// Cost-layered attractor: L_v = {W* ≤ v} = Acc ∪ ⋃_r CPre_r(L_{v - c_r}), to the fixpoint.
+/// L_v changes only at values p + c_r where p is a value at which it changed, so only those
+/// candidate values are computed (in increasing order): the work grows with the number of
+/// distinct values, not with their size (a weight of 10^7 used to mean 10^7 layers).
 Solved solve_cost_layered(const game::SymbolicGame& g, const Ops& ops, const SymbolicOptions& o) {
   dd::Manager& m = g.manager();
   Solved out;
   const std::int64_t cmax = ops.max_cost();
-  std::deque<std::vector<Bdd>> goods;  // good(L) for L_{v-cmax} … L_{v-1} (front = oldest)
+  std::set<std::int64_t> costs;
+  for (std::size_t i = 0; i < ops.num_relations(); ++i) costs.insert(ops.cost(i));
+  // good(L_p) at every change point p still needed: L_v = L_p for p ≤ v < the next one.
+  std::map<std::int64_t, std::vector<Bdd>> goods;
+  std::set<std::int64_t> todo;
   Bdd last = ops.target();
   out.w = m.ite(last, m.add_const(0), m.add_inf());
-  std::uint32_t v_idx = 0;
-  std::int64_t unchanged = 0;
-  goods.push_back(ops.good(last));
-  while (true) {
+  auto changed_at = [&](std::int64_t p, const Bdd& layer) {
+    goods[p] = ops.good(layer);
+    for (std::int64_t c : costs) {
+      if (p > (dd::kInf - 1) - c)
+        throw Error(ErrorKind::usage, "symbolic cost-layered attractor: values beyond " +
+                                          std::to_string(dd::kInf - 1));
+      todo.insert(p + c);
+    }
+    // Entries followed by another one at or below p - cmax are never read again.
+    while (goods.size() > 1 && std::next(goods.begin())->first <= p - cmax)
+      goods.erase(goods.begin());
+  };
+  changed_at(0, last);
+  std::int64_t v = 0;
+  while (!todo.empty()) {
     o.deadline.check("symbolic cost-layered attractor");
-    ++v_idx;
+    v = *todo.begin();
+    todo.erase(todo.begin());
+    ++out.layers_computed;
     Bdd next = last;
     {
       const Tick tick(ops.timers.robot);
       for (std::size_t i = 0; i < ops.num_relations(); ++i) {
-        const std::int64_t back = ops.cost(i);  // L_{v - c}
-        if (back > std::int64_t(goods.size())) continue;
-        next |= ops.cpre(i, goods[goods.size() - std::size_t(back)]);
+        const std::int64_t back = v - ops.cost(i);  // L_{v - c}
+        if (back < 0) continue;
+        auto it = goods.upper_bound(back);
+        next |= ops.cpre(i, std::prev(it)->second);
       }
     }
     next = (next | ops.target()) & ops.domain();
-    if (o.progress) o.progress->step(v_idx, 0);
-    if (next == last) {
-      if (++unchanged >= cmax) break;
-    } else {
-      unchanged = 0;
-      out.w = m.ite(next & !last, m.add_const(Value(v_idx)), out.w);
-    }
-    // With no change the good sets are the previous layer's (no recomputation).
-    goods.push_back(next == last ? goods.back() : ops.good(next));
+    if (o.progress) o.progress->step(std::uint64_t(v), 0);
+    if (next == last) continue;
+    out.w = m.ite(next & !last, m.add_const(Value(v)), out.w);
     last = next;
-    if (std::int64_t(goods.size()) > cmax) goods.pop_front();
+    changed_at(v, last);
   }
-  out.iterations = v_idx;
+  // The last value computed: the last change plus c_max, as when every layer was computed.
+  if (v > std::int64_t(std::numeric_limits<std::uint32_t>::max()))
+    throw Error(ErrorKind::usage, "symbolic cost-layered attractor: " + std::to_string(v) +
+                                      " layers do not fit the iteration counter");
+  out.iterations = std::uint32_t(v);
   return out;
 }
 
@@ -487,6 +508,8 @@ std::unique_ptr<Solution> solve_symbolic(const game::Arena& arena, const ltlf::D
 
   EngineStats stats = collect_stats(m, *g, ops, domain, solved, t1 - t0, t2 - t1);
   stats.extra["cpu_solve_us"] = solve_cpu;
+  if (!attractor && options.algorithm == SymbolicAlgorithm::cost_layered)
+    stats.extra["layers_computed"] = solved.layers_computed;
   stats.extra["cpu_solve_domain_us"] = domain_cpu;
   stats.extra["cpu_solve_response_us"] = ops.timers.response;
   stats.extra["cpu_solve_compose_us"] = ops.timers.compose;

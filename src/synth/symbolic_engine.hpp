@@ -12,8 +12,11 @@
 //    state is winning or at the fixpoint; iterations() = the layer at which it stopped.
 //  * cost_layered: W_{≤v} = Acc ∪ ⋃_c CPre_c(W_{≤v-c}) for v = 0, 1, 2, … (a Dijkstra-like
 //    attractor on BDDs; costs are integers ≥ 1), run to the fixpoint (no change for c_max
-//    consecutive layers), so value() is exact at every state. It does not know the VI
-//    iteration count: iterations() is its own number of layers (the last v computed). With
+//    consecutive layers), so value() is exact at every state. Only the values v = p + c
+//    (p a value at which some L changed, c a relation's cost) are computed — the others
+//    cannot change — so the work grows with the number of distinct values, not with the
+//    costs' size (stats "layers_computed"). It does not know the VI iteration count:
+//    iterations() is its own number of layers (the last v, the last change plus c_max). With
 //    the qualitative objective it is the attractor above.
 //
 // Relations: framed by default (game::RelationForm; the pre-images quantify only the bits an

@@ -1,0 +1,215 @@
+// Issue 20 (trust III), the families of the third pass: what the alternating model charges,
+// the messages that say what is wrong, the exit-code matrix.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_run.hpp"
+#include "tests/common/scratch.hpp"
+
+namespace {
+
+using namespace quasar_e2e;
+using quasar::test::ScratchDir;
+
+// docs/semantics.md §3: when the human intervenes in the alternating model, the robot's
+// chosen action is not applied but its cost is charged. A lamp the robot lights with
+// `press` (cost 4); the human may `poke` once instead: min-max 8 (4 wasted), coop 4.
+TEST(TrustSemantics, AlternatingChargesTheRobotsChoiceWhenTheHumanMovesFirst) {
+  const ScratchDir dir("alt");
+  const std::string d = dir.file("d.pddl",
+                                 "(define (domain lamp) (:requirements :strips "
+                                 ":negative-preconditions :action-costs)\n"
+                                 " (:predicates (lit) (poked)) (:functions (total-cost) - number)\n"
+                                 " (:action press :parameters () :precondition (not (lit))\n"
+                                 "   :effect (and (lit) (increase (total-cost) 4)))\n"
+                                 " (:action human-poke :parameters () :precondition (not (poked))\n"
+                                 "   :effect (poked)))\n");
+  const std::string p = dir.file("p.pddl", "(define (problem p) (:domain lamp) (:init))\n");
+  const std::vector<std::string> base = {"solve", "--domain", d,  "--problem", p, "--task",
+                                         "F(lit)", "--turns", "alternating", "--human-bound",
+                                         "1",      "--json"};
+  auto with = [&](std::vector<std::string> more) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), more.begin(), more.end());
+    return a;
+  };
+  EXPECT_EQ(json_of(run(with({}))).value("value", -1), 8);
+  EXPECT_EQ(json_of(run(with({"--engine", "symbolic"}))).value("value", -1), 8);
+  EXPECT_EQ(json_of(run(with({"--objective", "coop"}))).value("value", -1), 4);
+  // The adversarial rollout: step 1 charges press (4) and leads to [poked], not [lit].
+  std::vector<std::string> roll(base.begin(), base.end() - 1);
+  roll.insert(roll.end(), {"--rollout", "adversarial"});
+  const Result r = run(roll);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("step 1: [] k=1 dfa 0 | robot: press() | human: human-poke() | cost so far 4"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("step 2: [poked] k=0 dfa 0 | robot: press() | human: pass | cost so far 8"),
+            std::string::npos)
+      << r.out;
+}
+
+// The cost-layered attractor computes only the values at which a layer can change: with
+// --weight 10000000 it used to compute 10^8 layers (minutes); now a few dozen, and its
+// value is the explicit Dijkstra's.
+TEST(TrustUnbounded, CostLayeredWithAHugeWeightComputesOnlyDistinctValues) {
+  const std::string sc = src("examples/tests/games/minmax-2.json");
+  const auto layered = json_of(run({"solve", sc, "--engine", "symbolic", "--algorithm",
+                                    "cost-layered", "--weight", "10000000", "--json"}));
+  const auto dijkstra =
+      json_of(run({"solve", sc, "--algorithm", "dijkstra", "--weight", "10000000", "--json"}));
+  ASSERT_TRUE(dijkstra["value"].is_number_integer()) << dijkstra;
+  EXPECT_EQ(dijkstra["value"], 20000010);
+  EXPECT_EQ(layered["value"], dijkstra["value"]);
+  ASSERT_TRUE(layered["stats"].contains("layers_computed")) << layered["stats"];
+  EXPECT_LT(layered["stats"]["layers_computed"].get<std::int64_t>(), 200);
+  // Its layer count is still the last value plus c_max (as when every layer was computed).
+  EXPECT_GE(layered["iterations"].get<std::int64_t>(), 20000010 + 10000000);
+}
+
+// Regret with a budget far above the game's costs: the unrolling engines (vi, symbolic) do
+// work that grows with B (G^u has a layer per unit of budget, G^br a state per b value):
+// --budget 100000 on an 85-state game ran > 40 s. They refuse such a B before they unroll,
+// naming how B was chosen; `fast` (no unrolling) solves it at once with the same regret.
+TEST(TrustUnbounded, RegretBudgetBeyondTheUnrollingLimitIsRefusedFirst) {
+  const std::string sc = src("examples/tests/regret/regret-f2.json");
+  const Result vi = run({"solve", sc, "--budget", "100000"});
+  EXPECT_EQ(vi.code, 1);
+  EXPECT_NE(vi.err.find("--budget 100000: the reference pipeline (--algorithm vi) unrolls the "
+                        "game by utility, one layer per unit of budget (100001 layers), and takes "
+                        "at most B = 4096; use --algorithm fast"),
+            std::string::npos)
+      << vi.err;
+  const Result sym = run({"solve", sc, "--budget", "100000", "--engine", "symbolic"});
+  EXPECT_EQ(sym.code, 1);
+  EXPECT_NE(sym.err.find("the symbolic regret engine unrolls"), std::string::npos) << sym.err;
+  const Result factor = run({"solve", sc, "--reg-factor", "5000"});
+  EXPECT_EQ(factor.code, 1);
+  EXPECT_NE(factor.err.find("B = ceil(--reg-factor x min budget) = "), std::string::npos)
+      << factor.err;
+  const auto fast = json_of(run({"solve", sc, "--budget", "100000", "--algorithm", "fast", "--json"}));
+  EXPECT_EQ(fast["value"], 7);
+  EXPECT_EQ(fast["budget"], 100000);
+  // Just above the limit: refused; below it the reference pipeline runs, and agrees.
+  EXPECT_NE(run({"solve", sc, "--budget", "4097"}).err.find("--budget 4097: the reference"),
+            std::string::npos);
+  const auto below = json_of(run({"solve", sc, "--budget", "1000", "--json"}));
+  EXPECT_EQ(below["value"], 7);
+}
+
+// The exit-code matrix: every subcommand's 0 / 1 / 2 / 3 as its --help says (each help ends
+// with its own codes), and a time or memory limit hit in game / export / play / dfa is
+// exit 1 with nothing written.
+TEST(TrustExitCodes, EverySubcommand) {
+  const ScratchDir dir("exit");
+  const std::string win = src("examples/tests/games/minmax-2.json");
+  const std::string lose = src("examples/tests/games/minmax-1.json");
+  std::string lines;
+  for (int i = 0; i < 40; ++i) lines += "1\n";
+  const std::string answers = dir.file("answers.txt", lines);
+  const std::string strategy = dir / "strategy.json";
+  ASSERT_EQ(run({"solve", win, "--strategy-out", strategy}).code, 0);
+  struct Case {
+    std::vector<std::string> args;
+    int code;
+  };
+  const std::vector<Case> cases = {
+      {{"solve", win}, 0},
+      {{"solve", lose}, 2},
+      {{"solve", win, "--rollout", "adversarial", "--max-steps", "1"}, 3},
+      {{"solve", win, "--objective", "nope"}, 1},
+      {{"game", win}, 0},
+      {{"game", dir / "missing.json"}, 1},
+      {{"export", win, "--out", dir / "m.prism"}, 0},
+      {{"export", win, "--format", "nope"}, 1},
+      {{"play", win, "--script", answers}, 0},
+      {{"play", lose, "--script", answers}, 2},
+      {{"play", win, "--script", dir / "missing.txt"}, 1},
+      {{"dfa", "F(a)"}, 0},
+      {{"dfa", "F(("}, 1},
+      {{"view", strategy, "-o", dir / "v.html", "--no-graph"}, 0},
+      {{"view", win, "-o", dir / "w.html"}, 1},
+      {{"generate", "--out", dir / "gen", "--boxes", "1", "--robot-locations", "2",
+        "--human-locations", "2", "--seed", "1"},
+       0},
+      {{"generate", "--out", dir / "gen2", "--boxes", "0", "--robot-locations", "2",
+        "--human-locations", "2", "--seed", "1"},
+       1},
+      {{"analyze", win, "--max-human-bound", "1"}, 0},
+      {{"analyze", win, "--timeout", "nan"}, 1},
+  };
+  for (const auto& c : cases) {
+    const Result r = run(c.args);
+    std::string cmd;
+    for (const auto& a : c.args) cmd += a + " ";
+    EXPECT_EQ(r.code, c.code) << cmd << "\n" << r.out << r.err;
+  }
+  // Each help ends with its own exit codes (dfa, view, generate said solve's before).
+  for (const char* sub : {"game", "export", "dfa", "view", "generate", "analyze"}) {
+    const Result h = run({sub, "--help"});
+    EXPECT_NE(h.out.find("Exit codes: 0 success, 1 error."), std::string::npos) << sub;
+    EXPECT_EQ(h.out.find("3 a printed play"), std::string::npos) << sub;
+  }
+  EXPECT_NE(run({"solve", "--help"}).out.find("2 no winning strategy, 3 a printed play"),
+            std::string::npos);
+  EXPECT_NE(run({"play", "--help"}).out.find("2 no winning strategy (nothing to play)"),
+            std::string::npos);
+  // Limits: exit 1, the limit named, no output file.
+  for (const std::string limit : {"--timeout", "--memory-limit"}) {
+    const std::string value = limit == "--timeout" ? "0.000001" : "1";
+    const std::vector<Case> limited = {
+        {{"game", win, limit, value}, 1},
+        {{"export", win, "--out", dir / "l.prism", limit, value}, 1},
+        {{"play", win, "--script", answers, "--record", dir / "l.json", limit, value}, 1},
+        {{"dfa", "G(a -> X(b U (c & X(d U e))))", limit, value}, 1},
+    };
+    for (const auto& c : limited) {
+      const Result r = run(c.args);
+      EXPECT_EQ(r.code, 1) << c.args[0] << " " << limit << "\n" << r.out << r.err;
+      EXPECT_NE(r.err.find(limit == "--timeout" ? "time limit reached" : "--memory-limit"),
+                std::string::npos)
+          << c.args[0] << " " << limit << ": " << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir / "l.prism")) << limit;
+    EXPECT_FALSE(fs::exists(dir / "l.json")) << limit;
+  }
+}
+
+/// sha256 of a file, by coreutils' sha256sum (an independent implementation).
+std::string sha256(const std::string& path) {
+  const std::string cmd = "sha256sum " + quote(path);
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return "";
+  char buf[65] = {};
+  const std::size_t n = std::fread(buf, 1, 64, p);
+  ::pclose(p);
+  return std::string(buf, n);
+}
+
+// `generate --seed` is pinned: the same arguments give byte-identical files, and these
+// exact files (their sha256) on every machine, so a change of the generator's output is a
+// visible change of this test.
+TEST(TrustGolden, GenerateSeedIsPinnedBySha256) {
+  const ScratchDir dir("gen");
+  auto gen = [&](const std::string& out, const char* seed) {
+    return run({"generate", "--out", dir / out, "--boxes", "2", "--robot-locations", "3",
+                "--human-locations", "2", "--seed", seed});
+  };
+  ASSERT_EQ(gen("a", "7").code, 0);
+  ASSERT_EQ(gen("b", "7").code, 0);
+  ASSERT_EQ(gen("c", "8").code, 0);
+  EXPECT_EQ(sha256(dir / "a/problem.pddl"),
+            "4916c7752d668e6933b5493165232322f8c8e16cbd73096fc81d7cb5fdfe6bcb");
+  EXPECT_EQ(sha256(dir / "a/scenario.json"),
+            "bbf34cf40b0cb19eb8db9a75d9042274064f0ae448459dcb57a373f003d9a8c8");
+  EXPECT_EQ(sha256(dir / "b/problem.pddl"), sha256(dir / "a/problem.pddl"));
+  EXPECT_EQ(sha256(dir / "b/scenario.json"), sha256(dir / "a/scenario.json"));
+  EXPECT_NE(sha256(dir / "c/problem.pddl"), sha256(dir / "a/problem.pddl"));
+}
+
+}  // namespace

@@ -5,10 +5,12 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "cli/commands.hpp"
 #include "cli/world_options.hpp"
 #include "common/error.hpp"
+#include "common/limits.hpp"
 #include "io/analyze.hpp"
 
 namespace quasar::cli {
@@ -18,18 +20,17 @@ struct AnalyzeArgs {
   WorldArgs world;
   SolverArgs solver;
   std::uint32_t max_human_bound = 10;
-  double timeout = 0;
+  std::string timeout;  ///< as written: the one duration reader (parse_timeout); "" = none
   bool json = false;
 };
 
 int run_analyze(const AnalyzeArgs& a, CLI::App* app) {
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   apply_solver_options(a.solver, *app, sc);
-  if (app->count("--timeout") && a.timeout <= 0)
-    throw Error(ErrorKind::usage, "--timeout must be positive");
   io::AnalyzeOptions o;
   o.max_human_bound = a.max_human_bound;
-  if (app->count("--timeout")) o.deadline = Deadline::after_seconds(a.timeout);
+  if (app->count("--timeout"))
+    o.deadline = Deadline::after_seconds(parse_timeout(a.timeout, "--timeout"));
   const io::Analysis r = io::analyze(sc, o);
   if (a.json)
     std::cout << io::analysis_json(r).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
@@ -53,7 +54,9 @@ Command register_analyze(CLI::App& root) {
   app->add_option("--max-human-bound", args->max_human_bound,
                   "Largest human bound K of the sweep (default 10; it stops at the first K "
                   "with no winning strategy)");
-  app->add_option("--timeout", args->timeout, "Time limit in seconds for the whole sweep");
+  app->add_option("--timeout", args->timeout,
+                  "Time limit in seconds for the whole sweep (a finite number > 0, as in solve)")
+      ->type_name("SECONDS");
   app->add_flag("--json", args->json,
                 "One JSON object: by_human_bound, by_budget, by_goal (docs/formats.md)");
   return Command{app, [args, app] { return run_analyze(*args, app); }};

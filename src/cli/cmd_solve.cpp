@@ -47,6 +47,7 @@ struct SolveArgs {
   std::string reg_factor;
   bool count_graphs = false;
   bool utility_zero_code = false;
+  bool stats = false;  ///< the engine's counters on a "stats:" line (always in --json)
 };
 
 std::string value_text(dd::Value v) {
@@ -349,7 +350,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     for (const auto& [k, v] : r->times)
       os << k << " " << std::fixed << std::setprecision(3) << v << "s, ";
     os << "total " << std::fixed << std::setprecision(3) << r->total_seconds() << "s\n";
-    if (!stats.empty()) {
+    if (a.stats && !stats.empty()) {
       os << "stats:       ";
       bool first = true;
       for (const auto& [k, v] : stats) {
@@ -422,6 +423,8 @@ Command register_solve(CLI::App& root) {
                 "winnable human bound); --explain also re-solves it without each top-level "
                 "conjunct of the task");
   app->add_flag("--verify", args->verify, "Check the strategy with the independent checker");
+  app->add_flag("--stats", args->stats,
+                "Print the engine's internal counters (a \"stats:\" line; --json always has them)");
   app->add_flag("--all-optimal", args->all_optimal,
                 "Verify every optimal action, not only the chosen one");
   app->add_option("--budget", args->budget,

@@ -18,6 +18,7 @@
 #include "cli/subprocess.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
+#include "common/limits.hpp"
 #include "io/explain.hpp"
 #include "io/json_text.hpp"
 #include "io/play_record.hpp"
@@ -31,7 +32,7 @@ struct ViewArgs {
   std::string input, output;
   std::size_t max_graph = 200;
   bool no_graph = false;
-  double graph_timeout = 60;
+  std::string graph_timeout = "60";  ///< as written: the one duration reader (parse_timeout)
 };
 
 /// `dot` on the PATH, or empty.
@@ -74,8 +75,7 @@ std::string dot_to_svg(const std::string& dot_exe, const std::string& dot, doubl
 }
 
 int run_view(const ViewArgs& a) {
-  if (!(a.graph_timeout > 0) || !std::isfinite(a.graph_timeout))
-    throw Error(ErrorKind::usage, "--graph-timeout must be a positive number of seconds");
+  const double graph_timeout = parse_timeout(a.graph_timeout, "--graph-timeout");
   check_run_files({{a.output, "--output"}}, {{a.input, "the input file"}});
   const nlohmann::json j = io::read_json_file(a.input, "file");
   std::string page;
@@ -96,7 +96,7 @@ int run_view(const ViewArgs& a) {
     } else if (const std::string dot = find_dot(); dot.empty()) {
       note = "Graphviz (dot) is not installed: no graph drawn; the table lists every state.";
     } else {
-      svg = dot_to_svg(dot, io::strategy_json_dot(j), a.graph_timeout, note);
+      svg = dot_to_svg(dot, io::strategy_json_dot(j), graph_timeout, note);
     }
     if (!note.empty()) std::cerr << "quasar view: " << note << "\n";
     page = io::strategy_html(j, svg, note);
@@ -122,7 +122,8 @@ Command register_view(CLI::App& root) {
   app->add_flag("--no-graph", args->no_graph, "Do not draw the strategy graph");
   app->add_option("--graph-timeout", args->graph_timeout,
                   "Stop Graphviz after this many seconds and write the page without the graph "
-                  "(default 60)");
+                  "(default 60; a finite number > 0, read as --timeout is)")
+      ->type_name("SECONDS");
   return Command{app, [args] { return run_view(*args); }};
 }
 

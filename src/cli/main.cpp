@@ -76,6 +76,17 @@ int report(Mode mode, quasar::ErrorKind kind, const std::string& what, const std
   return 1;
 }
 
+/// The exit codes of one subcommand, for the end of its --help.
+std::string exit_codes(const std::string& subcommand) {
+  if (subcommand == "solve")
+    return "Exit codes: 0 success (a winning strategy exists), 2 no winning strategy, 3 a "
+           "printed play did not finish (within --max-steps, or it cycles), 1 error.";
+  if (subcommand == "play")
+    return "Exit codes: 0 the play ended (task completed, quit, or --max-steps), 2 no winning "
+           "strategy (nothing to play), 1 error.";
+  return "Exit codes: 0 success, 1 error.";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -85,8 +96,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("quasar ") + QUASAR_VERSION);
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 success (a winning strategy exists), 2 no winning strategy, 3 a printed "
-      "play did not finish (within --max-steps, or it cycles), 1 error.");
+      "Exit codes: 0 success, 1 error; solve and play also 2 (no winning strategy), "
+      "solve 3 (a printed play did not finish): see each subcommand's --help.");
 
   std::vector<quasar::cli::Command> commands;
   // Subcommands register here (one line each): commands.push_back(quasar::cli::register_x(app));
@@ -98,6 +109,8 @@ int main(int argc, char** argv) {
   commands.push_back(quasar::cli::register_play(app));
   commands.push_back(quasar::cli::register_view(app));
   commands.push_back(quasar::cli::register_analyze(app));
+  // Each subcommand's help ends with its own exit codes (CLI11 would repeat the root's).
+  for (auto& cmd : commands) cmd.app->footer(exit_codes(cmd.app->get_name()));
 
   // Decided before parsing so that option errors are reported as JSON too.
   Mode mode;

@@ -63,8 +63,9 @@ class Checker {
     if (null_ok && v.is_null()) return;
     const char* what = null_ok ? "must be an integer or null" : "must be an integer";
     if (!v.is_number_integer()) fail(at, what, v);
-    if (v.is_number_unsigned() ? v.get<std::uint64_t>() > std::uint64_t(kMaxShown)
-                               : (v.get<std::int64_t>() > kMaxShown || v.get<std::int64_t>() < -kMaxShown))
+    if (v.is_number_unsigned()
+            ? v.get<std::uint64_t>() > std::uint64_t(kMaxShown)
+            : (v.get<std::int64_t>() > kMaxShown || v.get<std::int64_t>() < -kMaxShown))
       fail(at, std::string(what) + " of at most 2^53 in magnitude (the page shows it exactly)", v);
   }
   void strings(const json& v, const std::string& at) const {
@@ -136,7 +137,8 @@ void check_step(const Checker& c, const json& s, const std::string& at, bool reg
   c.object(s, at);
   const json& robot = c.need(s, "robot", at);
   c.object(robot, Checker::key(at, "robot"));
-  c.string(c.need(robot, "name", Checker::key(at, "robot")), Checker::key(at, "robot") + ".\"name\"");
+  c.string(c.need(robot, "name", Checker::key(at, "robot")),
+           Checker::key(at, "robot") + ".\"name\"");
   const json& h = c.need(s, "human", at);
   const std::string ha = Checker::key(at, "human");
   if (!h.is_object() && h != "pass") c.fail(ha, "must be \"pass\" or an object", h);
@@ -150,11 +152,13 @@ void check_step(const Checker& c, const json& s, const std::string& at, bool reg
         const std::string mi = Checker::index(ma, i);
         c.object(moves[i], mi);
         for (const char* k : {"from", "to"})
-          c.optional(moves[i], k, mi, [&](const json& v, const std::string& p) { c.string_or_null(v, p); });
+          c.optional(moves[i], k, mi,
+                     [&](const json& v, const std::string& p) { c.string_or_null(v, p); });
       }
     }
   }
-  for (const char* k : {"cost", "cost_so_far"}) c.integer(c.need(s, k, at), Checker::key(at, k), false);
+  for (const char* k : {"cost", "cost_so_far"})
+    c.integer(c.need(s, k, at), Checker::key(at, k), false);
   c.optional(s, "optimal", at, [&](const json& v, const std::string& k) { c.strings(v, k); });
   c.optional(s, "matters", at, [&](const json& v, const std::string& k) { c.boolean(v, k); });
   check_state(c, c.need(s, "after", at), Checker::key(at, "after"), regret, manip);
@@ -197,7 +201,8 @@ void check_play_file(const json& j, const std::string& source) {
   c.array(steps, "\"steps\"");
   for (std::size_t i = 0; i < steps.size(); ++i)
     check_step(c, steps[i], Checker::index("\"steps\"", i), regret, manip);
-  if (j.contains("explanation") && !j["explanation"].is_null()) check_explanation(c, j["explanation"]);
+  if (j.contains("explanation") && !j["explanation"].is_null())
+    check_explanation(c, j["explanation"]);
 }
 
 void check_strategy_file(const json& j, const std::string& source) {
@@ -206,7 +211,8 @@ void check_strategy_file(const json& j, const std::string& source) {
   const json& f = c.need(j, "format", "");
   if (f != kStrategyFormat && f != kRegretStrategyFormat)
     c.fail("\"format\"",
-           std::string("must be \"") + kStrategyFormat + "\" or \"" + kRegretStrategyFormat + "\"", f);
+           std::string("must be \"") + kStrategyFormat + "\" or \"" + kRegretStrategyFormat + "\"",
+           f);
   c.string(c.need(j, "objective", ""), "\"objective\"");
   c.optional(j, "tie_break", "", [&](const json& v, const std::string& p) { c.string(v, p); });
   c.optional(j, "truncated", "", [&](const json& v, const std::string& p) { c.boolean(v, p); });
@@ -221,7 +227,8 @@ void check_strategy_file(const json& j, const std::string& source) {
     c.object(s, at);
     const json& id = c.need(s, "id", at);
     c.integer(id, Checker::key(at, "id"), false);
-    if (id.get<std::int64_t>() < 0) c.fail(Checker::key(at, "id"), "must be a state number (>= 0)", id);
+    if (id.get<std::int64_t>() < 0)
+      c.fail(Checker::key(at, "id"), "must be a state number (>= 0)", id);
     if (!ids.insert(id.get<std::int64_t>()).second)
       c.fail(Checker::key(at, "id"), "is the id of an earlier state too", id);
   }
@@ -271,8 +278,9 @@ void check_counter_strategy_file(const json& j, const std::string& source) {
 }
 
 ViewInput check_view_input(const json& j, const std::string& source) {
-  const std::string f =
-      j.is_object() && j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
+  const std::string f = j.is_object() && j.contains("format") && j["format"].is_string()
+                            ? j["format"].get<std::string>()
+                            : "";
   if (f == "quasar-play") {
     check_play_file(j, source);
     return ViewInput::play;
@@ -285,13 +293,15 @@ ViewInput check_view_input(const json& j, const std::string& source) {
     check_strategy_file(j, source);
     return ViewInput::strategy;
   }
-  throw Error(ErrorKind::input, SourceLoc{source, 0, 0},
-              std::string(j.is_object() && j.contains("format") ? "unknown \"format\" " + j["format"].dump()
-                                                               : std::string("no \"format\" key")) +
-                  ": view reads a play file (\"quasar-play\", from quasar play --record), a strategy "
-                  "file (\"" + kStrategyFormat + "\" or \"" + kRegretStrategyFormat +
-                  "\") or a counter-strategy file (\"" + kCounterStrategyFormat +
-                  "\"), from quasar solve --strategy-out");
+  throw Error(
+      ErrorKind::input, SourceLoc{source, 0, 0},
+      std::string(j.is_object() && j.contains("format") ? "unknown \"format\" " + j["format"].dump()
+                                                        : std::string("no \"format\" key")) +
+          ": view reads a play file (\"quasar-play\", from quasar play --record), a strategy "
+          "file (\"" +
+          kStrategyFormat + "\" or \"" + kRegretStrategyFormat +
+          "\") or a counter-strategy file (\"" + kCounterStrategyFormat +
+          "\"), from quasar solve --strategy-out");
 }
 
 }  // namespace quasar::io

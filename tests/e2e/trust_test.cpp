@@ -124,10 +124,13 @@ TEST(TrustView, GraphvizIsStoppedAtTheTimeLimit) {
       << r.err;
   EXPECT_NE(read_file(d / "p.html").find("id=\"states\""),
             std::string::npos);  // the table is there
-  const Result bad = run({"view", s, "-o", d / "q.html", "--graph-timeout", "0"});
-  EXPECT_EQ(bad.code, 1);
-  EXPECT_NE(bad.err.find("--graph-timeout must be a positive number"), std::string::npos);
-  EXPECT_FALSE(fs::exists(d / "q.html"));
+  // The one duration reader of every subcommand (common/limits.hpp parse_timeout).
+  for (const char* t : {"0", "-1", "nan", "inf", "", "5s"}) {
+    const Result bad = run({"view", s, "-o", d / "q.html", "--graph-timeout", t});
+    EXPECT_EQ(bad.code, 1) << t;
+    EXPECT_NE(bad.err.find("--graph-timeout must be a "), std::string::npos) << t << bad.err;
+    EXPECT_FALSE(fs::exists(d / "q.html")) << t;
+  }
 }
 
 TEST(TrustView, TmpdirWithShellCodeIsInert) {

@@ -2,6 +2,8 @@
 // counter-strategy files are errors naming the file and the key (they were raw
 // "[json.exception.type_error.30x]" before), and everything the page's script reads has
 // the type it reads it as (a page of an accepted file never throws in the browser).
+#include "io/view_check.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -9,7 +11,6 @@
 
 #include "common/error.hpp"
 #include "io/play_record.hpp"
-#include "io/view_check.hpp"
 
 namespace {
 
@@ -22,26 +23,27 @@ json generic_play() {
   json after = st;
   after["accepting"] = true;
   after["value"] = 0;
-  return json{{"format", "quasar-play"},
-              {"version", 1},
-              {"scenario", "s"},
-              {"task", "F(q)"},
-              {"objective", "minmax"},
-              {"regret", false},
-              {"world", {{"kind", "generic"}}},
-              {"initial_value", 3},
-              {"initial", st},
-              {"steps",
-               {{{"index", 1},
-                 {"robot", {{"name", "go()"}, {"action", "go"}, {"args", json::array()}, {"cost", 3}}},
-                 {"human", "pass"},
-                 {"cost", 3},
-                 {"cost_so_far", 3},
-                 {"optimal", {"go()"}},
-                 {"after", after}}}},
-              {"finished", true},
-              {"end", "task completed"},
-              {"total_cost", 3}};
+  return json{
+      {"format", "quasar-play"},
+      {"version", 1},
+      {"scenario", "s"},
+      {"task", "F(q)"},
+      {"objective", "minmax"},
+      {"regret", false},
+      {"world", {{"kind", "generic"}}},
+      {"initial_value", 3},
+      {"initial", st},
+      {"steps",
+       {{{"index", 1},
+         {"robot", {{"name", "go()"}, {"action", "go"}, {"args", json::array()}, {"cost", 3}}},
+         {"human", "pass"},
+         {"cost", 3},
+         {"cost_so_far", 3},
+         {"optimal", {"go()"}},
+         {"after", after}}}},
+      {"finished", true},
+      {"end", "task completed"},
+      {"total_cost", 3}};
 }
 
 json manipulation_play() {
@@ -57,14 +59,21 @@ json manipulation_play() {
 }
 
 json strategy() {
-  json s0{{"id", 0},          {"atoms", {"p"}}, {"vars", {{"v", "a"}}}, {"dfa", 0},
-          {"accepting", false}, {"value", 1},   {"action", {{"name", "go"}, {"args", {"x"}}}},
-          {"optimal", {"go(x)"}}, {"successors", {{{"human", "pass"}, {"to", 1}}}}};
-  json s1{{"id", 1},         {"atoms", json::array()}, {"vars", json::object()}, {"dfa", 1},
-          {"accepting", true}, {"value", 0},           {"action", nullptr},
-          {"optimal", json::array()}, {"successors", json::array()}};
-  return json{{"format", "quasar-strategy/1"}, {"objective", "minmax"}, {"initial_value", 1},
-              {"tie_break", "lowest operator index"}, {"states", {s0, s1}}, {"truncated", false}};
+  json s0{{"id", 0},
+          {"atoms", {"p"}},
+          {"vars", {{"v", "a"}}},
+          {"dfa", 0},
+          {"accepting", false},
+          {"value", 1},
+          {"action", {{"name", "go"}, {"args", {"x"}}}},
+          {"optimal", {"go(x)"}},
+          {"successors", {{{"human", "pass"}, {"to", 1}}}}};
+  json s1{{"id", 1},           {"atoms", json::array()},   {"vars", json::object()},
+          {"dfa", 1},          {"accepting", true},        {"value", 0},
+          {"action", nullptr}, {"optimal", json::array()}, {"successors", json::array()}};
+  return json{
+      {"format", "quasar-strategy/1"},        {"objective", "minmax"}, {"initial_value", 1},
+      {"tie_break", "lowest operator index"}, {"states", {s0, s1}},    {"truncated", false}};
 }
 
 /// The message of the error check_view_input raises on j ("" when it accepts j).
@@ -126,8 +135,8 @@ TEST(ViewCheck, IllTypedPlayKeysNameTheKey) {
   EXPECT_NE(error_of(big).find("of at most 2^53 in magnitude"), std::string::npos);
   json no_version = generic_play();
   no_version.erase("version");
-  EXPECT_EQ(error_of(no_version), "the file: missing \"version\" (got " +
-                                      no_version.dump().substr(0, 57) + "...)");
+  EXPECT_EQ(error_of(no_version),
+            "the file: missing \"version\" (got " + no_version.dump().substr(0, 57) + "...)");
 }
 
 TEST(ViewCheck, ManipulationWorldNeedsItsKeys) {
@@ -148,8 +157,9 @@ TEST(ViewCheck, ManipulationWorldNeedsItsKeys) {
 TEST(ViewCheck, StrategyIdsAndSuccessors) {
   json j = strategy();
   j["states"][0]["successors"][0]["to"] = 5;
-  EXPECT_EQ(error_of(j), "\"states\"[0].\"successors\"[0].\"to\": names no state of the file (a "
-                         "dangling successor) (got 5)");
+  EXPECT_EQ(error_of(j),
+            "\"states\"[0].\"successors\"[0].\"to\": names no state of the file (a "
+            "dangling successor) (got 5)");
   j = strategy();
   j["states"][1]["id"] = {{"x", 1}};
   EXPECT_EQ(error_of(j), "\"states\"[1].\"id\": must be an integer (got {\"x\":1})");
@@ -179,8 +189,9 @@ TEST(ViewCheck, StrategyIdsAndSuccessors) {
 TEST(ViewCheck, CounterStrategyWitnessIsChecked) {
   json c{{"format", "quasar-counter-strategy/1"}, {"witness_play", manipulation_play()}};
   c["witness_play"]["explanation"] = {{"dead_step", "x"}, {"moves_that_matter", json::array()}};
-  EXPECT_EQ(error_of(c),
-            "\"witness_play\": \"explanation\".\"dead_step\": must be an integer or null (got \"x\")");
+  EXPECT_EQ(
+      error_of(c),
+      "\"witness_play\": \"explanation\".\"dead_step\": must be an integer or null (got \"x\")");
   c["witness_play"] = 1;
   EXPECT_EQ(error_of(c), "\"witness_play\": must be an object (got 1)");
 }

@@ -95,12 +95,125 @@ class Parser {
            std::string(text_.substr(start, close + 1 - start)) + "\")";
   }
 
+  /// The operator symbols, longest match first where one is a prefix of another.
+  struct Symbol {
+    std::string_view text;
+    Tok tok;
+    Kind kind;
+  };
+  static constexpr Symbol kSymbols[] = {
+      {"(", Tok::lparen, Kind::ff},        {")", Tok::rparen, Kind::ff},
+      {"<->", Tok::equiv, Kind::ff},       {"<=>", Tok::equiv, Kind::ff},
+      {"<-->", Tok::equiv, Kind::ff},      {"<>", Tok::prefix, Kind::finally},
+      {"[]", Tok::prefix, Kind::globally}, {"-->", Tok::implies, Kind::ff},
+      {"->", Tok::implies, Kind::ff},      {"=>", Tok::implies, Kind::ff},
+      {"||", Tok::or_, Kind::ff},          {"\\/", Tok::or_, Kind::ff},
+      {"|", Tok::or_, Kind::ff},           {"&&", Tok::and_, Kind::ff},
+      {"/\\", Tok::and_, Kind::ff},        {"&", Tok::and_, Kind::ff},
+      {"^", Tok::xor_, Kind::ff},          {"!", Tok::prefix, Kind::not_},
+      {"~", Tok::prefix, Kind::not_},
+  };
+
+  /// The operator symbol at i, pushed; its length (0: none).
+  std::size_t lex_symbol(std::size_t i, int line, int col) {
+    for (const Symbol& s : kSymbols)
+      if (text_.substr(i, s.text.size()) == s.text) {
+        push(s.tok, s.kind, std::string(s.text), line, col);
+        return s.text.size();
+      }
+    return 0;
+  }
+
+  /// A quoted proposition starting at the '"' at i; returns the index after it.
+  std::size_t lex_quoted(std::size_t i, int line, int col) {
+    const std::size_t n = text_.size();
+    std::string name;
+    std::size_t j = i + 1;
+    bool closed = false;
+    while (j < n) {
+      char d = text_[j];
+      if (d == '\\' && j + 1 < n) {
+        name += text_[j + 1];
+        j += 2;
+        continue;
+      }
+      if (d == '"') {
+        closed = true;
+        break;
+      }
+      if (d == '\n') break;
+      name += d;
+      ++j;
+    }
+    if (!closed)
+      fail(line, col, "unterminated quoted proposition '" + show(text_.substr(i, 20)) + "'");
+    if (name.empty()) fail(line, col, "empty quoted proposition '\"\"'");
+    push(Tok::prop, Kind::ap, std::move(name), line, col);
+    return j + 1;
+  }
+
+  /// A run of F/G/X/N prefix letters ("GF", "XX"); X[!] / X[] after the last letter.
+  /// Returns the index after it.
+  std::size_t lex_prefix_run(const std::string& word, std::size_t i, int line, int col) {
+    for (std::size_t k = 0; k < word.size(); ++k) {
+      const char d = word[k];
+      Kind kind = d == 'F' ? Kind::finally : d == 'G' ? Kind::globally : Kind::weak_next;
+      std::string t(1, d);
+      if (d == 'X') {
+        kind = opt_.weak_x ? Kind::weak_next : Kind::next;
+        if (k + 1 == word.size()) {
+          if (text_.substr(i, 3) == "[!]") {
+            kind = Kind::next;
+            t = "X[!]";
+            i += 3;
+          } else if (text_.substr(i, 2) == "[]") {
+            kind = Kind::weak_next;
+            t = "X[]";
+            i += 2;
+          }
+        }
+      }
+      push(Tok::prefix, kind, t, line, col + static_cast<int>(k));
+    }
+    return i;
+  }
+
+  /// A word (identifier characters) starting at i: a constant, a keyword operator, a run of
+  /// prefix letters, or a proposition. Returns the index after it.
+  std::size_t lex_word(std::size_t i, int line, int col) {
+    std::size_t j = i;
+    while (j < text_.size() && ident_char(static_cast<unsigned char>(text_[j]))) ++j;
+    std::string word(text_.substr(i, j - i));
+    if (word == "true" || word == "tt" || word == "1") {
+      push(Tok::constant, Kind::tt, word, line, col);
+    } else if (word == "false" || word == "ff" || word == "0") {
+      push(Tok::constant, Kind::ff, word, line, col);
+    } else if (word == "xor") {
+      push(Tok::xor_, Kind::ff, word, line, col);
+    } else if (word == "U") {
+      push(Tok::temporal, Kind::until, word, line, col);
+    } else if (word == "R" || word == "V") {
+      push(Tok::temporal, Kind::release, word, line, col);
+    } else if (word == "W") {
+      push(Tok::temporal, Kind::weak_until, word, line, col);
+    } else if (word == "M") {
+      push(Tok::temporal, Kind::strong_release, word, line, col);
+    } else if (word == "WX") {
+      push(Tok::prefix, Kind::weak_next, word, line, col);
+    } else if (std::all_of(word.begin(), word.end(),
+                           [](char d) { return d == 'F' || d == 'G' || d == 'X' || d == 'N'; })) {
+      return lex_prefix_run(word, j, line, col);
+    } else {
+      push(Tok::prop, Kind::ap, word, line, col);
+    }
+    return j;
+  }
+
   void lex() {
     std::size_t i = 0;
     int line = 1;
     std::size_t line_start = 0;
     const std::size_t n = text_.size();
-    auto starts = [&](std::string_view s) { return text_.substr(i, s.size()) == s; };
     while (i < n) {
       const unsigned char c = static_cast<unsigned char>(text_[i]);
       const int col = static_cast<int>(i - line_start) + 1;
@@ -108,165 +221,17 @@ class Parser {
         ++i;
         ++line;
         line_start = i;
-        continue;
-      }
-      if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+      } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
         ++i;
-        continue;
+      } else if (const std::size_t len = lex_symbol(i, line, col); len > 0) {
+        i += len;
+      } else if (c == '"') {
+        i = lex_quoted(i, line, col);
+      } else if (ident_char(c)) {
+        i = lex_word(i, line, col);
+      } else {
+        fail(line, col, "unexpected character '" + show(text_.substr(i, 1)) + "'" + atom_hint(i));
       }
-      auto sym = [&](std::string_view s, Tok tok, Kind kind = Kind::ff) {
-        push(tok, kind, std::string(s), line, col);
-        i += s.size();
-      };
-      if (c == '(') {
-        sym("(", Tok::lparen);
-        continue;
-      }
-      if (c == ')') {
-        sym(")", Tok::rparen);
-        continue;
-      }
-      if (starts("<->")) {
-        sym("<->", Tok::equiv);
-        continue;
-      }
-      if (starts("<=>")) {
-        sym("<=>", Tok::equiv);
-        continue;
-      }
-      if (starts("<-->")) {
-        sym("<-->", Tok::equiv);
-        continue;
-      }
-      if (starts("<>")) {
-        sym("<>", Tok::prefix, Kind::finally);
-        continue;
-      }
-      if (starts("[]")) {
-        sym("[]", Tok::prefix, Kind::globally);
-        continue;
-      }
-      if (starts("-->")) {
-        sym("-->", Tok::implies);
-        continue;
-      }
-      if (starts("->")) {
-        sym("->", Tok::implies);
-        continue;
-      }
-      if (starts("=>")) {
-        sym("=>", Tok::implies);
-        continue;
-      }
-      if (starts("||")) {
-        sym("||", Tok::or_);
-        continue;
-      }
-      if (starts("\\/")) {
-        sym("\\/", Tok::or_);
-        continue;
-      }
-      if (c == '|') {
-        sym("|", Tok::or_);
-        continue;
-      }
-      if (starts("&&")) {
-        sym("&&", Tok::and_);
-        continue;
-      }
-      if (starts("/\\")) {
-        sym("/\\", Tok::and_);
-        continue;
-      }
-      if (c == '&') {
-        sym("&", Tok::and_);
-        continue;
-      }
-      if (c == '^') {
-        sym("^", Tok::xor_);
-        continue;
-      }
-      if (c == '!' || c == '~') {
-        sym(std::string_view(&text_[i], 1), Tok::prefix, Kind::not_);
-        continue;
-      }
-      if (c == '"') {
-        std::string name;
-        std::size_t j = i + 1;
-        bool closed = false;
-        while (j < n) {
-          char d = text_[j];
-          if (d == '\\' && j + 1 < n) {
-            name += text_[j + 1];
-            j += 2;
-            continue;
-          }
-          if (d == '"') {
-            closed = true;
-            break;
-          }
-          if (d == '\n') break;
-          name += d;
-          ++j;
-        }
-        if (!closed)
-          fail(line, col, "unterminated quoted proposition '" + show(text_.substr(i, 20)) + "'");
-        if (name.empty()) fail(line, col, "empty quoted proposition '\"\"'");
-        push(Tok::prop, Kind::ap, std::move(name), line, col);
-        i = j + 1;
-        continue;
-      }
-      if (ident_char(c)) {
-        std::size_t j = i;
-        while (j < n && ident_char(static_cast<unsigned char>(text_[j]))) ++j;
-        std::string word(text_.substr(i, j - i));
-        i = j;
-        if (word == "true" || word == "tt" || word == "1") {
-          push(Tok::constant, Kind::tt, word, line, col);
-        } else if (word == "false" || word == "ff" || word == "0") {
-          push(Tok::constant, Kind::ff, word, line, col);
-        } else if (word == "xor") {
-          push(Tok::xor_, Kind::ff, word, line, col);
-        } else if (word == "U") {
-          push(Tok::temporal, Kind::until, word, line, col);
-        } else if (word == "R" || word == "V") {
-          push(Tok::temporal, Kind::release, word, line, col);
-        } else if (word == "W") {
-          push(Tok::temporal, Kind::weak_until, word, line, col);
-        } else if (word == "M") {
-          push(Tok::temporal, Kind::strong_release, word, line, col);
-        } else if (word == "WX") {
-          push(Tok::prefix, Kind::weak_next, word, line, col);
-        } else if (std::all_of(word.begin(), word.end(), [](char d) {
-                     return d == 'F' || d == 'G' || d == 'X' || d == 'N';
-                   })) {
-          for (std::size_t k = 0; k < word.size(); ++k) {
-            const char d = word[k];
-            Kind kind = d == 'F' ? Kind::finally : d == 'G' ? Kind::globally : Kind::weak_next;
-            std::string t(1, d);
-            if (d == 'X') {
-              kind = opt_.weak_x ? Kind::weak_next : Kind::next;
-              // X[!] (strong) and X[] (weak) directly after the last letter of the run.
-              if (k + 1 == word.size()) {
-                if (text_.substr(i, 3) == "[!]") {
-                  kind = Kind::next;
-                  t = "X[!]";
-                  i += 3;
-                } else if (text_.substr(i, 2) == "[]") {
-                  kind = Kind::weak_next;
-                  t = "X[]";
-                  i += 2;
-                }
-              }
-            }
-            push(Tok::prefix, kind, t, line, col + static_cast<int>(k));
-          }
-        } else {
-          push(Tok::prop, Kind::ap, word, line, col);
-        }
-        continue;
-      }
-      fail(line, col, "unexpected character '" + show(text_.substr(i, 1)) + "'" + atom_hint(i));
     }
     const int col = static_cast<int>(n - line_start) + 1;
     push(Tok::end, Kind::ff, "end of input", line, col);

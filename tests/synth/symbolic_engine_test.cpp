@@ -240,9 +240,9 @@ TEST(SymbolicGame, EncodingSizesAndReachability) {
 // every robot relation R(x, t_W) ∧ [t = x outside W] = R_a(x, t), and per robot write set W
 // ∃ t outside W. (H(x, t, y) ∧ [t = x outside W]) = ∨_M H_{W,M}(x, t_W, y_M) ∧ [y = base
 // outside M] (base: t on W, x elsewhere; alternating: x). Also the same reachable product.
-void expect_framed_equals_full(const GameCase& s, TrMode tr) {
-  game::SymbolicGame g(s.arena, *s.dfa, s.view.props, {tr, game::RelationForm::framed});
-  game::SymbolicGame full(s.arena, *s.dfa, s.view.props, {tr, game::RelationForm::full});
+void expect_framed_equals_full(const GameCase& s, TrMode tr, game::HumanParts parts) {
+  game::SymbolicGame g(s.arena, *s.dfa, s.view.props, {tr, game::RelationForm::framed, parts});
+  game::SymbolicGame full(s.arena, *s.dfa, s.view.props, {tr, game::RelationForm::full, parts});
   dd::Manager& m = g.manager();
   const std::uint32_t nvars = std::uint32_t(s.arena.state_domain_sizes().size());
   auto has = [](const std::vector<std::uint32_t>& w, std::uint32_t v) {
@@ -316,47 +316,54 @@ void expect_framed_equals_full(const GameCase& s, TrMode tr) {
   }
 }
 
+// Every HumanParts mode: a frame condition dropped from the merged human parts was caught
+// only by game 830 of 1000 of the random test before (issue 20's mutation audit).
 TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
-  for (auto tr : {TrMode::partitioned, TrMode::monolithic}) {
-    SCOPED_TRACE(tr == TrMode::partitioned ? "per operator" : "per cost");
-    {
-      SCOPED_TRACE("quantitative, reactive");
-      GameCase s = quant_setup(1);
-      expect_framed_equals_full(s, tr);
+  for (auto tr : {TrMode::partitioned, TrMode::monolithic})
+    for (auto parts :
+         {game::HumanParts::automatic, game::HumanParts::split, game::HumanParts::merged}) {
+      SCOPED_TRACE(tr == TrMode::partitioned ? "per operator" : "per cost");
+      SCOPED_TRACE(parts == game::HumanParts::split    ? "human parts split"
+                   : parts == game::HumanParts::merged ? "human parts merged"
+                                                       : "human parts automatic");
+      {
+        SCOPED_TRACE("quantitative, reactive");
+        GameCase s = quant_setup(1);
+        expect_framed_equals_full(s, tr, parts);
+      }
+      {
+        SCOPED_TRACE("arch, weights, reactive");
+        GameCase s;
+        s.arena = franka_arena(gt::arch1_problem(), 3, false);
+        s.dfa = arch_formula(*s.mgr, 0);
+        s.finish();
+        expect_framed_equals_full(s, tr, parts);
+      }
+      {
+        SCOPED_TRACE("sequential");
+        GameCase s;
+        s.arena = franka_arena(gt::quantitative_problem(), 1, true, TurnModel::sequential);
+        s.dfa = quant_formula(*s.mgr, 2);
+        s.finish();
+        expect_framed_equals_full(s, tr, parts);
+      }
+      {
+        SCOPED_TRACE("alternating, bound 3");
+        GameCase s;
+        s.arena = franka_arena(gt::bounded_problem(), 1, true, TurnModel::alternating, 3u);
+        s.dfa = quant_formula(*s.mgr, 0);
+        s.finish();
+        expect_framed_equals_full(s, tr, parts);
+      }
+      {
+        SCOPED_TRACE("reactive, bound 2");
+        GameCase s;
+        s.arena = franka_arena(gt::quantitative_problem(), 1, true, TurnModel::reactive, 2u);
+        s.dfa = quant_formula(*s.mgr, 3);
+        s.finish();
+        expect_framed_equals_full(s, tr, parts);
+      }
     }
-    {
-      SCOPED_TRACE("arch, weights, reactive");
-      GameCase s;
-      s.arena = franka_arena(gt::arch1_problem(), 3, false);
-      s.dfa = arch_formula(*s.mgr, 0);
-      s.finish();
-      expect_framed_equals_full(s, tr);
-    }
-    {
-      SCOPED_TRACE("sequential");
-      GameCase s;
-      s.arena = franka_arena(gt::quantitative_problem(), 1, true, TurnModel::sequential);
-      s.dfa = quant_formula(*s.mgr, 2);
-      s.finish();
-      expect_framed_equals_full(s, tr);
-    }
-    {
-      SCOPED_TRACE("alternating, bound 3");
-      GameCase s;
-      s.arena = franka_arena(gt::bounded_problem(), 1, true, TurnModel::alternating, 3u);
-      s.dfa = quant_formula(*s.mgr, 0);
-      s.finish();
-      expect_framed_equals_full(s, tr);
-    }
-    {
-      SCOPED_TRACE("reactive, bound 2");
-      GameCase s;
-      s.arena = franka_arena(gt::quantitative_problem(), 1, true, TurnModel::reactive, 2u);
-      s.dfa = quant_formula(*s.mgr, 3);
-      s.finish();
-      expect_framed_equals_full(s, tr);
-    }
-  }
 }
 
 TEST(SymbolicGame, MissingPropositionIsAnError) {

@@ -58,6 +58,15 @@ def _integer(name, value, lo=0, hi=2**64 - 1):
     return v
 
 
+def _position(dfa, k, u, b):
+    """dfa, k, u, b of a strategy query, range-checked here (pybind11's own message for an
+    int out of range is "incompatible function arguments ... object at 0x...")."""
+    def opt(name, v, hi):
+        return None if v is None else _integer(name, v, 0, hi)
+    return (opt("dfa", dfa, 2**32 - 1), opt("k", k, 2**32 - 1), opt("u", u, 2**63 - 1),
+            opt("b", b, 2**63 - 1))
+
+
 def _play_args(policy, seed, max_steps):
     return str(policy), _integer("seed", seed), _integer("max_steps", max_steps, 0, 2**32 - 1)
 
@@ -263,7 +272,7 @@ class Strategy:
         choice first; dfa = task DFA state (default: the initial one), k = human moves left.
         Regret strategies have memory: u = cost so far (default 0), b = best alternative so
         far (default None = none yet)."""
-        return self._core.optimal_actions(_strings("atoms", atoms), dfa, k, u, b)
+        return self._core.optimal_actions(_strings("atoms", atoms), *_position(dfa, k, u, b))
 
     def action(self, atoms, dfa=None, k=None, u=None, b=None):
         """The strategy's action at a state, or None (accepting or losing)."""
@@ -272,11 +281,11 @@ class Strategy:
 
     def value(self, atoms, dfa=None, k=None, u=None, b=None):
         """The state's value (regret strategies: its regret value); None = losing."""
-        return self._core.value_at(_strings("atoms", atoms), dfa, k, u, b)
+        return self._core.value_at(_strings("atoms", atoms), *_position(dfa, k, u, b))
 
     def dfa_step(self, dfa, atoms):
         """The task DFA state after moving to a state with these atoms."""
-        return self._core.dfa_step(dfa, _strings("atoms", atoms))
+        return self._core.dfa_step(_integer("dfa", dfa, 0, 2**32 - 1), _strings("atoms", atoms))
 
     @property
     def dfa_initial(self):

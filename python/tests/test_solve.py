@@ -81,6 +81,22 @@ def test_attributes_are_the_json_keys(minmax2):
         minmax2.no_such_key
 
 
+def test_strategy_query_ints_are_range_checked(minmax2):
+    # Out-of-range ints used to reach pybind11: "incompatible function arguments ... object
+    # at 0x...". Now a ValueError naming the argument and its range.
+    strategy = minmax2.strategy
+    atoms = list(strategy)[0]["atoms"]
+    for kw, bad in (("dfa", 2**40), ("k", -1), ("u", 2**70), ("b", -5)):
+        with pytest.raises(ValueError, match=f"{kw} must be an integer from 0 to "):
+            strategy.actions(atoms, **{kw: bad})
+        with pytest.raises(ValueError, match=f"{kw} must be an integer from 0 to "):
+            strategy.value(atoms, **{kw: bad})
+    with pytest.raises(TypeError, match="u must be an integer, not float"):
+        strategy.actions(atoms, u=1.5)
+    with pytest.raises(ValueError, match="dfa must be an integer from 0 to 4294967295"):
+        strategy.dfa_step(2**33, atoms)
+
+
 def test_strategy_queries(minmax2):
     strategy = minmax2.strategy
     states = list(strategy)

@@ -61,8 +61,10 @@ class TextIo : public play::PlayIo {
       out_ << "\n";
     }
     if (choosing) {
-      prompt_ = "robot action (number, Enter = default, u, q, ?)> ";
+      prompt_ = "robot action (number or name, Enter = default, u, q, ?)> ";
       n_ = options.size();
+      names_.clear();
+      for (const auto& o : options) names_.push_back(op(o.op));
     } else {
       out_ << "   robot plays " << op(options[chosen].op) << " (cost " << options[chosen].cost
            << ")\n";
@@ -74,6 +76,8 @@ class TextIo : public play::PlayIo {
     for (std::size_t i = 0; i < resp.size(); ++i)
       out_ << "   " << (i + 1) << ") " << op(resp[i].op) << "  [value then "
            << play::value_text(resp[i].value) << "]\n";
+    names_.clear();
+    for (const auto& r : resp) names_.push_back(op(r.op));
     prompt_ = "human response (" +
               (resp.size() == 1 ? std::string("1") : "1-" + std::to_string(resp.size())) +
               ", u, q, ?, a)> ";
@@ -119,6 +123,12 @@ class TextIo : public play::PlayIo {
       return std::nullopt;
     }
     if (echo_) out_ << line << "\n";
+    // An action's name ("transit(b0,l0,else)", spaces ignored) picks it as its number does.
+    std::string bare;
+    for (char c : line)
+      if (c != ' ' && c != '\t' && c != '\r') bare += c;
+    for (std::size_t i = 0; i < names_.size() && !bare.empty(); ++i)
+      if (names_[i] == bare) return std::to_string(i + 1);
     return line;
   }
 
@@ -131,6 +141,7 @@ class TextIo : public play::PlayIo {
   std::string prompt_ = "> ";
   std::size_t n_ = 0;
   std::vector<play::HumanOption> resp_;  ///< the responses listed at the last human turn
+  std::vector<std::string> names_;       ///< the choices' names at the current prompt
 };
 
 int run_play(const PlayArgs& a, CLI::App* app) {
@@ -214,7 +225,7 @@ Command register_play(CLI::App& root) {
   app->add_option("--script", args->script,
                   "Read the answers from FILE (one per line) instead of standard input");
   app->add_flag("--choose-robot", args->choose_robot,
-                "Pick the robot's actions too (Enter = the strategy's choice)");
+                "Pick the robot's actions too, by number or name (Enter = the strategy's choice)");
   app->add_option("--record", args->record, "Write the play as JSON (what quasar view reads)");
   app->add_option("--html", args->html, "Write the replay page of the play");
   app->add_option("--max-steps", args->max_steps, "Stop after this many steps (default 1000)")

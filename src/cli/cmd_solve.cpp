@@ -369,11 +369,15 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
          << io::format_explanation(*r, lost->explanation);
     if (policy && !win) os << "rollout:     none (no winning strategy)\n";
     if (roll) os << "\nrollout (" << play::to_string(*policy) << " human):\n" << rollout_text;
-    if (worst)
-      os << "\nworst case (the adversarial human):\n"
-         << play::format_rollout(r->arena, *r->game, worst->play)
+    if (worst) {
+      // With --rollout adversarial the worst case is the play just printed: not twice.
+      const std::string worst_text = play::format_rollout(r->arena, *r->game, worst->play);
+      os << "\nworst case (the adversarial human):"
+         << (roll && worst_text == rollout_text ? std::string(" the rollout above\n")
+                                                : "\n" + worst_text)
          << "interventions that raise its cost:\n"
          << play::format_interventions(r->arena, *worst);
+    }
     std::cout << os.str();
   }
   for (const auto& f : written.failed) std::cerr << "quasar: " << f << "\n";

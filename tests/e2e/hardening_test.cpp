@@ -390,13 +390,33 @@ TEST(Readme, EveryCommandRunsAsWritten) {
   fs::create_directory_symlink(bin, dir.path / "build");
   fs::create_directory_symlink(src("examples"), dir.path / "examples");
   fs::create_directory_symlink(src("domains"), dir.path / "domains");
+  // What some commands must print (not only exit 0): the values the README's text gives.
+  struct Expect {
+    const char* command;  ///< a part of the README command
+    const char* output;   ///< a part of its stdout
+    bool seen = false;
+  };
+  std::vector<Expect> expects = {
+      {"minmax-2.json --engine symbolic --tr monolithic --json", "\"value\":9,"},
+      {"dfa   'F(p01 & XF(p17))' --hoa", "States: 3\n"},
+      {"min-budget-f2.json --objective regret --engine symbolic", "regret:      7 "},
+      {"--objective best-effort --budget 13 --json", "\"budget\":13,\"coop_value\":12,"},
+      {"analyze examples/tests/games/minmax-2.json", "  1     9           5"},
+      {"generate --boxes 3", "scenario.json"},
+  };
   for (const auto& c : commands) {
     const std::string sh = "cd " + quote(dir.path.string()) + " && " + c + " > out.txt 2> err.txt";
     const int st = std::system(sh.c_str());
     const int code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    EXPECT_EQ(code, 0) << c << "\nstdout: " << read_file(dir / "out.txt")
-                       << "\nstderr: " << read_file(dir / "err.txt");
+    const std::string out = read_file(dir / "out.txt");
+    EXPECT_EQ(code, 0) << c << "\nstdout: " << out << "\nstderr: " << read_file(dir / "err.txt");
+    for (auto& e : expects)
+      if (c.find(e.command) != std::string::npos) {
+        e.seen = true;
+        EXPECT_NE(out.find(e.output), std::string::npos) << c << "\nstdout: " << out;
+      }
   }
+  for (const auto& e : expects) EXPECT_TRUE(e.seen) << "no README command contains " << e.command;
 }
 
 /// CPU seconds (user + system) of every child reaped so far.

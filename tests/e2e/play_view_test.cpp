@@ -363,8 +363,10 @@ TEST(ViewBrowser, ReplayPageInHeadlessChromium) {
 namespace {
 
 TEST(AriaDemo, GameSizeEqualsTheReferenceDemoBranch) {
-  // REFERENCE-SEMANTICS.md §8.3 / §9.12: the demo branch's game has 90,369 states and
-  // 496,507 edges.
+  // A golden quasar produced itself (REFERENCE-SEMANTICS.md §9.12 describes the demo
+  // branch's rules but states no size): 90,369 states and 496,507 edges, by the explicit
+  // explorer. Not yet re-derived by an independent path: the symbolic engine's
+  // reachable_states for this scenario is 90,242, a difference not yet explained.
   const Result r = run({"game", src("examples/aria-lab/demo.json"), "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

@@ -30,9 +30,9 @@ TEST(TrustSemantics, AlternatingChargesTheRobotsChoiceWhenTheHumanMovesFirst) {
                                  " (:action human-poke :parameters () :precondition (not (poked))\n"
                                  "   :effect (poked)))\n");
   const std::string p = dir.file("p.pddl", "(define (problem p) (:domain lamp) (:init))\n");
-  const std::vector<std::string> base = {"solve", "--domain", d,  "--problem", p, "--task",
-                                         "F(lit)", "--turns", "alternating", "--human-bound",
-                                         "1",      "--json"};
+  const std::vector<std::string> base = {
+      "solve",       "--domain",      d,   "--problem", p, "--task", "F(lit)", "--turns",
+      "alternating", "--human-bound", "1", "--json"};
   auto with = [&](std::vector<std::string> more) {
     std::vector<std::string> a = base;
     a.insert(a.end(), more.begin(), more.end());
@@ -46,8 +46,9 @@ TEST(TrustSemantics, AlternatingChargesTheRobotsChoiceWhenTheHumanMovesFirst) {
   roll.insert(roll.end(), {"--rollout", "adversarial"});
   const Result r = run(roll);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("step 1: [] k=1 dfa 0 | robot: press() | human: human-poke() | cost so far 4"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("step 1: [] k=1 dfa 0 | robot: press() | human: human-poke() | cost so far 4"),
+      std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("step 2: [poked] k=0 dfa 0 | robot: press() | human: pass | cost so far 8"),
             std::string::npos)
@@ -92,7 +93,8 @@ TEST(TrustUnbounded, RegretBudgetBeyondTheUnrollingLimitIsRefusedFirst) {
   EXPECT_EQ(factor.code, 1);
   EXPECT_NE(factor.err.find("B = ceil(--reg-factor x min budget) = "), std::string::npos)
       << factor.err;
-  const auto fast = json_of(run({"solve", sc, "--budget", "100000", "--algorithm", "fast", "--json"}));
+  const auto fast =
+      json_of(run({"solve", sc, "--budget", "100000", "--algorithm", "fast", "--json"}));
   EXPECT_EQ(fast["value"], 7);
   EXPECT_EQ(fast["budget"], 100000);
   // Just above the limit: refused; below it the reference pipeline runs, and agrees.
@@ -210,6 +212,57 @@ TEST(TrustGolden, GenerateSeedIsPinnedBySha256) {
   EXPECT_EQ(sha256(dir / "b/problem.pddl"), sha256(dir / "a/problem.pddl"));
   EXPECT_EQ(sha256(dir / "b/scenario.json"), sha256(dir / "a/scenario.json"));
   EXPECT_NE(sha256(dir / "c/problem.pddl"), sha256(dir / "a/problem.pddl"));
+}
+
+// The text report: the engine's ~25 counters only with --stats (always in --json); with
+// --rollout adversarial --explain the worst-case play is the rollout, printed once.
+TEST(TrustMessages, StatsOnlyWithStatsAndTheWorstCaseOnce) {
+  const std::string sc = src("examples/tests/games/minmax-2.json");
+  const Result plain = run({"solve", sc, "--engine", "symbolic"});
+  EXPECT_EQ(plain.out.find("stats:"), std::string::npos) << plain.out;
+  const Result with = run({"solve", sc, "--engine", "symbolic", "--stats"});
+  EXPECT_NE(with.out.find("stats:       "), std::string::npos) << with.out;
+  EXPECT_TRUE(json_of(run({"solve", sc, "--engine", "symbolic", "--json"}))["stats"].is_object());
+  const Result both = run({"solve", sc, "--rollout", "adversarial", "--explain"});
+  ASSERT_EQ(both.code, 0) << both.err;
+  std::size_t plays = 0;
+  for (std::size_t at = both.out.find("step 1: "); at != std::string::npos;
+       at = both.out.find("step 1: ", at + 1))
+    ++plays;
+  EXPECT_EQ(plays, 1u) << both.out;
+  EXPECT_NE(both.out.find("worst case (the adversarial human): the rollout above\n"
+                          "interventions that raise its cost:\n  step 5: the human plays "
+                          "human-move(b1,l7,l6): remaining cost 4 instead of 0 (+4)"),
+            std::string::npos)
+      << both.out;
+  // Another policy: the worst case is its own play, printed.
+  const Result coop = run({"solve", sc, "--rollout", "pass", "--explain"});
+  EXPECT_NE(coop.out.find("worst case (the adversarial human):\ninitial "), std::string::npos)
+      << coop.out;
+}
+
+// play --choose-robot takes an action's name as well as its number (spaces ignored), and
+// a name that is not listed is "not a choice here".
+TEST(TrustMessages, ChooseRobotByName) {
+  const ScratchDir dir("choose");
+  const std::string sc = src("examples/tests/games/minmax-2.json");
+  auto play = [&](const std::string& first, const std::string& rec) {
+    const std::string script = dir.file(rec + ".txt", first + "\n1\nq\n");
+    const Result r = run({"play", sc, "--choose-robot", "--script", script, "--record", dir / rec});
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    return r;
+  };
+  play("2", "by_number.json");
+  const auto by_number = nlohmann::json::parse(quasar::test::read_file(dir / "by_number.json"));
+  ASSERT_EQ(by_number["steps"].size(), 1u);
+  std::string name = by_number["steps"][0]["robot"]["name"].get<std::string>();
+  ASSERT_NE(name.find(','), std::string::npos) << name;
+  name.insert(name.find(',') + 1, " ");  // "transit(b0, l0,else)"
+  play(name, "by_name.json");
+  const auto by_name = nlohmann::json::parse(quasar::test::read_file(dir / "by_name.json"));
+  EXPECT_EQ(by_name["steps"], by_number["steps"]);
+  const Result bad = play("transit(zz)", "bad.json");
+  EXPECT_NE(bad.out.find("'transit(zz)' is not a choice here"), std::string::npos) << bad.out;
 }
 
 }  // namespace

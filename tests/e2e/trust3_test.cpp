@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "cli_run.hpp"
+#include "tests/common/cli_run.hpp"
 #include "tests/common/scratch.hpp"
 
 namespace {
 
-using namespace quasar_e2e;
-using quasar::test::ScratchDir;
+using namespace quasar::test;
+namespace fs = std::filesystem;
 
 // docs/semantics.md §3: when the human intervenes in the alternating model, the robot's
 // chosen action is not applied but its cost is charged. A lamp the robot lights with

@@ -86,7 +86,7 @@ class TextIo : public play::PlayIo {
       out_ << "   " << (i + 1) << ") " << op(resp[i].human_op) << "  [value then "
            << play::value_text(resp[i].value) << "]\n";
     names_.clear();
-    for (const auto& r : resp) names_.push_back(op(r.op));
+    for (const auto& r : resp) names_.push_back(op(r.human_op));
     prompt_ = "human response (" +
               (resp.size() == 1 ? std::string("1") : "1-" + std::to_string(resp.size())) +
               ", u, q, ?, a)> ";

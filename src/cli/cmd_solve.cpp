@@ -369,8 +369,8 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     if (worst) {
       // With --rollout adversarial the worst case is the play just printed: not twice.
       const std::string worst_text = play::format_rollout(r->arena, *r->game, worst->play);
-      const bool same = plays.rollout &&
-                        play::format_rollout(r->arena, *r->game, *plays.rollout) == worst_text;
+      const bool same =
+          plays.rollout && play::format_rollout(r->arena, *r->game, *plays.rollout) == worst_text;
       os << "\nworst case (the adversarial human):"
          << (same ? std::string(" the rollout above\n") : "\n" + worst_text)
          << "interventions that raise its cost:\n"

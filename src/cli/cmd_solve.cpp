@@ -50,6 +50,7 @@ struct SolveArgs {
   std::string reg_factor;
   bool count_graphs = false;
   bool utility_zero_code = false;
+  bool stats = false;  ///< the engine's counters on a "stats:" line (always in --json)
 };
 
 std::string value_text(dd::Value v) {
@@ -356,7 +357,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     for (const auto& [k, v] : r->times)
       os << k << " " << std::fixed << std::setprecision(3) << v << "s, ";
     os << "total " << std::fixed << std::setprecision(3) << r->total_seconds() << "s\n";
-    if (!stats.empty()) {
+    if (a.stats && !stats.empty()) {
       os << "stats:       ";
       bool first = true;
       for (const auto& [k, v] : stats) {
@@ -375,11 +376,16 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
          << io::format_explanation(*r, lost->explanation);
     if (policy && !win) os << "rollout:     none (no winning strategy)\n";
     os << plays_text(plays, q, *r);
-    if (worst)
-      os << "\nworst case (the adversarial human):\n"
-         << play::format_rollout(r->arena, *r->game, worst->play)
+    if (worst) {
+      // With --rollout adversarial the worst case is the play just printed: not twice.
+      const std::string worst_text = play::format_rollout(r->arena, *r->game, worst->play);
+      const bool same =
+          plays.rollout && play::format_rollout(r->arena, *r->game, *plays.rollout) == worst_text;
+      os << "\nworst case (the adversarial human):"
+         << (same ? std::string(" the rollout above\n") : "\n" + worst_text)
          << "interventions that raise its cost:\n"
          << play::format_interventions(r->arena, *worst);
+    }
     std::cout << os.str();
   }
   for (const auto& f : written.failed) std::cerr << "quasar: " << f << "\n";
@@ -433,6 +439,8 @@ Command register_solve(CLI::App& root) {
                 "winnable human bound); --explain also re-solves it without each top-level "
                 "conjunct of the task");
   app->add_flag("--verify", args->verify, "Check the strategy with the independent checker");
+  app->add_flag("--stats", args->stats,
+                "Print the engine's internal counters (a \"stats:\" line; --json always has them)");
   app->add_flag("--all-optimal", args->all_optimal,
                 "Verify every optimal action, not only the chosen one");
   app->add_option("--budget", args->budget,

@@ -24,6 +24,7 @@ SymbolicGame::SymbolicGame(const Arena& arena, const ltlf::Dfa& dfa,
     : tr_(options.tr),
       form_(options.form),
       human_parts_(options.human_parts),
+      human_restrict_(options.human_restrict),
       mgr_(&dfa.manager()),
       arena_(&arena),
       dfa_(&dfa) {
@@ -363,6 +364,34 @@ dd::Bdd or_all(dd::Manager& m, std::vector<dd::Bdd> terms) {
 
 void SymbolicGame::build_framed_relations(const Deadline& deadline) {
   const std::uint64_t c_robot = process_cpu_us();
+  build_framed_robot(deadline);
+  phase_cpu_us_["robot_relations"] = process_cpu_us() - c_robot;
+  std::uint64_t human_cpu = 0, merge_cpu = 0;
+  // Human operators by write set M.
+  const pddl::Task& task = arena_->task;
+  const bool bounded = arena_->human_bound.has_value();
+  std::map<std::vector<std::uint32_t>, std::vector<std::uint32_t>> human_by_writes;
+  for (std::uint32_t h : arena_->human_ops)
+    human_by_writes[write_set(task.operators.at(h), bounded)].push_back(h);
+  for (FramedGroup& g : groups_) {
+    std::uint64_t c = process_cpu_us();
+    build_human_parts(g, human_by_writes, deadline);
+    human_cpu += process_cpu_us() - c;
+    c = process_cpu_us();
+    if (human_parts_ != HumanParts::split && g.human.size() >= 2) merge_human_parts(g);
+    merge_cpu += process_cpu_us() - c;
+    c = process_cpu_us();
+    for (HumanPart& h : g.human) {
+      if (human_restrict_ == HumanRestrict::conjoin) h.rel &= g.robot;
+      if (human_restrict_ == HumanRestrict::simplify) h.rel = mgr_->simplify(h.rel, g.robot);
+    }
+    human_cpu += process_cpu_us() - c;
+  }
+  phase_cpu_us_["human_parts"] = human_cpu;
+  phase_cpu_us_["human_merge"] = merge_cpu;
+}
+
+void SymbolicGame::build_framed_robot(const Deadline& deadline) {
   const pddl::Task& task = arena_->task;
   std::vector<std::uint32_t> robot = arena_->robot_ops;
   std::sort(robot.begin(), robot.end());
@@ -404,100 +433,90 @@ void SymbolicGame::build_framed_relations(const Deadline& deadline) {
   }
   for (std::size_t i = 0; i < terms.size(); ++i)
     framed_[i].rel = or_all(*mgr_, std::move(terms[i]));
-  {
-    std::vector<std::vector<dd::Bdd>> per_group(groups_.size());
-    for (const FramedRelation& r : framed_) per_group[r.group].push_back(r.rel);
-    for (std::size_t gi = 0; gi < groups_.size(); ++gi)
-      groups_[gi].robot = or_all(*mgr_, std::move(per_group[gi]));
-  }
+  std::vector<std::vector<dd::Bdd>> per_group(groups_.size());
+  for (const FramedRelation& r : framed_) per_group[r.group].push_back(r.rel);
+  for (std::size_t gi = 0; gi < groups_.size(); ++gi)
+    groups_[gi].robot = or_all(*mgr_, std::move(per_group[gi]));
+}
 
-  phase_cpu_us_["robot_relations"] = process_cpu_us() - c_robot;
-  std::uint64_t human_cpu = 0, merge_cpu = 0;
-  // Human operators by write set M.
+dd::Bdd SymbolicGame::human_pre(const View& base, const pddl::Operator& op) const {
+  if (arena_->turns == TurnModel::reactive)
+    return conjunction(uniform(Copy::x), op.precondition) & conjunction(base, op.precondition);
+  return conjunction(base, op.precondition);  // sequential: base = t; alternating: base = x
+}
+
+void SymbolicGame::build_human_parts(
+    FramedGroup& g, const std::map<std::vector<std::uint32_t>, std::vector<std::uint32_t>>& ops,
+    const Deadline& deadline) {
+  const pddl::Task& task = arena_->task;
   const bool bounded = arena_->human_bound.has_value();
-  std::map<std::vector<std::uint32_t>, std::vector<std::uint32_t>> human_by_writes;
-  for (std::uint32_t h : arena_->human_ops)
-    human_by_writes[write_set(task.operators.at(h), bounded)].push_back(h);
-
-  for (FramedGroup& g : groups_) {
-    std::uint64_t c = process_cpu_us();
-    g.t_bits = mgr_->var_set(bits_of(Copy::t, g.writes));
-    g.x_bits = mgr_->var_set(bits_of(Copy::x, g.writes));
-    std::vector<std::pair<dd::Var, dd::Var>> xt, tx;
-    for (std::uint32_t v : g.writes)
-      for (std::uint32_t i = 0; i < num_bits_[v]; ++i) {
-        xt.emplace_back(x_[first_bit_[v] + i], t_[first_bit_[v] + i]);
-        tx.emplace_back(t_[first_bit_[v] + i], x_[first_bit_[v] + i]);
-      }
-    g.x_to_t = mgr_->permutation(xt);
-    g.t_to_x = mgr_->permutation(tx);
-    // The state after the robot: t on W, x elsewhere. The human reads (and, except in the
-    // alternating model, acts on) it.
-    View after_robot = vx;
-    for (std::uint32_t v : g.writes) after_robot[v] = Copy::t;
-    const View base = arena_->turns == TurnModel::alternating ? vx : after_robot;
-    for (const auto& [m, ops] : human_by_writes) {
-      deadline.check("building the symbolic transition relation");
-      HumanPart part;
-      part.writes = m;
-      std::vector<dd::Bdd> hterms;
-      for (std::uint32_t h : ops) {
-        const pddl::Operator& op = task.operators.at(h);
-        dd::Bdd r;
-        switch (arena_->turns) {
-          case TurnModel::reactive:
-            r = conjunction(vx, op.precondition) & conjunction(base, op.precondition);
-            break;
-          case TurnModel::sequential:
-          case TurnModel::alternating:
-            r = conjunction(base, op.precondition);
-            break;
-        }
-        for (std::uint32_t v : m) r &= effect_on(base, Copy::y, op, v, bounded);
-        hterms.push_back(r);
-      }
-      part.rel = or_all(*mgr_, std::move(hterms));
-      finish_part(g, base, part);
-      g.human.push_back(std::move(part));
+  const View vx = uniform(Copy::x);
+  g.t_bits = mgr_->var_set(bits_of(Copy::t, g.writes));
+  g.x_bits = mgr_->var_set(bits_of(Copy::x, g.writes));
+  std::vector<std::pair<dd::Var, dd::Var>> xt, tx;
+  for (std::uint32_t v : g.writes)
+    for (std::uint32_t i = 0; i < num_bits_[v]; ++i) {
+      xt.emplace_back(x_[first_bit_[v] + i], t_[first_bit_[v] + i]);
+      tx.emplace_back(t_[first_bit_[v] + i], x_[first_bit_[v] + i]);
     }
-    // One part per human write set quantifies few bits but costs one pre-image each; one
-    // merged part (the others' variables framed: y = base) costs one. Which is cheaper
-    // depends on the world (many boxes, few locations: merged; the reverse: split), so
-    // `automatic` merges four or more parts and otherwise keeps the smaller diagrams.
-    human_cpu += process_cpu_us() - c;
-    c = process_cpu_us();
-    if (human_parts_ == HumanParts::split || g.human.size() < 2) continue;
-    std::vector<std::uint32_t> all;
-    std::vector<dd::Bdd> roots;
-    for (const HumanPart& h : g.human) {
-      all.insert(all.end(), h.writes.begin(), h.writes.end());
-      roots.push_back(h.rel);
+  g.x_to_t = mgr_->permutation(xt);
+  g.t_to_x = mgr_->permutation(tx);
+  // The state after the robot: t on W, x elsewhere. The human reads (and, except in the
+  // alternating model, acts on) it.
+  View after_robot = vx;
+  for (std::uint32_t v : g.writes) after_robot[v] = Copy::t;
+  const View base = arena_->turns == TurnModel::alternating ? vx : after_robot;
+  for (const auto& [m, hops] : ops) {
+    deadline.check("building the symbolic transition relation");
+    HumanPart part;
+    part.writes = m;
+    std::vector<dd::Bdd> hterms;
+    for (std::uint32_t h : hops) {
+      const pddl::Operator& op = task.operators.at(h);
+      dd::Bdd r = human_pre(base, op);
+      for (std::uint32_t v : m) r &= effect_on(base, Copy::y, op, v, bounded);
+      hterms.push_back(r);
     }
-    std::sort(all.begin(), all.end());
-    all.erase(std::unique(all.begin(), all.end()), all.end());
-    std::vector<dd::Bdd> framed;
-    for (const HumanPart& h : g.human) {
-      dd::Bdd r = h.rel;
-      for (std::uint32_t v : all)
-        if (!contains(h.writes, v)) r &= same(base[v], Copy::y, v);
-      framed.push_back(r);
-    }
-    HumanPart merged;
-    merged.writes = all;
-    merged.rel = or_all(*mgr_, std::move(framed));
-    // With four or more parts (boxes) the merged one was faster on every IROS'23 world even
-    // where its diagram is larger (varying_boxes p02–p04: 1.2–2.5x less attractor time).
-    const bool keep_split = human_parts_ == HumanParts::automatic && g.human.size() < 4 &&
-                            mgr_->node_count(merged.rel) > mgr_->node_count(roots);
-    if (!keep_split) {
-      finish_part(g, base, merged);
-      g.human.clear();
-      g.human.push_back(std::move(merged));
-    }
-    merge_cpu += process_cpu_us() - c;
+    part.rel = or_all(*mgr_, std::move(hterms));
+    finish_part(g, base, part);
+    g.human.push_back(std::move(part));
   }
-  phase_cpu_us_["human_parts"] = human_cpu;
-  phase_cpu_us_["human_merge"] = merge_cpu;
+}
+
+void SymbolicGame::merge_human_parts(FramedGroup& g) {
+  // One part per human write set quantifies few bits but costs one pre-image each; one
+  // merged part (the others' variables framed: y = base) costs one. Which is cheaper
+  // depends on the world (many boxes, few locations: merged; the reverse: split), so
+  // `automatic` merges four or more parts and otherwise keeps the smaller diagrams.
+  View base = uniform(Copy::x);
+  if (arena_->turns != TurnModel::alternating)
+    for (std::uint32_t v : g.writes) base[v] = Copy::t;
+  std::vector<std::uint32_t> all;
+  std::vector<dd::Bdd> roots;
+  for (const HumanPart& h : g.human) {
+    all.insert(all.end(), h.writes.begin(), h.writes.end());
+    roots.push_back(h.rel);
+  }
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  std::vector<dd::Bdd> framed;
+  for (const HumanPart& h : g.human) {
+    dd::Bdd r = h.rel;
+    for (std::uint32_t v : all)
+      if (!contains(h.writes, v)) r &= same(base[v], Copy::y, v);
+    framed.push_back(r);
+  }
+  HumanPart merged;
+  merged.writes = all;
+  merged.rel = or_all(*mgr_, std::move(framed));
+  // With four or more parts (boxes) the merged one was faster on every IROS'23 world even
+  // where its diagram is larger (varying_boxes p02–p04: 1.2–2.5x less attractor time).
+  const bool keep_split = human_parts_ == HumanParts::automatic && g.human.size() < 4 &&
+                          mgr_->node_count(merged.rel) > mgr_->node_count(roots);
+  if (keep_split) return;
+  finish_part(g, base, merged);
+  g.human.clear();
+  g.human.push_back(std::move(merged));
 }
 
 void SymbolicGame::finish_part(const FramedGroup& g, const View& base, HumanPart& part) const {

@@ -91,16 +91,29 @@ enum class HumanParts { automatic, split, merged };
 /// few boxes; see bit_order()).
 enum class StateOrder { automatic, by_variable, interleaved };
 
+/// Framed form: the human part H_{W,M} of robot write set W is read only right after a
+/// robot move of W — at (x, t_W) with R_W(x, t_W) (the pre-images reach it through R_W, the
+/// forward image from a step already inside R_W). conjoin: H_{W,M} ∧ R_W, exactly the
+/// responses that can follow such a move; simplify: H_{W,M} simplified against R_W
+/// (Coudert–Madre restrict: equal on R_W, anything elsewhere; often fewer nodes); none: the
+/// unrestricted part. Without the restriction the part also describes responses after
+/// robot moves that do not exist, i.e. "destination free" for every arrangement of the
+/// other boxes around every (x, t_W); with it, a move of W fixes most of the pair (the
+/// robot's mode, the moved box), and the human step of many-box worlds got 4-5x cheaper
+/// (docs/benchmarks.md, issue 18).
+enum class HumanRestrict { conjoin, simplify, none };
+
 struct SymbolicGameOptions {
   TrMode tr = TrMode::partitioned;
   RelationForm form = RelationForm::framed;
   HumanParts human_parts = HumanParts::automatic;
   StateOrder order = StateOrder::automatic;
+  HumanRestrict human_restrict = HumanRestrict::conjoin;
 };
 
 /// Framed form: one human write set M composed with one robot write set W.
 struct HumanPart {
-  dd::Bdd rel;                        ///< H_{W,M}(x, t_W, y_M)
+  dd::Bdd rel;                        ///< H_{W,M}(x, t_W, y_M), restricted to R_W (HumanRestrict)
   std::vector<std::uint32_t> writes;  ///< M (state variables, ascending)
   dd::VarSet y_bits;                  ///< y copies of M's bits (quantified by a pre-image)
   /// Renames a set over x into the response state (x outside W∪M, t on W\M, y on M).
@@ -277,6 +290,16 @@ class SymbolicGame {
   void build_dfa(std::span<const Proposition> props);
   void build_full_relations(const Deadline& deadline) const;
   void build_framed_relations(const Deadline& deadline);
+  /// Robot relations R(x, t_W) and their write-set groups (framed form).
+  void build_framed_robot(const Deadline& deadline);
+  /// One human part per human write set (the keys of `ops`) for group g.
+  void build_human_parts(
+      FramedGroup& g, const std::map<std::vector<std::uint32_t>, std::vector<std::uint32_t>>& ops,
+      const Deadline& deadline);
+  /// Replaces g's parts by one with the union of their write sets (HumanParts).
+  void merge_human_parts(FramedGroup& g);
+  /// The human operator's precondition(s), read in x and/or base per the turn model.
+  dd::Bdd human_pre(const View& base, const pddl::Operator& op) const;
   /// Everything of a human part but its relation (permutations, quantified bits).
   void finish_part(const FramedGroup& g, const View& base, HumanPart& part) const;
   /// Successor game states (over x, old DFA state kept) of the expandable set `from`.
@@ -286,6 +309,7 @@ class SymbolicGame {
   TrMode tr_;
   RelationForm form_;
   HumanParts human_parts_;
+  HumanRestrict human_restrict_;
   dd::Manager* mgr_;
   const Arena* arena_;
   const ltlf::Dfa* dfa_;

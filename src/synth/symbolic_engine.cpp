@@ -467,6 +467,7 @@ std::unique_ptr<Solution> solve_symbolic(const game::Arena& arena, const ltlf::D
   go.form = options.relations;
   go.human_parts = options.human_parts;
   go.order = options.order;
+  go.human_restrict = options.human_restrict;
   auto g = std::make_unique<game::SymbolicGame>(arena, dfa, props, go, options.deadline);
   const auto t1 = Clock::now();
   const std::uint64_t c1 = process_cpu_us();

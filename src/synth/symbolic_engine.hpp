@@ -55,8 +55,9 @@ struct SymbolicOptions {
   SymbolicAlgorithm algorithm = SymbolicAlgorithm::value_iteration;
   ProductDomain domain = ProductDomain::reachable;
   game::RelationForm relations = game::RelationForm::framed;
-  game::HumanParts human_parts = game::HumanParts::automatic;  ///< framed form only
-  game::StateOrder order = game::StateOrder::automatic;        ///< state-bit variable order
+  game::HumanParts human_parts = game::HumanParts::automatic;         ///< framed form only
+  game::StateOrder order = game::StateOrder::automatic;               ///< state-bit variable order
+  game::HumanRestrict human_restrict = game::HumanRestrict::conjoin;  ///< framed form only
   Deadline deadline{};           ///< -> Error(time_limit) from the kernel or the loops
   std::uint64_t node_limit = 0;  ///< 0 = leave the manager's limit alone; -> Error(node_limit)
   Progress* progress = nullptr;  ///< optional

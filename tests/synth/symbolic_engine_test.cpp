@@ -239,9 +239,13 @@ TEST(SymbolicGame, EncodingSizesAndReachability) {
 // The framed relations are the full ones with the frame conditions quantified away: for
 // every robot relation R(x, t_W) ∧ [t = x outside W] = R_a(x, t), and per robot write set W
 // ∃ t outside W. (H(x, t, y) ∧ [t = x outside W]) = ∨_M H_{W,M}(x, t_W, y_M) ∧ [y = base
-// outside M] (base: t on W, x elsewhere; alternating: x). Also the same reachable product.
-void expect_framed_equals_full(const GameCase& s, TrMode tr) {
-  game::SymbolicGame g(s.arena, *s.dfa, s.view.props, {tr, game::RelationForm::framed});
+// outside M] (base: t on W, x elsewhere; alternating: x) — where R_W holds (HumanRestrict
+// conjoin: exactly that; simplify: equal there; none: everywhere). Also the same reachable
+// product.
+void expect_framed_equals_full(const GameCase& s, TrMode tr, game::HumanRestrict restrict) {
+  game::SymbolicGameOptions go{tr, game::RelationForm::framed};
+  go.human_restrict = restrict;
+  game::SymbolicGame g(s.arena, *s.dfa, s.view.props, go);
   game::SymbolicGame full(s.arena, *s.dfa, s.view.props, {tr, game::RelationForm::full});
   dd::Manager& m = g.manager();
   const std::uint32_t nvars = std::uint32_t(s.arena.state_domain_sizes().size());
@@ -302,7 +306,9 @@ void expect_framed_equals_full(const GameCase& s, TrMode tr) {
           [&](std::uint32_t v) { return has(h.writes, v); });
       got |= h.rel & fy;
     }
-    EXPECT_TRUE(got == expected) << "human relation of a robot write set of size " << w.size();
+    const dd::Bdd want = restrict == game::HumanRestrict::none ? expected : expected & grp.robot;
+    if (restrict == game::HumanRestrict::simplify) got &= grp.robot;
+    EXPECT_TRUE(got == want) << "human relation of a robot write set of size " << w.size();
   }
   EXPECT_EQ(g.num_product_states(), full.num_product_states());
   EXPECT_EQ(g.reach_layers(), full.reach_layers());
@@ -316,13 +322,24 @@ void expect_framed_equals_full(const GameCase& s, TrMode tr) {
   }
 }
 
+template <class F>
+void for_each_restrict(F f) {
+  for (auto r :
+       {game::HumanRestrict::conjoin, game::HumanRestrict::simplify, game::HumanRestrict::none}) {
+    SCOPED_TRACE(r == game::HumanRestrict::conjoin    ? "human conjoined with R_W"
+                 : r == game::HumanRestrict::simplify ? "human simplified against R_W"
+                                                      : "human unrestricted");
+    f(r);
+  }
+}
+
 TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
   for (auto tr : {TrMode::partitioned, TrMode::monolithic}) {
     SCOPED_TRACE(tr == TrMode::partitioned ? "per operator" : "per cost");
     {
       SCOPED_TRACE("quantitative, reactive");
       GameCase s = quant_setup(1);
-      expect_framed_equals_full(s, tr);
+      for_each_restrict([&](game::HumanRestrict r) { expect_framed_equals_full(s, tr, r); });
     }
     {
       SCOPED_TRACE("arch, weights, reactive");
@@ -330,7 +347,7 @@ TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
       s.arena = franka_arena(gt::arch1_problem(), 3, false);
       s.dfa = arch_formula(*s.mgr, 0);
       s.finish();
-      expect_framed_equals_full(s, tr);
+      for_each_restrict([&](game::HumanRestrict r) { expect_framed_equals_full(s, tr, r); });
     }
     {
       SCOPED_TRACE("sequential");
@@ -338,7 +355,7 @@ TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
       s.arena = franka_arena(gt::quantitative_problem(), 1, true, TurnModel::sequential);
       s.dfa = quant_formula(*s.mgr, 2);
       s.finish();
-      expect_framed_equals_full(s, tr);
+      for_each_restrict([&](game::HumanRestrict r) { expect_framed_equals_full(s, tr, r); });
     }
     {
       SCOPED_TRACE("alternating, bound 3");
@@ -346,7 +363,7 @@ TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
       s.arena = franka_arena(gt::bounded_problem(), 1, true, TurnModel::alternating, 3u);
       s.dfa = quant_formula(*s.mgr, 0);
       s.finish();
-      expect_framed_equals_full(s, tr);
+      for_each_restrict([&](game::HumanRestrict r) { expect_framed_equals_full(s, tr, r); });
     }
     {
       SCOPED_TRACE("reactive, bound 2");
@@ -354,7 +371,7 @@ TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
       s.arena = franka_arena(gt::quantitative_problem(), 1, true, TurnModel::reactive, 2u);
       s.dfa = quant_formula(*s.mgr, 3);
       s.finish();
-      expect_framed_equals_full(s, tr);
+      for_each_restrict([&](game::HumanRestrict r) { expect_framed_equals_full(s, tr, r); });
     }
   }
 }

@@ -227,6 +227,7 @@ inline Outcome compare_engines(GameCase& s, Objective obj,
     ProductDomain domain;
     game::RelationForm form = game::RelationForm::framed;
     game::StateOrder order = game::StateOrder::automatic;
+    game::HumanRestrict restrict = game::HumanRestrict::conjoin;
   };
   // The framed relations (default) and, as the cross-check, the full ones.
   std::vector<Variant> variants = {
@@ -237,13 +238,21 @@ inline Outcome compare_engines(GameCase& s, Objective obj,
       {SymbolicAlgorithm::value_iteration, ProductDomain::reachable, game::RelationForm::framed,
        game::StateOrder::by_variable},
       {SymbolicAlgorithm::value_iteration, ProductDomain::reachable, game::RelationForm::framed,
-       game::StateOrder::interleaved}};
+       game::StateOrder::interleaved},
+      // The human parts simplified against / not restricted to the robot's moves.
+      {SymbolicAlgorithm::value_iteration, ProductDomain::reachable, game::RelationForm::framed,
+       game::StateOrder::automatic, game::HumanRestrict::simplify},
+      {SymbolicAlgorithm::value_iteration, ProductDomain::reachable, game::RelationForm::framed,
+       game::StateOrder::automatic, game::HumanRestrict::none}};
   if (cost_layered && obj != Objective::qual) {
     variants.push_back({SymbolicAlgorithm::cost_layered, ProductDomain::reachable});
     variants.push_back(
         {SymbolicAlgorithm::cost_layered, ProductDomain::reachable, game::RelationForm::full});
     variants.push_back({SymbolicAlgorithm::cost_layered, ProductDomain::reachable,
                         game::RelationForm::framed, game::StateOrder::interleaved});
+    for (auto r : {game::HumanRestrict::simplify, game::HumanRestrict::none})
+      variants.push_back({SymbolicAlgorithm::cost_layered, ProductDomain::reachable,
+                          game::RelationForm::framed, game::StateOrder::automatic, r});
   }
   std::optional<std::uint32_t> layers;
   std::optional<std::uint32_t> ref_iters;
@@ -256,7 +265,10 @@ inline Outcome compare_engines(GameCase& s, Objective obj,
                    (full ? " full relations" : "") +
                    (var.order == game::StateOrder::interleaved   ? " interleaved"
                     : var.order == game::StateOrder::by_variable ? " by variable"
-                                                                 : ""));
+                                                                 : "") +
+                   (var.restrict == game::HumanRestrict::simplify ? " human simplified"
+                    : var.restrict == game::HumanRestrict::none   ? " human unrestricted"
+                                                                  : ""));
       SymbolicOptions o;
       o.objective = obj;
       o.tr = tr;
@@ -264,6 +276,7 @@ inline Outcome compare_engines(GameCase& s, Objective obj,
       o.domain = var.domain;
       o.relations = var.form;
       o.order = var.order;
+      o.human_restrict = var.restrict;
       auto sym = solve_symbolic(s.arena, *s.dfa, s.view.props, o);
       EXPECT_EQ(sym->initial_value(), ex->initial_value());
       if (reference) {

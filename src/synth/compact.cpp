@@ -134,71 +134,42 @@ EngineStats CompactSolution::engine_stats() const {
   return st;
 }
 
-std::unique_ptr<CompactSolution> solve_compact(std::shared_ptr<const game::CompactGame> game,
-                                               const game::DfaView& dfa, Objective objective,
-                                               const CompactOptions& options) {
-  const CompactGame& g = *game;
-  const std::uint32_t nz = dfa.num_states;
-  if (nz == 0 || dfa.accepting.size() != nz || !dfa.step || dfa.initial >= nz)
-    throw Error(ErrorKind::usage, "solve_compact: malformed DFA view");
-  for (const auto& pr : dfa.props)
-    if (pr.var >= g.num_vars)
-      throw Error(ErrorKind::usage, "solve_compact: proposition '" + pr.name + "' out of range");
-  const std::uint32_t ids = g.num_ids();
-  const std::uint64_t n64 = std::uint64_t(ids) * nz;
-  if (n64 >= 0xffffffffull)
-    throw Error(ErrorKind::memory_limit,
-                "product too large for 32-bit indices (" + std::to_string(n64) + " states)");
-  const auto n = static_cast<std::uint32_t>(n64);
-
-  std::unique_ptr<CompactSolution> sol(new CompactSolution());
-  CompactSolution& S = *sol;
-  S.game_ = game;
-  S.objective_ = objective;
-  S.nz_ = nz;
-  S.z0_ = dfa.initial;
-  S.accepting_ = dfa.accepting;
-
+void CompactSolution::build_labels(const game::DfaView& dfa) {
   // Labels: the DFA reads only the propositions, which take few distinct values.
-  {
-    const std::size_t np = dfa.props.size();
-    std::unordered_map<std::string, std::uint32_t> index;
-    std::vector<std::string> labels;
-    std::string key(np, '0');
-    S.label_.resize(ids);
-    for (std::uint32_t id = 0; id < ids; ++id) {
-      const auto v = g.values(id);
-      for (std::size_t i = 0; i < np; ++i)
-        key[i] = v[dfa.props[i].var] == dfa.props[i].value ? '1' : '0';
-      auto [it, fresh] = index.emplace(key, std::uint32_t(labels.size()));
-      if (fresh) labels.push_back(key);
-      S.label_[id] = it->second;
-    }
-    std::unique_ptr<bool[]> letter(new bool[np ? np : 1]);
-    S.step_.resize(labels.size() * nz);
-    for (std::size_t l = 0; l < labels.size(); ++l) {
-      for (std::size_t i = 0; i < np; ++i) letter[i] = labels[l][i] == '1';
-      for (std::uint32_t z = 0; z < nz; ++z) {
-        const std::uint32_t z2 = dfa.step(z, std::span<const bool>(letter.get(), np));
-        if (z2 >= nz) throw Error(ErrorKind::internal, "DFA step out of range");
-        S.step_[l * nz + z] = z2;
-      }
+  const CompactGame& g = *game_;
+  const std::uint32_t nz = nz_;
+  const std::size_t np = dfa.props.size();
+  std::unordered_map<std::string, std::uint32_t> index;
+  std::vector<std::string> labels;
+  std::string key(np, '0');
+  label_.resize(g.num_ids());
+  for (std::uint32_t id = 0; id < g.num_ids(); ++id) {
+    const auto v = g.values(id);
+    for (std::size_t i = 0; i < np; ++i)
+      key[i] = v[dfa.props[i].var] == dfa.props[i].value ? '1' : '0';
+    auto [it, fresh] = index.emplace(key, std::uint32_t(labels.size()));
+    if (fresh) labels.push_back(key);
+    label_[id] = it->second;
+  }
+  std::unique_ptr<bool[]> letter(new bool[np ? np : 1]);
+  step_.resize(labels.size() * nz);
+  for (std::size_t l = 0; l < labels.size(); ++l) {
+    for (std::size_t i = 0; i < np; ++i) letter[i] = labels[l][i] == '1';
+    for (std::uint32_t z = 0; z < nz; ++z) {
+      const std::uint32_t z2 = dfa.step(z, std::span<const bool>(letter.get(), np));
+      if (z2 >= nz) throw Error(ErrorKind::internal, "DFA step out of range");
+      step_[l * nz + z] = z2;
     }
   }
-  const bool adversarial = objective != Objective::coop;
-  const bool qual = objective == Objective::qual;
-  bool zero_cost = false;
-  for (std::int64_t c : g.choice_cost) {
-    if (c < 0) throw Error(ErrorKind::usage, "synth: negative action cost");
-    zero_cost = zero_cost || c == 0;
-  }
-  zero_cost = zero_cost && !qual;
-  auto next_z = [&](std::uint32_t y, std::uint32_t z) { return S.next_z(y, z); };
+}
 
-  // The solved domain.
-  std::vector<std::uint8_t> in_dom(n, 0);
+std::vector<std::uint8_t> CompactSolution::solved_domain(const game::DfaView& dfa,
+                                                         const CompactOptions& options) {
+  const CompactGame& g = *game_;
+  const std::uint32_t nz = nz_;
+  std::vector<std::uint8_t> in_dom(std::size_t(g.num_ids()) * nz, 0);
   if (options.full_product) {
-    for (std::uint32_t id = 0; id < ids; ++id)
+    for (std::uint32_t id = 0; id < g.num_ids(); ++id)
       if (g.reachable[id]) std::fill_n(in_dom.begin() + std::size_t(id) * nz, nz, 1);
   } else {
     std::vector<std::uint32_t> queue{g.initial * nz + dfa.initial};
@@ -220,73 +191,80 @@ std::unique_ptr<CompactSolution> solve_compact(std::shared_ptr<const game::Compa
       }
     }
   }
-  for (std::uint8_t d : in_dom) S.domain_states_ += d;
+  for (std::uint8_t d : in_dom) domain_states_ += d;
+  return in_dom;
+}
 
-  // Reverse arrays: choices by pass target, bases by human successor.
-  const Csr pass_rev(ids, [&](const auto& add) {
-    for (std::uint32_t c = 0; c < g.num_choices(); ++c) add(g.target[c], c);
-  });
-  const Csr human_rev(ids, [&](const auto& add) {
-    for (std::uint32_t b = 0; b < ids; ++b)
-      for (std::uint32_t y : g.human(b)) add(y, b);
-  });
-  const bool alternating = g.turns == game::TurnModel::alternating;
-
-  std::vector<Value>& w = S.w_;
-  w.assign(n, kInf);
-  std::vector<Value> m(n, kInf);  // M(b, z)
-  if (adversarial)
-    for (std::uint32_t b = 0; b < ids; ++b)
-      if (g.human(b).empty()) std::fill_n(m.begin() + std::size_t(b) * nz, nz, 0);
-  if (zero_cost) S.best_.assign(n, 0xffffffffu);
+/// The value-iteration sweeps of solve_compact over the solved domain: per sweep the
+/// (base, z) aggregates M and the product states that see a changed successor are
+/// recomputed, the improved values applied together (Jacobi, as explicit.cpp).
+struct CompactSolution::Sweep {
+  CompactSolution& S;
+  const CompactGame& g;
+  const game::DfaView& dfa;
+  const CompactOptions& options;
+  const std::vector<std::uint8_t>& in_dom;
+  const std::uint32_t nz;
+  const bool adversarial, qual, zero_cost, alternating;
+  const Csr pass_rev, human_rev;  // choices by pass target, bases by human successor
+  std::vector<Value> m;           // M(b, z)
   std::vector<std::uint32_t> changed, dirty, cand;
-  std::vector<std::uint8_t> is_dirty(n, 0), is_cand(n, 0);
+  std::vector<std::uint8_t> is_dirty, is_cand;
   std::vector<std::pair<std::uint32_t, Value>> updates;
-  for (std::uint32_t p = 0; p < n; ++p)
-    if (in_dom[p] && dfa.accepting[p % nz]) {
-      w[p] = 0;
-      changed.push_back(p);
-    }
-  S.memory_bytes_ = g.memory_bytes() + pass_rev.bytes() + human_rev.bytes() +
-                    std::uint64_t(n) * (2 * sizeof(Value) + 3) + S.best_.capacity() * 4ull;
 
-  const std::uint32_t init = g.initial * nz + dfa.initial;
-  auto add_cand = [&](std::uint32_t s, std::uint32_t z) {
+  Sweep(CompactSolution& s, const game::DfaView& d, const CompactOptions& o,
+        const std::vector<std::uint8_t>& dom, bool zc)
+      : S(s),
+        g(*s.game_),
+        dfa(d),
+        options(o),
+        in_dom(dom),
+        nz(s.nz_),
+        adversarial(s.objective_ != Objective::coop),
+        qual(s.objective_ == Objective::qual),
+        zero_cost(zc),
+        alternating(g.turns == game::TurnModel::alternating),
+        pass_rev(g.num_ids(),
+                 [&](const auto& add) {
+                   for (std::uint32_t c = 0; c < g.num_choices(); ++c) add(g.target[c], c);
+                 }),
+        human_rev(g.num_ids(), [&](const auto& add) {
+          for (std::uint32_t b = 0; b < g.num_ids(); ++b)
+            for (std::uint32_t y : g.human(b)) add(y, b);
+        }) {
+    const std::size_t n = dom.size();
+    S.w_.assign(n, kInf);
+    m.assign(n, kInf);
+    if (adversarial)
+      for (std::uint32_t b = 0; b < g.num_ids(); ++b)
+        if (g.human(b).empty()) std::fill_n(m.begin() + std::size_t(b) * nz, nz, 0);
+    if (zero_cost) S.best_.assign(n, 0xffffffffu);
+    is_dirty.assign(n, 0);
+    is_cand.assign(n, 0);
+    for (std::uint32_t p = 0; p < n; ++p)
+      if (in_dom[p] && dfa.accepting[p % nz]) {
+        S.w_[p] = 0;
+        changed.push_back(p);
+      }
+    S.memory_bytes_ = g.memory_bytes() + pass_rev.bytes() + human_rev.bytes() +
+                      std::uint64_t(n) * (2 * sizeof(Value) + 3) + S.best_.capacity() * 4ull;
+  }
+
+  void add_cand(std::uint32_t s, std::uint32_t z) {
     const std::uint32_t p = s * nz + z;
     if (!is_cand[p] && in_dom[p] && !dfa.accepting[z]) {
       is_cand[p] = 1;
       cand.push_back(p);
     }
-  };
-  // Choices whose human responses are H(b).
-  auto for_each_base_choice = [&](std::uint32_t b, const auto& f) {
-    if (alternating) {
-      for (std::uint32_t c = g.choice_begin[b]; c < g.choice_end[b]; ++c) f(c);
-    } else {
-      for (std::uint32_t c : pass_rev[b]) f(c);
-    }
-  };
-  auto evaluate = [&](std::uint32_t c, std::uint32_t z, std::uint32_t p_base) {
-    if (!g.exclusions(c).empty()) return S.q_value(c, z);
-    const std::uint32_t t = g.target[c];
-    const Value pass = w[std::size_t(t) * nz + next_z(t, z)];
-    const Value h = m[p_base];
-    const Value v = adversarial ? std::max(pass, h) : std::min(pass, h);
-    return add_cost(qual ? 1 : g.choice_cost[c], v);
-  };
-
-  std::uint32_t k = 0;
-  if (options.progress) options.progress->phase(qual ? "attractor" : "value iteration");
-  while (!changed.empty()) {
-    if (qual && w[init] != kInf) break;  // the initial state is winning at layer k
-    options.deadline.check(qual ? "attractor" : "value iteration");
-    // Which (base, z) aggregates and which product states see a changed successor.
+  }
+  /// Which (base, z) aggregates and which product states see a changed successor.
+  void collect() {
     cand.clear();
     dirty.clear();
     for (std::uint32_t p : changed) {
       const std::uint32_t y = p / nz, z2 = p % nz;
       for (std::uint32_t z = 0; z < nz; ++z) {
-        if (next_z(y, z) != z2) continue;
+        if (S.next_z(y, z) != z2) continue;
         for (std::uint32_t c : pass_rev[y]) add_cand(g.choice_state[c], z);
         for (std::uint32_t b : human_rev[y]) {
           const std::uint32_t q = b * nz + z;
@@ -297,17 +275,37 @@ std::unique_ptr<CompactSolution> solve_compact(std::shared_ptr<const game::Compa
         }
       }
     }
+  }
+  /// Recomputes the dirty aggregates; their choices become candidates.
+  void refresh_aggregates() {
     for (std::uint32_t q : dirty) {
       is_dirty[q] = 0;
       const std::uint32_t b = q / nz, z = q % nz;
       Value agg = adversarial ? 0 : kInf;
       for (std::uint32_t y : g.human(b)) {
-        const Value v = w[std::size_t(y) * nz + next_z(y, z)];
+        const Value v = S.w_[std::size_t(y) * nz + S.next_z(y, z)];
         agg = adversarial ? std::max(agg, v) : std::min(agg, v);
       }
       m[q] = agg;
-      for_each_base_choice(b, [&](std::uint32_t c) { add_cand(g.choice_state[c], z); });
+      // Choices whose human responses are H(b).
+      if (alternating) {
+        for (std::uint32_t c = g.choice_begin[b]; c < g.choice_end[b]; ++c)
+          add_cand(g.choice_state[c], z);
+      } else {
+        for (std::uint32_t c : pass_rev[b]) add_cand(g.choice_state[c], z);
+      }
     }
+  }
+  Value evaluate(std::uint32_t c, std::uint32_t z, std::uint32_t p_base) const {
+    if (!g.exclusions(c).empty()) return S.q_value(c, z);
+    const std::uint32_t t = g.target[c];
+    const Value pass = S.w_[std::size_t(t) * nz + S.next_z(t, z)];
+    const Value h = m[p_base];
+    const Value v = adversarial ? std::max(pass, h) : std::min(pass, h);
+    return add_cost(qual ? 1 : g.choice_cost[c], v);
+  }
+  /// The best choice of every candidate; improvements are collected in `updates`.
+  void best_choices() {
     updates.clear();
     std::size_t done = 0;
     for (std::uint32_t p : cand) {
@@ -322,22 +320,70 @@ std::unique_ptr<CompactSolution> solve_compact(std::shared_ptr<const game::Compa
           bestc = c;
         }
       }
-      if (bestq < w[p]) {
+      if (bestq < S.w_[p]) {
         updates.emplace_back(p, bestq);
         if (zero_cost) S.best_[p] = bestc;
       }
       if ((++done & 0xfff) == 0) options.deadline.check("value iteration");
     }
-    ++k;
-    changed.clear();
-    for (auto [p, v] : updates) {
-      w[p] = v;
-      changed.push_back(p);
-    }
-    if (options.progress) options.progress->step(k, 0);
   }
-  S.iterations_ = k;
-  if (w[init] == kOverflowCost) throw value_overflow_error("explicit engine");
+  /// Sweeps to the fixpoint (qualitative: until the initial state is winning).
+  std::uint32_t run() {
+    const std::uint32_t init = g.initial * nz + dfa.initial;
+    std::uint32_t k = 0;
+    if (options.progress) options.progress->phase(qual ? "attractor" : "value iteration");
+    while (!changed.empty()) {
+      if (qual && S.w_[init] != kInf) break;  // the initial state is winning at layer k
+      options.deadline.check(qual ? "attractor" : "value iteration");
+      collect();
+      refresh_aggregates();
+      best_choices();
+      ++k;
+      changed.clear();
+      for (auto [p, v] : updates) {
+        S.w_[p] = v;
+        changed.push_back(p);
+      }
+      if (options.progress) options.progress->step(k, 0);
+    }
+    return k;
+  }
+};
+
+std::unique_ptr<CompactSolution> solve_compact(std::shared_ptr<const game::CompactGame> game,
+                                               const game::DfaView& dfa, Objective objective,
+                                               const CompactOptions& options) {
+  const CompactGame& g = *game;
+  const std::uint32_t nz = dfa.num_states;
+  if (nz == 0 || dfa.accepting.size() != nz || !dfa.step || dfa.initial >= nz)
+    throw Error(ErrorKind::usage, "solve_compact: malformed DFA view");
+  for (const auto& pr : dfa.props)
+    if (pr.var >= g.num_vars)
+      throw Error(ErrorKind::usage, "solve_compact: proposition '" + pr.name + "' out of range");
+  const std::uint64_t n64 = std::uint64_t(g.num_ids()) * nz;
+  if (n64 >= 0xffffffffull)
+    throw Error(ErrorKind::memory_limit,
+                "product too large for 32-bit indices (" + std::to_string(n64) + " states)");
+
+  std::unique_ptr<CompactSolution> sol(new CompactSolution());
+  CompactSolution& S = *sol;
+  S.game_ = game;
+  S.objective_ = objective;
+  S.nz_ = nz;
+  S.z0_ = dfa.initial;
+  S.accepting_ = dfa.accepting;
+  S.build_labels(dfa);
+  bool zero_cost = false;
+  for (std::int64_t c : g.choice_cost) {
+    if (c < 0) throw Error(ErrorKind::usage, "synth: negative action cost");
+    zero_cost = zero_cost || c == 0;
+  }
+  zero_cost = zero_cost && objective != Objective::qual;
+  const std::vector<std::uint8_t> in_dom = S.solved_domain(dfa, options);
+  CompactSolution::Sweep sweep(S, dfa, options, in_dom, zero_cost);
+  S.iterations_ = sweep.run();
+  if (S.w_[g.initial * nz + dfa.initial] == kOverflowCost)
+    throw value_overflow_error("explicit engine");
   return sol;
 }
 

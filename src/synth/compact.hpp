@@ -57,6 +57,12 @@ class CompactSolution : public Solution {
       std::shared_ptr<const game::CompactGame> game, const game::DfaView& dfa, Objective objective,
       const CompactOptions& options);
   CompactSolution() = default;
+  struct Sweep;  // the value-iteration sweeps (compact.cpp)
+  /// label_ and step_ from the DFA's propositions.
+  void build_labels(const game::DfaView& dfa);
+  /// Per product state (id * nz + z): solved (full product, or reachable from the initial
+  /// state); counts domain_states_.
+  std::vector<std::uint8_t> solved_domain(const game::DfaView& dfa, const CompactOptions& options);
   dd::Value q_value(std::uint32_t c, std::uint32_t z) const;
   std::uint32_t next_z(std::uint32_t y, std::uint32_t z) const {
     return step_[std::size_t(label_[y]) * nz_ + z];

@@ -26,7 +26,8 @@
 //    the variables of its effects; the counter for a bounded human). A robot relation of
 //    write set W is R(x, t_W); the state after it is (x outside W, t_W). The human's
 //    responses are grouped by write set M and composed with each robot write set W:
-//    H_{W,M}(x, t_W, y_M) (reactive: pre_h holds in s and in t, y_M = eff_h(t)), and the
+//    H_{W,M}(x, t_W, y_M) (reactive: pre_h holds in s and in t, y_M = eff_h(t); by default
+//    conjoined with R_W, see HumanRestrict), and the
 //    response state is (x outside W∪M, t on W\M, y_M). So the frame conditions "t = x",
 //    "y = t" are never built, and a pre-image quantifies only the written bits. The same
 //    successors as the full form, i.e. ∃ over the frame bits of the full relations (tested).

@@ -1,3 +1,5 @@
+#include "ltlf/parser.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -5,7 +7,6 @@
 
 #include "common/error.hpp"
 #include "ltlf/formula.hpp"
-#include "ltlf/parser.hpp"
 #include "random_formula.hpp"
 
 namespace quasar::ltlf {

@@ -1,5 +1,3 @@
-#include "ltlf/parser.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
@@ -7,6 +5,7 @@
 
 #include "common/error.hpp"
 #include "ltlf/formula.hpp"
+#include "ltlf/parser.hpp"
 #include "random_formula.hpp"
 
 namespace quasar::ltlf {

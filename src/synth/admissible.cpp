@@ -21,7 +21,7 @@ using game::TurnGame;
 class PositionIndex {
  public:
   /// The index of `p`, inserting it as `next` when absent (then `fresh`).
-  std::pair<std::uint32_t, bool> insert(const Position& p, std::uint32_t next) {
+  std::pair<std::uint32_t, bool> insert(const AdmissiblePosition& p, std::uint32_t next) {
     if (2 * (used_ + 1) > slots_.size()) grow();
     std::size_t i = hash(p) & (slots_.size() - 1);
     while (slots_[i].index != kEmpty) {
@@ -36,10 +36,10 @@ class PositionIndex {
  private:
   static constexpr std::uint32_t kEmpty = 0xffffffffu;
   struct Slot {
-    Position key;
+    AdmissiblePosition key;
     std::uint32_t index = kEmpty;
   };
-  static std::size_t hash(const Position& p) {
+  static std::size_t hash(const AdmissiblePosition& p) {
     // splitmix64's finaliser over the fields: every bit of each field reaches every bit.
     std::uint64_t h = (std::uint64_t{p.state} << 1 | (p.lock ? 1u : 0u)) * 0x9e3779b97f4a7c15ull;
     h ^= std::uint64_t(p.cost) + 0x632be59bd9b4e019ull + (h << 6) + (h >> 2);
@@ -86,14 +86,14 @@ class Builder {
   }
 
   /// Adds position p (if within the budget) to `succ`.
-  void add(std::vector<std::uint32_t>& succ, Position p) {
+  void add(std::vector<std::uint32_t>& succ, AdmissiblePosition p) {
     if (p.cost > b_) return;
     if (p.lock) p.promise = 0;
     const std::uint32_t i = intern(p);
     if (std::find(succ.begin(), succ.end(), i) == succ.end()) succ.push_back(i);
   }
 
-  std::uint32_t intern(const Position& p) {
+  std::uint32_t intern(const AdmissiblePosition& p) {
     const auto [index, fresh] = index_.insert(p, std::uint32_t(out_.positions.size()));
     if (fresh) {
       out_.positions.push_back(p);
@@ -104,7 +104,7 @@ class Builder {
   }
 
   void expand(std::uint32_t i) {
-    const Position p = out_.positions[i];
+    const AdmissiblePosition p = out_.positions[i];
     const std::uint32_t v = p.state;
     if (g_.target(v) || p.cost > b_) return;
     std::vector<AllowedMove> moves;
@@ -121,7 +121,7 @@ class Builder {
   // cooperatively below every open promise and below this position's adversarial value —
   // or, where every worst-case optimal strategy gets exactly the adversarial value,
   // if it is worst-case optimal (then the strategy is locked to it).
-  std::vector<AllowedMove> robot_moves(const Position& p) {
+  std::vector<AllowedMove> robot_moves(const AdmissiblePosition& p) {
     const std::uint32_t v = p.state;
     const std::int64_t k = p.cost, a = val_.aval(v, k);
     const bool may_lock = !p.lock && val_.exact(v, k) && a < p.promise;
@@ -145,7 +145,7 @@ class Builder {
 
   // Every human move; its successor keeps the open promise unless another human move
   // could finish cooperatively below it (the strategy keeps the promise there instead).
-  std::vector<AllowedMove> human_moves(const Position& p) {
+  std::vector<AllowedMove> human_moves(const AdmissiblePosition& p) {
     const std::uint32_t v = p.state;
     const std::int64_t k = p.cost, a = val_.aval(v, k);
     const bool may_lock = !p.lock && val_.exact(v, k) && a < p.promise;
@@ -185,7 +185,7 @@ class Builder {
   // that keep it forced (quantitative: at the least worst-case cost); where it can only
   // be finished with help, the moves that keep that possible (quantitative: at the least
   // cooperative cost); anywhere else, every move.
-  std::vector<AllowedMove> best_effort_moves(const Position& p) {
+  std::vector<AllowedMove> best_effort_moves(const AdmissiblePosition& p) {
     const std::uint32_t v = p.state;
     const std::int64_t k = p.cost, a = val_.aval(v, k), c = val_.cval(v, k);
     std::vector<AllowedMove> moves;

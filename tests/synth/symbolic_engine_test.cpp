@@ -239,9 +239,14 @@ TEST(SymbolicGame, EncodingSizesAndReachability) {
 // The framed relations are the full ones with the frame conditions quantified away: for
 // every robot relation R(x, t_W) ∧ [t = x outside W] = R_a(x, t), and per robot write set W
 // ∃ t outside W. (H(x, t, y) ∧ [t = x outside W]) = ∨_M H_{W,M}(x, t_W, y_M) ∧ [y = base
-// outside M] (base: t on W, x elsewhere; alternating: x). Also the same reachable product.
-void expect_framed_equals_full(const GameCase& s, TrMode tr, game::HumanParts parts) {
-  game::SymbolicGame g(s.arena, *s.dfa, s.view.props, {tr, game::RelationForm::framed, parts});
+// outside M] (base: t on W, x elsewhere; alternating: x) — where R_W holds (HumanRestrict
+// conjoin: exactly that; simplify: equal there; none: everywhere). Also the same reachable
+// product.
+void expect_framed_equals_full(const GameCase& s, TrMode tr, game::HumanParts parts,
+                               game::HumanRestrict restrict) {
+  game::SymbolicGameOptions go{tr, game::RelationForm::framed, parts};
+  go.human_restrict = restrict;
+  game::SymbolicGame g(s.arena, *s.dfa, s.view.props, go);
   game::SymbolicGame full(s.arena, *s.dfa, s.view.props, {tr, game::RelationForm::full, parts});
   dd::Manager& m = g.manager();
   const std::uint32_t nvars = std::uint32_t(s.arena.state_domain_sizes().size());
@@ -302,7 +307,9 @@ void expect_framed_equals_full(const GameCase& s, TrMode tr, game::HumanParts pa
           [&](std::uint32_t v) { return has(h.writes, v); });
       got |= h.rel & fy;
     }
-    EXPECT_TRUE(got == expected) << "human relation of a robot write set of size " << w.size();
+    const dd::Bdd want = restrict == game::HumanRestrict::none ? expected : expected & grp.robot;
+    if (restrict == game::HumanRestrict::simplify) got &= grp.robot;
+    EXPECT_TRUE(got == want) << "human relation of a robot write set of size " << w.size();
   }
   EXPECT_EQ(g.num_product_states(), full.num_product_states());
   EXPECT_EQ(g.reach_layers(), full.reach_layers());
@@ -316,8 +323,10 @@ void expect_framed_equals_full(const GameCase& s, TrMode tr, game::HumanParts pa
   }
 }
 
-// Every HumanParts mode: a frame condition dropped from the merged human parts was caught
-// only by game 830 of 1000 of the random test before (issue 20's mutation audit).
+// Every HumanParts mode (a frame condition dropped from the merged human parts was caught
+// only by game 830 of 1000 of the random test before: issue 20's mutation audit), each with
+// the default restriction of the human parts to the robot's moves, and the other two
+// restrictions with the automatic parts.
 TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
   for (auto tr : {TrMode::partitioned, TrMode::monolithic})
     for (auto parts :
@@ -326,10 +335,19 @@ TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
       SCOPED_TRACE(parts == game::HumanParts::split    ? "human parts split"
                    : parts == game::HumanParts::merged ? "human parts merged"
                                                        : "human parts automatic");
+      const auto check = [&](const GameCase& s) {
+        expect_framed_equals_full(s, tr, parts, game::HumanRestrict::conjoin);
+        if (parts != game::HumanParts::automatic) return;
+        for (auto r : {game::HumanRestrict::simplify, game::HumanRestrict::none}) {
+          SCOPED_TRACE(r == game::HumanRestrict::simplify ? "human simplified against R_W"
+                                                          : "human unrestricted");
+          expect_framed_equals_full(s, tr, parts, r);
+        }
+      };
       {
         SCOPED_TRACE("quantitative, reactive");
         GameCase s = quant_setup(1);
-        expect_framed_equals_full(s, tr, parts);
+        check(s);
       }
       {
         SCOPED_TRACE("arch, weights, reactive");
@@ -337,7 +355,7 @@ TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
         s.arena = franka_arena(gt::arch1_problem(), 3, false);
         s.dfa = arch_formula(*s.mgr, 0);
         s.finish();
-        expect_framed_equals_full(s, tr, parts);
+        check(s);
       }
       {
         SCOPED_TRACE("sequential");
@@ -345,7 +363,7 @@ TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
         s.arena = franka_arena(gt::quantitative_problem(), 1, true, TurnModel::sequential);
         s.dfa = quant_formula(*s.mgr, 2);
         s.finish();
-        expect_framed_equals_full(s, tr, parts);
+        check(s);
       }
       {
         SCOPED_TRACE("alternating, bound 3");
@@ -353,7 +371,7 @@ TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
         s.arena = franka_arena(gt::bounded_problem(), 1, true, TurnModel::alternating, 3u);
         s.dfa = quant_formula(*s.mgr, 0);
         s.finish();
-        expect_framed_equals_full(s, tr, parts);
+        check(s);
       }
       {
         SCOPED_TRACE("reactive, bound 2");
@@ -361,7 +379,7 @@ TEST(SymbolicGame, FramedRelationsEqualFullOnes) {
         s.arena = franka_arena(gt::quantitative_problem(), 1, true, TurnModel::reactive, 2u);
         s.dfa = quant_formula(*s.mgr, 3);
         s.finish();
-        expect_framed_equals_full(s, tr, parts);
+        check(s);
       }
     }
 }

@@ -37,20 +37,20 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples" / "iros23"
 
-# One colour and marker per engine, the same in every figure.
+# One colour and marker per engine, the same in every figure. Each label is a row of quasar's
+# solver registry (`quasar solve --list-engines --json`, which gives the row's flags) plus
+# the flags that are not a row (the symbolic transition relation).
 ENGINES = {
-    # label: (quasar solve arguments, colour, marker)
-    # The oracle: value iteration on the materialized game and product.
-    "explicit vi": (["--engine", "explicit", "--algorithm", "vi", "--explicit-store", "graph"],
-                    "#1f77b4", "o"),
-    "explicit compact": (["--engine", "explicit", "--algorithm", "vi", "--explicit-store",
-                          "compact"], "#8c564b", "<"),
-    "explicit dijkstra": (["--engine", "explicit", "--algorithm", "dijkstra"], "#17becf", "v"),
-    "symbolic monolithic": (["--engine", "symbolic", "--tr", "monolithic"], "#d62728", "s"),
-    "symbolic partitioned": (["--engine", "symbolic", "--tr", "partitioned"], "#ff7f0e", "D"),
-    "symbolic cost-layered": (["--engine", "symbolic", "--algorithm", "cost-layered"],
-                              "#9467bd", "^"),
-    "regret fast": (["--engine", "explicit", "--algorithm", "fast"], "#2ca02c", "P"),
+    # label: (registry row, extra flags, colour, marker)
+    # The oracle: value iteration on the materialized game and product (regret: the
+    # reference pipeline, whose flags are the same).
+    "explicit vi": ("explicit-vi", [], "#1f77b4", "o"),
+    "explicit compact": ("explicit-compact", [], "#8c564b", "<"),
+    "explicit dijkstra": ("explicit-dijkstra", [], "#17becf", "v"),
+    "symbolic monolithic": ("symbolic-vi", ["--tr", "monolithic"], "#d62728", "s"),
+    "symbolic partitioned": ("symbolic-vi", ["--tr", "partitioned"], "#ff7f0e", "D"),
+    "symbolic cost-layered": ("symbolic-cost-layered", [], "#9467bd", "^"),
+    "regret fast": ("regret-fast", [], "#2ca02c", "P"),
 }
 ORIGINAL_STYLE = ("#000000", "x")
 ORIGINAL_LABEL = "original (Python + CUDD), same machine type"
@@ -158,15 +158,32 @@ def progress(msg):
     print(f"[figures {time.strftime('%H:%M:%S')}] {msg}", file=sys.stderr, flush=True)
 
 
+def engine_flags(quasar):
+    """label -> the `quasar solve` flags of its registry row (plus its extra flags)."""
+    out = subprocess.run([quasar, "solve", "--list-engines", "--json"], capture_output=True,
+                         text=True, check=True).stdout
+    table = json.loads(out)
+    if table.get("format") != "quasar-engines/1":
+        raise SystemExit(f"figures: {quasar} --list-engines: unknown format {table.get('format')}")
+    rows = {row["name"]: row for row in table["engines"]}
+    flags = {}
+    for label, (row, extra, _, _) in ENGINES.items():
+        if row not in rows:
+            raise SystemExit(f"figures: {quasar} has no solver '{row}' (for '{label}')")
+        flags[label] = [*rows[row]["flags"], *extra]
+    return flags
+
+
 class Runner:
     def __init__(self, args):
         self.quasar = args.quasar
         self.cap_s = args.cap_seconds
         self.cap_mb = args.cap_mb
         self.work = Path(tempfile.mkdtemp(prefix="quasar-figures-"))
+        self.flags = engine_flags(self.quasar)
 
     def solve(self, sweep, name, x, engine, scenario_args, extra=()):
-        cmd = [self.quasar, "solve", *scenario_args, *ENGINES[engine][0], *extra, "--json"]
+        cmd = [self.quasar, "solve", *scenario_args, *self.flags[engine], *extra, "--json"]
         status, cpu, rss, out, err, code = run_capped(cmd, self.cap_s, self.cap_mb)
         p = Point(sweep=sweep, name=name, x=x, engine=engine, status=status,
                   cpu_s=f"{cpu:.3f}", rss_mb=f"{rss:.1f}")
@@ -336,7 +353,7 @@ def plot_sweep(out_dir, sweep, points, xlabel, title):
     fig, (ax_t, ax_m) = plt.subplots(1, 2, figsize=(11, 4.9))
     engines = [e for e in ENGINES if any(p.engine == e for p in points)]
     for e in engines:
-        colour, marker = ENGINES[e][1], ENGINES[e][2]
+        colour, marker = ENGINES[e][2], ENGINES[e][3]
         ok = sorted((float(p.x), float(p.cpu_s), float(p.rss_mb)) for p in points
                     if p.engine == e and p.status in ("ok", "lost"))
         capped = sorted(float(p.x) for p in points

@@ -31,8 +31,7 @@
 #include "game/load.hpp"
 #include "ltlf/translate.hpp"
 #include "synth/compact.hpp"
-#include "synth/explicit.hpp"
-#include "synth/symbolic_engine.hpp"
+#include "synth/registry.hpp"
 
 namespace {
 
@@ -43,16 +42,21 @@ struct Instance {
   std::string formula;
 };
 
+/// A registry row (synth/registry.hpp) with the symbolic engine's performance knobs.
 struct Engine {
   std::string name;
-  bool symbolic;
-  synth::TrMode tr;
-  synth::SymbolicAlgorithm algo;
-  synth::ExplicitAlgorithm ealgo;
+  const char* row;  ///< synth::SolverRow::name
+  synth::TrMode tr = synth::TrMode::monolithic;
   game::RelationForm form = game::RelationForm::framed;
   game::HumanParts human_parts = game::HumanParts::automatic;
-  game::StateOrder order = game::StateOrder::automatic;
-  bool compact = false;  ///< explicit: the compact store (game/compact_game) instead of the graph
+  settings::StateOrder order = settings::StateOrder::automatic;
+  const synth::SolverRow& solver() const {
+    for (const auto& r : synth::solver_rows())
+      if (std::strcmp(r.name, row) == 0) return r;
+    std::fprintf(stderr, "iros_sweep: no solver row %s\n", row);
+    std::exit(2);
+  }
+  bool symbolic() const { return solver().engine == synth::Engine::symbolic; }
 };
 
 struct Result {  // written by the child through a pipe
@@ -79,51 +83,44 @@ Result run(const std::string& shared, const std::string& domains, const Instance
     dd::Manager mgr;
     const ltlf::Dfa dfa = ltlf::translate(inst.formula, mgr);
     const game::DfaView view = game::dfa_view(dfa, arena.task, game::reference_aliases(arena.task));
-    if (e.symbolic) {
-      synth::SymbolicOptions o;
-      o.objective = synth::Objective::minmax;
-      o.tr = e.tr;
-      o.algorithm = e.algo;
-      o.relations = e.form;
-      o.human_parts = e.human_parts;
-      o.order = e.order;
-      o.deadline = deadline;
-      auto sol = synth::solve_symbolic(arena, dfa, view.props, o);
-      r.value = sol->initial_value() == dd::kInf ? -1 : sol->initial_value();
-      r.iterations = sol->iterations();
-      const synth::EngineStats st = sol->engine_stats();
+    const synth::SolverRow& row = e.solver();
+    synth::SolverRequest q;
+    q.objective = synth::Objective::minmax;
+    q.engine = row.engine;
+    q.algorithm = row.algorithm;
+    q.store = row.store;
+    q.domain = synth::ProductDomain::reachable;  // every engine here: the reachable product
+    const synth::SolverChoice choice = synth::choose_solver(q);
+    synth::SolveSettings ss;
+    ss.tr = e.tr;
+    ss.relations = e.form;
+    ss.human_parts = e.human_parts;
+    ss.order = e.order;
+    ss.deadline = deadline;
+    std::shared_ptr<game::ExplicitGame> g;
+    if (row.needs_game) {
+      game::ExploreOptions xo;
+      xo.deadline = deadline;
+      g = std::make_shared<game::ExplicitGame>(game::explore(arena, xo));
+    }
+    const synth::SolveOutput out = synth::solve(choice, {arena, dfa, view, g}, ss);
+    const synth::Solution& sol = *out.solution;
+    r.value = sol.initial_value() == dd::kInf ? -1 : sol.initial_value();
+    r.iterations = sol.iterations();
+    const synth::EngineStats st = sol.engine_stats();
+    if (out.product)
+      r.states = out.product->graph.num_states();
+    else if (const auto* c = dynamic_cast<const synth::CompactSolution*>(&sol))
+      r.states = c->num_product_states();
+    else
       r.states = st.product_states.value_or(0);
-      r.bool_vars = st.bool_vars.value_or(0);
-      r.peak_nodes = st.peak_nodes.value_or(0);
-      if (std::getenv("IROS_SWEEP_VERBOSE")) {
-        std::fprintf(stderr, "  [%s %s]", inst.name.c_str(), e.name.c_str());
-        for (const auto& [k, v] : st.to_map())
-          std::fprintf(stderr, " %s=%llu", k.c_str(), (unsigned long long)v);
-        std::fprintf(stderr, "\n");
-      }
-    } else if (e.compact) {
-      game::ExploreOptions xo;
-      xo.deadline = deadline;
-      auto g = std::make_shared<game::CompactGame>(game::build_compact_game(arena, xo));
-      synth::CompactOptions co;
-      co.full_product = false;  // the reachable product, as the graph engines here
-      co.deadline = deadline;
-      auto sol = synth::solve_compact(g, view, synth::Objective::minmax, co);
-      r.value = sol->initial_value() == dd::kInf ? -1 : sol->initial_value();
-      r.iterations = sol->iterations();
-      r.states = sol->num_product_states();
-    } else {
-      game::ExploreOptions xo;
-      xo.deadline = deadline;
-      auto g = std::make_shared<game::ExplicitGame>(game::explore(arena, xo));
-      auto p = std::make_shared<game::ProductGame>(game::build_product(*g, view, xo));
-      synth::ExplicitOptions eo;
-      eo.algorithm = e.ealgo;
-      eo.deadline = deadline;
-      auto sol = synth::solve_explicit(g, p, synth::Objective::minmax, eo);
-      r.value = sol->initial_value() == dd::kInf ? -1 : sol->initial_value();
-      r.iterations = sol->iterations();
-      r.states = p->graph.num_states();
+    r.bool_vars = st.bool_vars.value_or(0);
+    r.peak_nodes = st.peak_nodes.value_or(0);
+    if (e.symbolic() && std::getenv("IROS_SWEEP_VERBOSE")) {
+      std::fprintf(stderr, "  [%s %s]", inst.name.c_str(), e.name.c_str());
+      for (const auto& [k, v] : st.to_map())
+        std::fprintf(stderr, " %s=%llu", k.c_str(), (unsigned long long)v);
+      std::fprintf(stderr, "\n");
     }
   } catch (const Error& err) {
     r.status = err.kind() == ErrorKind::time_limit ? 1 : 2;
@@ -167,7 +164,7 @@ int main(int argc, char** argv) {
   std::string domains = QUASAR_DOMAINS_DIR_BENCH;
   std::string only, engine_filter, relations = "framed";
   game::HumanParts human_parts = game::HumanParts::automatic;
-  game::StateOrder order = game::StateOrder::automatic;
+  settings::StateOrder order = settings::StateOrder::automatic;
   double timeout = 60;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
@@ -188,9 +185,7 @@ int main(int argc, char** argv) {
                     : std::string(argv[i + 1]) == "merged" ? game::HumanParts::merged
                                                            : game::HumanParts::automatic;
     else if (a == "--state-order")
-      order = std::string(argv[i + 1]) == "by-variable"   ? game::StateOrder::by_variable
-              : std::string(argv[i + 1]) == "interleaved" ? game::StateOrder::interleaved
-                                                          : game::StateOrder::automatic;
+      order = settings::parse<settings::StateOrder>(argv[i + 1]);
   }
   if (relations != "framed" && relations != "full" && relations != "both") {
     std::cerr << "--relations: framed, full or both\n";
@@ -206,25 +201,17 @@ int main(int argc, char** argv) {
   for (int i = 0; i <= 9; ++i)
     instances.push_back({"varying_locs/p0" + std::to_string(i), "F(p01 & p22)"});
   const std::vector<Engine> base_engines = {
-      {"explicit VI", false, synth::TrMode::monolithic, synth::SymbolicAlgorithm::value_iteration,
-       synth::ExplicitAlgorithm::value_iteration},
-      {"explicit Dijkstra", false, synth::TrMode::monolithic,
-       synth::SymbolicAlgorithm::value_iteration, synth::ExplicitAlgorithm::dijkstra},
-      {"explicit compact VI", false, synth::TrMode::monolithic,
-       synth::SymbolicAlgorithm::value_iteration, synth::ExplicitAlgorithm::value_iteration,
-       game::RelationForm::framed, game::HumanParts::automatic, game::StateOrder::automatic, true},
-      {"sym mono VI", true, synth::TrMode::monolithic, synth::SymbolicAlgorithm::value_iteration,
-       synth::ExplicitAlgorithm::value_iteration},
-      {"sym part VI", true, synth::TrMode::partitioned, synth::SymbolicAlgorithm::value_iteration,
-       synth::ExplicitAlgorithm::value_iteration},
-      {"sym mono layered", true, synth::TrMode::monolithic, synth::SymbolicAlgorithm::cost_layered,
-       synth::ExplicitAlgorithm::value_iteration},
-      {"sym part layered", true, synth::TrMode::partitioned, synth::SymbolicAlgorithm::cost_layered,
-       synth::ExplicitAlgorithm::value_iteration},
+      {"explicit VI", "explicit-vi"},
+      {"explicit Dijkstra", "explicit-dijkstra"},
+      {"explicit compact VI", "explicit-compact"},
+      {"sym mono VI", "symbolic-vi", synth::TrMode::monolithic},
+      {"sym part VI", "symbolic-vi", synth::TrMode::partitioned},
+      {"sym mono layered", "symbolic-cost-layered", synth::TrMode::monolithic},
+      {"sym part layered", "symbolic-cost-layered", synth::TrMode::partitioned},
   };
   std::vector<Engine> engines;
   for (const auto& e : base_engines) {
-    if (!e.symbolic) {
+    if (!e.symbolic()) {
       engines.push_back(e);
       continue;
     }
@@ -243,7 +230,7 @@ int main(int argc, char** argv) {
   }
   std::cout << "| instance | product states | min budget | VI iterations | bool vars |";
   for (const auto& e : engines)
-    std::cout << " " << e.name << (e.symbolic ? " s / MiB / k nodes |" : " s / MiB |");
+    std::cout << " " << e.name << (e.symbolic() ? " s / MiB / k nodes |" : " s / MiB |");
   std::cout << "\n|---|---|---|---|---|";
   for (std::size_t i = 0; i < engines.size(); ++i) std::cout << "---|";
   std::cout << "\n";
@@ -268,7 +255,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < rs.size(); ++i) {
       const Result& r = rs[i].first;
       if (r.status != 0) continue;
-      if (engines[i].symbolic) bool_vars = r.bool_vars;
+      if (engines[i].symbolic()) bool_vars = r.bool_vars;
       if (value == -2)
         value = r.value;
       else if (value != r.value)
@@ -290,7 +277,7 @@ int main(int argc, char** argv) {
         std::snprintf(buf, sizeof buf, " error |");
       else if (r.status == 3)
         std::snprintf(buf, sizeof buf, " – |");
-      else if (engines[i].symbolic)
+      else if (engines[i].symbolic())
         std::snprintf(buf, sizeof buf, " %.3f / %.0f / %.0f |", r.seconds, mib,
                       double(r.peak_nodes) / 1000.0);
       else

@@ -33,7 +33,7 @@ int run_export(const ExportArgs& a, CLI::App* app) {
   sc.objective = synth::Objective::minmax;
   sc.engine = synth::Engine::explicit_state;
   sc.algorithm = io::Algorithm::dijkstra;
-  sc.product = "reachable";
+  sc.product = settings::ProductDomain::reachable;
   io::RunOptions ro;
   ro.deadline = apply_limits(a.limits, *app);
   ro.verify = false;

@@ -26,6 +26,7 @@
 #include "io/pipeline.hpp"
 #include "io/play_record.hpp"
 #include "io/report.hpp"
+#include "io/solver_table.hpp"
 #include "io/strategy_writer.hpp"
 #include "pddl/pddl.hpp"
 #include "play/play.hpp"
@@ -40,7 +41,7 @@ struct SolveArgs {
   OutputArgs out;
   std::string rollout, html;
   std::uint64_t seed = 0;
-  bool json = false, verify = false, all_optimal = false, explain = false;
+  bool json = false, verify = false, all_optimal = false, explain = false, list_engines = false;
   LimitArgs limits;
   std::uint32_t max_steps = 1000;
   std::int64_t budget = 0;
@@ -120,7 +121,7 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
     if (!sc.name.empty()) os << "scenario:    " << sc.name << "\n";
     os << "objective:   regret, engine " << io::to_string(sc.engine);
     if (sc.engine == synth::Engine::symbolic) os << " (" << io::to_string(sc.tr) << ")";
-    os << ", algorithm " << io::to_string(sc.algorithm) << "\n";
+    os << ", algorithm " << io::to_string(r.solver->algorithm) << "\n";
     if (!win) {
       os << "value:       no winning min-max strategy: the human can always prevent the task, "
             "so no budget exists and regret is undefined\n";
@@ -171,17 +172,18 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
 void check_regret_flags(const SolveArgs& a, const CLI::App& app, const io::Scenario& sc,
                         std::vector<std::string>& notes) {
   const bool regret = sc.objective == synth::Objective::regret;
+  const io::Algorithm algorithm = io::resolved_algorithm(sc);
   if (app.count("--count-graphs") > 0) {
     if (!regret && !settings::is_admissible(sc.objective))
       throw Error(ErrorKind::usage,
                   "--count-graphs counts the regret graphs (--objective regret) or the "
                   "budget-unrolled graph (admissible objectives)");
-    if (regret && sc.algorithm != io::Algorithm::fast)
+    if (regret && algorithm != io::Algorithm::fast)
       notes.push_back("--count-graphs is redundant with --algorithm " +
-                      std::string(io::to_string(sc.algorithm)) + " (it always counts G^u / G^br)");
+                      std::string(io::to_string(algorithm)) + " (it always counts G^u / G^br)");
   }
   if (app.count("--utility-zero-code") > 0 &&
-      !(regret && sc.engine == synth::Engine::symbolic && sc.algorithm == io::Algorithm::vi))
+      !(regret && sc.engine == synth::Engine::symbolic && algorithm == io::Algorithm::vi))
     throw Error(ErrorKind::usage,
                 "--utility-zero-code applies to --objective regret --engine symbolic only "
                 "(it reproduces the symbolic engine's iteration count)");
@@ -191,6 +193,13 @@ void check_regret_flags(const SolveArgs& a, const CLI::App& app, const io::Scena
 
 int run_solve(const SolveArgs& a, CLI::App* app) {
   auto given = [&](const char* name) { return app->count(name) > 0; };
+  if (a.list_engines) {
+    if (a.json)
+      std::cout << io::solver_table_json().dump(1) << std::endl;
+    else
+      std::cout << io::solver_table_text();
+    return 0;
+  }
   if (!a.world.scenario_file.empty() && io::is_game_file(a.world.scenario_file)) {
     if (given("--budget") && given("--reg-factor"))
       throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
@@ -318,7 +327,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     if (!sc.name.empty()) os << "scenario:    " << sc.name << "\n";
     os << "objective:   " << io::to_string(sc.objective) << ", engine " << io::to_string(sc.engine);
     if (sc.engine == synth::Engine::symbolic) os << " (" << io::to_string(sc.tr) << ")";
-    os << ", algorithm " << io::to_string(sc.algorithm) << "\n";
+    os << ", algorithm " << io::to_string(r->solver->algorithm) << "\n";
     if (win) {
       const char* what = sc.objective == synth::Objective::minmax ? " (min budget)"
                          : sc.objective == synth::Objective::coop ? " (cooperative value)"
@@ -335,8 +344,8 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
       os << "note:        the atom '" << name << "' can never "
          << (v ? "be false (a static fact of the problem)" : "hold (no reachable state has it)")
          << "; it is read as " << (v ? "true" : "false") << "\n";
-    if (sc.engine == synth::Engine::explicit_state && sc.algorithm == io::Algorithm::dijkstra)
-      os << "iterations:  - (dijkstra)\n";
+    if (!r->solver->iterations)
+      os << "iterations:  - (" << io::to_string(r->solver->algorithm) << ")\n";
     else
       os << "iterations:  " << sol.iterations() << "\n";
     os << "game:        " << game_states << " states";
@@ -416,6 +425,10 @@ Command register_solve(CLI::App& root) {
   app->add_option("--max-steps", args->max_steps, "Rollout length limit (default 1000)")
       ->check(integer_range(0, UINT32_MAX));
   app->add_flag("--json", args->json, "One JSON object on stdout");
+  app->add_flag("--list-engines", args->list_engines,
+                "Print the solver table (every engine, algorithm and store with the objectives "
+                "it solves, its defaults and what its iterations count) and exit; with --json "
+                "as JSON (format quasar-engines/1)");
   app->add_flag("--explain", args->explain,
                 "Min-max: print the worst-case play and the human moves that raise its cost. A "
                 "lost game is always explained (witness, dead step, moves that matter, largest "

@@ -10,6 +10,7 @@
 #include "cli/resources.hpp"
 #include "common/error.hpp"
 #include "game/arena.hpp"
+#include "io/solver_table.hpp"
 #include "pddl/pddl.hpp"
 
 namespace quasar::cli {
@@ -77,15 +78,16 @@ void add_world_options(CLI::App* app, WorldArgs& a, TaskUse task) {
 
 void add_solver_options(CLI::App* app, SolverArgs& a) {
   app->add_option("--objective", a.objective,
-                  "minmax | coop | qual | regret | admissible | admissible-winning | best-effort "
-                  "(default minmax)");
-  app->add_option("--engine", a.engine, "explicit | symbolic (default explicit)");
+                  settings::choices<settings::Objective>() + " (default minmax)");
+  app->add_option("--engine", a.engine,
+                  settings::choices<settings::Engine>() + " (default explicit)");
   app->add_option("--tr", a.tr,
-                  "Symbolic transition relation: monolithic | partitioned (default partitioned)");
+                  "Symbolic transition relation: " + settings::choices<settings::TrMode>() +
+                      " (default partitioned)");
   app->add_option("--algorithm", a.algorithm,
-                  "explicit: vi | dijkstra; symbolic: vi | cost-layered; regret: vi (the "
-                  "reference pipeline: G^u, G^br, all counts) | fast (quasar's own: no G^u/G^br, "
-                  "regret-bounded Dijkstra on the product; explicit only) (default vi)");
+                  "Per engine, with the objectives each solves: " + io::algorithm_help() +
+                      ". Regret: vi is the reference pipeline (G^u, G^br, all counts), fast "
+                      "quasar's own (no G^u/G^br, regret-bounded Dijkstra on the product)");
   app->add_option("--product", a.product,
                   "Product states iterated over: full (every reachable game state x every DFA "
                   "state, the reference's iteration counts; default for vi) | reachable "
@@ -158,28 +160,21 @@ void apply_solver_options(const SolverArgs& a, const CLI::App& app, io::Scenario
   if (given("--engine")) sc.engine = io::parse_engine(a.engine);
   if (given("--tr")) sc.tr = io::parse_tr(a.tr);
   if (given("--algorithm")) sc.algorithm = io::parse_algorithm(a.algorithm);
-  // A changed engine or objective without an algorithm starts from its own default one.
-  io::settle_algorithm(sc, given("--engine") && !given("--algorithm"),
-                       given("--objective") && !given("--algorithm"));
+  // A changed engine or objective without an algorithm: the scenario's algorithm stays if
+  // it applies, else the registry says which one replaces it (and the run notes it).
+  if ((given("--engine") || given("--objective")) && !given("--algorithm"))
+    io::settle_algorithm(sc);
   if (given("--tr") && sc.engine != synth::Engine::symbolic)
     throw Error(ErrorKind::usage,
                 "--tr applies to the symbolic engine only (add --engine symbolic)");
-  if (given("--product")) {
-    sc.product = settings::name(settings::parse<settings::ProductDomain>(a.product));
-  }
-  if (given("--explicit-store")) {
-    if (a.explicit_store != "compact" && a.explicit_store != "graph")
-      throw Error(ErrorKind::usage, "--explicit-store must be compact or graph");
-    sc.explicit_store = a.explicit_store;
-  }
+  if (given("--product")) sc.product = settings::parse<settings::ProductDomain>(a.product);
+  if (given("--explicit-store"))
+    sc.explicit_store = settings::parse<settings::ExplicitStore>(a.explicit_store);
   if (given("--state-order")) {
     if (sc.engine != synth::Engine::symbolic)
       throw Error(ErrorKind::usage,
                   "--state-order applies to the symbolic engine only (add --engine symbolic)");
-    if (a.state_order != "automatic" && a.state_order != "by-variable" &&
-        a.state_order != "interleaved")
-      throw Error(ErrorKind::usage, "--state-order must be automatic, by-variable or interleaved");
-    sc.state_order = a.state_order;
+    sc.state_order = settings::parse<settings::StateOrder>(a.state_order);
   }
 }
 

@@ -34,6 +34,15 @@ enum class TurnModel { reactive, sequential, alternating };
 /// The product states an engine solves on: the reachable product, or every (reachable
 /// game state, DFA state) pair (the reference's iteration counts refer to the latter).
 enum class ProductDomain { reachable, full };
+/// The explicit engine's game storage: human responses generated per post-robot state and
+/// no product built (compact), or the materialized game and product (graph: the oracle).
+enum class ExplicitStore { compact, graph };
+/// The symbolic engine's state-bit order (see game/symbolic_game.hpp).
+enum class StateOrder { automatic, by_variable, interleaved };
+/// The LTLf translator (see ltlf/translate.hpp).
+enum class LtlfBackend { native, mona };
+/// Whether the task's DFA accepts the empty trace (see ltlf/translate.hpp).
+enum class EmptyTrace { reject, accept };
 
 template <class E>
 struct Entry {
@@ -94,6 +103,33 @@ struct Table<ProductDomain> {
       {{ProductDomain::reachable, "reachable"}, {ProductDomain::full, "full"}}};
 };
 
+template <>
+struct Table<ExplicitStore> {
+  static constexpr const char* what = "explicit store";
+  static constexpr std::array<Entry<ExplicitStore>, 2> entries{
+      {{ExplicitStore::compact, "compact"}, {ExplicitStore::graph, "graph"}}};
+};
+template <>
+struct Table<StateOrder> {
+  static constexpr const char* what = "state order";
+  static constexpr std::array<Entry<StateOrder>, 3> entries{
+      {{StateOrder::automatic, "automatic"},
+       {StateOrder::by_variable, "by-variable"},
+       {StateOrder::interleaved, "interleaved"}}};
+};
+template <>
+struct Table<LtlfBackend> {
+  static constexpr const char* what = "LTLf backend";
+  static constexpr std::array<Entry<LtlfBackend>, 2> entries{
+      {{LtlfBackend::native, "native"}, {LtlfBackend::mona, "mona"}}};
+};
+template <>
+struct Table<EmptyTrace> {
+  static constexpr const char* what = "empty trace";
+  static constexpr std::array<Entry<EmptyTrace>, 2> entries{
+      {{EmptyTrace::reject, "reject"}, {EmptyTrace::accept, "accept"}}};
+};
+
 /// The canonical name of a value.
 template <class E>
 const char* name(E value) {
@@ -115,6 +151,14 @@ E parse(std::string_view text) {
     names += (names.empty() ? "" : ", ") + std::string(e.name);
   throw Error(ErrorKind::usage, "unknown " + std::string(Table<E>::what) + " '" +
                                     std::string(text) + "' (expected " + names + ")");
+}
+
+/// "a | b | c": every canonical name, for help texts.
+template <class E>
+std::string choices() {
+  std::string out;
+  for (const auto& e : Table<E>::entries) out += (out.empty() ? "" : " | ") + std::string(e.name);
+  return out;
 }
 
 }  // namespace quasar::settings

@@ -54,7 +54,7 @@ Analysis analyze(const Scenario& scenario, const AnalyzeOptions& o) {
   Scenario base = scenario;
   if (base.objective == synth::Objective::regret) base.objective = synth::Objective::minmax;
   // A regret scenario's algorithm (fast) has no min-max / coop meaning: use the default.
-  if (base.algorithm == Algorithm::fast) base.algorithm = Algorithm::vi;
+  if (base.algorithm == Algorithm::fast) base.algorithm.reset();
   {
     // Every K on one game: the scenario's world without an intervention counter (the
     // pipeline with K = 0 gives the arena and the DFA; any turn model accepts K = 0).

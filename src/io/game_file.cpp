@@ -10,6 +10,7 @@
 #include "common/error.hpp"
 #include "io/json_text.hpp"
 #include "synth/explicit.hpp"
+#include "synth/registry.hpp"
 #include "synth/regret.hpp"
 
 namespace quasar::io {
@@ -178,19 +179,12 @@ game::TurnGame read_game_file(const std::string& path) {
 }
 
 std::int64_t game_budget(const game::TurnGame& game, const GameSolveOptions& options) {
-  if (options.budget) {
-    if (*options.budget < 0)
-      throw Error(ErrorKind::usage, "--budget " + std::to_string(*options.budget) + " is negative");
-    return *options.budget;
-  }
-  const auto min = synth::min_budget(game);
-  if (!min)
-    throw Error(ErrorKind::usage,
-                "the robot cannot always finish (no min budget), so --reg-factor has nothing to "
-                "scale: give --budget B");
   synth::BudgetChoice choice;
-  if (!options.reg_factor.empty()) choice.factor = synth::parse_reg_factor(options.reg_factor);
-  return synth::resolve_budget(*min, choice);
+  choice.budget = options.budget;
+  // A budget wins; the factor is parsed only when it is used (as before the registry).
+  if (!options.budget && !options.reg_factor.empty())
+    choice.factor = synth::parse_reg_factor(options.reg_factor);
+  return synth::admissible_budget(game, choice);
 }
 
 }  // namespace quasar::io

@@ -4,6 +4,7 @@
 #include "common/error.hpp"
 #include "io/game_file.hpp"
 #include "synth/explicit.hpp"
+#include "synth/registry.hpp"
 
 namespace quasar::io {
 namespace {
@@ -48,16 +49,7 @@ json classic_json(const game::TurnGame& game, settings::Objective objective,
 }  // namespace
 
 synth::AdmissibleObjective admissible_objective(settings::Objective o) {
-  switch (o) {
-    case settings::Objective::admissible:
-      return synth::AdmissibleObjective::admissible;
-    case settings::Objective::admissible_winning:
-      return synth::AdmissibleObjective::admissible_winning;
-    case settings::Objective::best_effort:
-      return synth::AdmissibleObjective::best_effort;
-    default:
-      throw Error(ErrorKind::internal, "admissible_objective: not an admissible objective");
-  }
+  return synth::admissible_objective(o);
 }
 
 json admissible_json(const game::TurnGame& game, const synth::AdmissibleResult& r,

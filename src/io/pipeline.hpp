@@ -20,6 +20,7 @@
 #include "ltlf/dfa.hpp"
 #include "synth/admissible.hpp"
 #include "synth/checker.hpp"
+#include "synth/registry.hpp"
 #include "synth/regret.hpp"
 #include "synth/regret_checker.hpp"
 #include "synth/solution.hpp"
@@ -62,11 +63,15 @@ struct RunResult {
   std::shared_ptr<game::TurnGame> turn_game;
   std::optional<synth::AdmissibleResult> admissible;
   std::optional<synth::CheckResult> check;
-  std::vector<std::pair<std::string, double>> times;  ///< phase -> seconds, in order
+  synth::PhaseTimes times;      ///< phase -> seconds, in order
   std::uint64_t bool_vars = 0;  ///< bits of one product state (symbolic: its own count)
   /// Task propositions that are well-formed atoms with a constant value (false: no
   /// reachable state has it, e.g. on(b0,else); true: a static atom), fixed in the DFA.
   std::vector<std::pair<std::string, bool>> constant_props;
+  /// The registry row that solved the run (synth/registry.hpp).
+  const synth::SolverRow* solver = nullptr;
+  /// What resolving the scenario's settings changed or ignored (warnings for the user).
+  std::vector<std::string> notes;
 
   RunResult() = default;
   RunResult(const RunResult&) = delete;

@@ -92,7 +92,7 @@ json regret_result_json(const RunResult& r) {
   j["objective"] = "regret";
   j["engine"] = to_string(sc.engine);
   j["tr"] = sc.engine == synth::Engine::symbolic ? json(to_string(sc.tr)) : json(nullptr);
-  j["algorithm"] = to_string(sc.algorithm);
+  j["algorithm"] = to_string(r.solver->algorithm);
   j["value"] = value_or_null(rep.regret);
   j["winning"] = rep.min_budget != dd::kInf;
   j["min_budget"] = value_or_null(rep.min_budget);
@@ -138,12 +138,11 @@ json minmax_result_json(const RunResult& r) {
   j["objective"] = to_string(sc.objective);
   j["engine"] = to_string(sc.engine);
   j["tr"] = sc.engine == synth::Engine::symbolic ? json(to_string(sc.tr)) : json(nullptr);
-  j["algorithm"] = to_string(sc.algorithm);
+  j["algorithm"] = to_string(r.solver->algorithm);
   j["value"] = win ? json(sol.initial_value()) : json(nullptr);
   j["winning"] = win;
-  const bool iters_known =
-      !(sc.engine == synth::Engine::explicit_state && sc.algorithm == Algorithm::dijkstra);
-  j["iterations"] = iters_known ? json(sol.iterations()) : json(nullptr);
+  // A solver without iterations (Dijkstra) reports null (synth/registry.hpp).
+  j["iterations"] = r.solver->iterations ? json(sol.iterations()) : json(nullptr);
   j["bool_vars"] = r.bool_vars;
   j["dfa_states"] = r.dfa.num_states();
   j["game"] = game_sizes;
@@ -162,6 +161,7 @@ json minmax_result_json(const RunResult& r) {
 json result_json(const RunResult& r) {
   json j = r.regret ? regret_result_json(r) : minmax_result_json(r);
   j["warnings"] = world_warnings(r.arena);
+  for (const auto& n : r.notes) j["warnings"].push_back(n);
   return j;
 }
 

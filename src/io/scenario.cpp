@@ -20,6 +20,7 @@
 #include "common/text.hpp"
 #include "game/arena.hpp"
 #include "io/json_text.hpp"
+#include "synth/registry.hpp"
 #include "synth/regret.hpp"
 
 #ifndef QUASAR_DOMAINS_DIR
@@ -381,14 +382,13 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
     }
     if (j.contains("product")) {
       const std::string p = get_string(j, "product", source_name);
-      sc.product = as_usage_input(source_name, [&] {
-        return std::string(settings::name(settings::parse<settings::ProductDomain>(p)));
-      });
+      sc.product =
+          as_usage_input(source_name, [&] { return settings::parse<settings::ProductDomain>(p); });
     }
     if (j.contains("explicit_store")) {
-      sc.explicit_store = get_string(j, "explicit_store", source_name);
-      if (sc.explicit_store != "compact" && sc.explicit_store != "graph")
-        bad(source_name, "\"explicit_store\" must be \"compact\" or \"graph\"");
+      const std::string st = get_string(j, "explicit_store", source_name);
+      sc.explicit_store =
+          as_usage_input(source_name, [&] { return settings::parse<settings::ExplicitStore>(st); });
     }
     if (j.contains("budget") && j.contains("reg_factor"))
       bad(source_name, "give \"budget\" or \"reg_factor\", not both");
@@ -436,23 +436,19 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
   return sc;
 }
 
-void settle_algorithm(Scenario& sc, bool engine_changed, bool objective_changed) {
-  if (engine_changed) {
-    if ((sc.engine == synth::Engine::symbolic &&
-         (sc.algorithm == Algorithm::dijkstra || sc.algorithm == Algorithm::fast)) ||
-        (sc.engine == synth::Engine::explicit_state && sc.algorithm == Algorithm::cost_layered) ||
-        (sc.objective == synth::Objective::regret && sc.algorithm == Algorithm::fast))
-      sc.algorithm = Algorithm::vi;
-  }
-  if (objective_changed) {
-    // A regret scenario is one flag away from its min-max game and back.
-    const bool regret = sc.objective == synth::Objective::regret;
-    if (!regret && sc.algorithm == Algorithm::fast) sc.algorithm = Algorithm::dijkstra;
-    if (sc.objective == synth::Objective::qual && sc.algorithm == Algorithm::dijkstra)
-      sc.algorithm = Algorithm::vi;
-    if (regret && sc.algorithm == Algorithm::dijkstra) sc.algorithm = Algorithm::fast;
-    if (regret && sc.algorithm == Algorithm::cost_layered) sc.algorithm = Algorithm::vi;
-  }
+Algorithm resolved_algorithm(const Scenario& sc) {
+  return sc.algorithm ? *sc.algorithm : synth::default_algorithm(sc.objective, sc.engine);
+}
+
+void settle_algorithm(Scenario& sc) {
+  if (!sc.algorithm) return;
+  const auto settled = synth::settle_algorithm(sc.objective, sc.engine, *sc.algorithm);
+  if (!settled) return;
+  sc.notes.push_back("the scenario's algorithm " + std::string(to_string(*sc.algorithm)) +
+                     " has no solver for --objective " + to_string(sc.objective) + " on the " +
+                     to_string(sc.engine) + " engine: using " + to_string(*settled) +
+                     " (see quasar solve --list-engines)");
+  sc.algorithm = settled;
 }
 
 Scenario load_scenario(const std::string& path) {

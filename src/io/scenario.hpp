@@ -82,22 +82,26 @@ struct Scenario {
   synth::Objective objective = synth::Objective::minmax;
   synth::Engine engine = synth::Engine::explicit_state;
   synth::TrMode tr = synth::TrMode::partitioned;
-  Algorithm algorithm = Algorithm::vi;
+  /// nullopt: the registry's default for the objective and engine (synth/registry.hpp).
+  std::optional<Algorithm> algorithm;
   std::string ltlf_backend = "native";
   std::string empty_trace = "reject";
-  std::string product;                 ///< "full" | "reachable" | "" (the algorithm's default)
-  std::optional<std::int64_t> budget;  ///< regret budget B (wins over reg_factor)
+  std::optional<settings::ProductDomain> product;  ///< nullopt: the solver's default
+  std::optional<std::int64_t> budget;              ///< regret budget B (wins over reg_factor)
   /// Where the budget came from, for messages: "--budget" or "\"budget\" (FILE)".
   std::string budget_name = "--budget";
-  std::string reg_factor;      ///< regret factor as written; "" = 1.25
-  std::string explicit_store;  ///< "compact" | "graph" | "" (compact for vi, graph for dijkstra)
-  /// Symbolic state-bit order (command line only): "automatic" | "by-variable" |
-  /// "interleaved" | "" (automatic).
-  std::string state_order;
+  std::string reg_factor;  ///< regret factor as written; "" = 1.25
+  /// nullopt: the solver's (compact for vi, graph for dijkstra and the others).
+  std::optional<settings::ExplicitStore> explicit_store;
+  /// Symbolic state-bit order (command line only); nullopt: automatic.
+  std::optional<settings::StateOrder> state_order;
   /// Reference numbers, if the file states them (not used by the solver).
   std::optional<std::int64_t> expect_value;  ///< -1 = "no winning strategy"
   std::optional<std::uint32_t> expect_iterations;
   std::optional<std::int64_t> expect_min_budget, expect_budget;
+  /// What resolving the settings changed (e.g. an algorithm the chosen objective has no
+  /// solver for): warnings the run reports.
+  std::vector<std::string> notes;
   /// Display labels per object (e.g. the letter on a box); only the viewer reads them.
   std::map<std::string, std::string> labels;
 };
@@ -110,11 +114,15 @@ std::string default_domain(const std::string& turns);
 /// holds this code; else the source tree this build was configured from.
 std::string domains_dir();
 
-/// After the engine and/or the objective were changed without naming an algorithm: an
-/// algorithm the engine does not have becomes its default (vi; regret with --engine
-/// explicit alone = the oracle), and "the fastest explicit algorithm" keeps meaning what it
-/// says across objectives (dijkstra for minmax / coop, fast for regret; qual has vi only).
-void settle_algorithm(Scenario& sc, bool engine_changed, bool objective_changed);
+/// After the engine and/or the objective were changed without naming an algorithm: a
+/// scenario algorithm that the new (objective, engine) has no solver for is replaced as
+/// synth::settle_algorithm says (the registry's table), and the change is added to
+/// sc.notes.
+void settle_algorithm(Scenario& sc);
+
+/// The algorithm a run of `sc` uses: the named one, else the registry's default for its
+/// objective and engine.
+Algorithm resolved_algorithm(const Scenario& sc);
 
 /// Reads a scenario file. Errors: Error(io) if unreadable, Error(input) with the file
 /// position for malformed JSON or bad values.

@@ -61,13 +61,12 @@ io::Scenario make_scenario(const Problem& p, const SolveOptions& o) {
   if (!o.engine.empty()) sc.engine = io::parse_engine(o.engine);
   if (!o.tr.empty()) sc.tr = io::parse_tr(o.tr);
   if (!o.algorithm.empty()) sc.algorithm = io::parse_algorithm(o.algorithm);
-  // A changed engine or objective without an algorithm starts from its own default one.
-  io::settle_algorithm(sc, !o.engine.empty() && o.algorithm.empty(),
-                       !o.objective.empty() && o.algorithm.empty());
+  // A changed engine or objective without an algorithm: as the CLI (the registry decides).
+  if ((!o.engine.empty() || !o.objective.empty()) && o.algorithm.empty()) io::settle_algorithm(sc);
   if (!o.product.empty()) {
     if (o.product != "full" && o.product != "reachable")
       throw Error(ErrorKind::usage, "product must be full or reachable, not '" + o.product + "'");
-    sc.product = o.product;
+    sc.product = settings::parse<settings::ProductDomain>(o.product);
   }
   if (!o.ltlf_backend.empty()) sc.ltlf_backend = o.ltlf_backend;
   if (o.budget && !o.reg_factor.empty())

@@ -175,7 +175,8 @@ TEST(ReferenceVectors, Iros23LargerInstances) {
 
 TEST(Pipeline, ReportsSizesTimesAndBoolVars) {
   Scenario sc = quasar::io::load_scenario(example("tests/games/minmax-2.json"));
-  sc.explicit_store = "graph";  // the oracle: materialized game and product
+  sc.explicit_store =
+      quasar::settings::ExplicitStore::graph;  // the oracle: materialized game and product
   auto r = quasar::io::run_pipeline(sc);
   EXPECT_EQ(r->game->graph.num_states(), 107u);  // reachable game of §8.1 problem.pddl
   EXPECT_EQ(r->game->graph.num_edges(), 340u);   // the reference's ecount
@@ -186,7 +187,7 @@ TEST(Pipeline, ReportsSizesTimesAndBoolVars) {
   EXPECT_EQ(phases, (std::vector<std::string>{"translate", "dfa", "explore", "product", "solve",
                                               "verify"}));
   // The reachable product gives the same values (and here the same count).
-  sc.product = "reachable";
+  sc.product = quasar::settings::ProductDomain::reachable;
   auto r2 = quasar::io::run_pipeline(sc);
   EXPECT_EQ(r2->solution->initial_value(), 9);
   EXPECT_LT(r2->product->graph.num_states(), r->product->graph.num_states());
@@ -209,11 +210,11 @@ TEST(Pipeline, CompactStoreIsTheDefaultAndAgrees) {
   std::vector<std::string> phases;
   for (const auto& [k, _] : r->times) phases.push_back(k);
   EXPECT_EQ(phases, (std::vector<std::string>{"translate", "dfa", "explore (compact)", "solve"}));
-  sc.explicit_store = "graph";
+  sc.explicit_store = quasar::settings::ExplicitStore::graph;
   auto g = quasar::io::run_pipeline(sc, ro);
   EXPECT_EQ(g->solution->iterations(), r->solution->iterations());
   // Dijkstra needs the graph store; symbolic engines have no explicit store.
-  sc.explicit_store = "compact";
+  sc.explicit_store = quasar::settings::ExplicitStore::compact;
   sc.algorithm = quasar::io::Algorithm::dijkstra;
   EXPECT_THROW(quasar::io::run_pipeline(sc, ro), quasar::Error);
   sc.algorithm = quasar::io::Algorithm::vi;

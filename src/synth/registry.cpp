@@ -1,0 +1,399 @@
+// The solver registry (see registry.hpp): the table, the choice of a row, and the solve
+// functions of the built-in engines (each a thin adapter over its engine's own entry point).
+#include "synth/registry.hpp"
+
+#include <array>
+
+#include "common/checked.hpp"
+#include "common/error.hpp"
+#include "synth/compact.hpp"
+#include "synth/explicit.hpp"
+#include "synth/full_product.hpp"
+#include "synth/symbolic_engine.hpp"
+
+namespace quasar::synth {
+
+PhaseTimer::PhaseTimer(PhaseTimes& times, std::string name, Progress* progress)
+    : times_(times), name_(std::move(name)) {
+  if (progress) progress->phase(name_);
+  start_ = std::chrono::steady_clock::now();
+}
+
+PhaseTimer::~PhaseTimer() {
+  const std::chrono::duration<double> d = std::chrono::steady_clock::now() - start_;
+  times_.emplace_back(name_, d.count());
+}
+
+namespace {
+
+game::ExploreOptions explore_options(const SolveSettings& s) {
+  game::ExploreOptions eo;
+  eo.deadline = s.deadline;
+  eo.progress = s.progress;
+  return eo;
+}
+
+/// Explicit engine on the materialized game and product (value iteration or Dijkstra).
+void solve_graph_store(const SolveInput& in, const SolveSettings& s, SolveOutput& out,
+                       ExplicitAlgorithm algorithm) {
+  const bool full = s.domain == ProductDomain::full;
+  {
+    // build_product reports its own phase; full_product does not.
+    PhaseTimer t(out.times, "product", full ? s.progress : nullptr);
+    out.product = std::make_shared<game::ProductGame>(
+        full ? full_product(*in.game, in.dfa_view, s.deadline)
+             : game::build_product(*in.game, in.dfa_view, explore_options(s)));
+  }
+  PhaseTimer t(out.times, "solve", s.progress);
+  ExplicitOptions xo;
+  xo.algorithm = algorithm;
+  xo.deadline = s.deadline;
+  xo.progress = s.progress;
+  out.solution = solve_explicit(in.game, out.product, s.objective, xo);
+}
+
+void solve_explicit_vi(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  solve_graph_store(in, s, out, ExplicitAlgorithm::value_iteration);
+}
+
+void solve_explicit_dijkstra(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  solve_graph_store(in, s, out, ExplicitAlgorithm::dijkstra);
+}
+
+void solve_explicit_compact(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  {
+    // build_compact_game reports its own phase.
+    PhaseTimer t(out.times, "explore (compact)", nullptr);
+    out.compact =
+        std::make_shared<game::CompactGame>(game::build_compact_game(in.arena, explore_options(s)));
+  }
+  PhaseTimer t(out.times, "solve", s.progress);
+  CompactOptions co;
+  co.full_product = s.domain == ProductDomain::full;
+  co.deadline = s.deadline;
+  co.progress = s.progress;
+  out.solution = solve_compact(out.compact, in.dfa_view, s.objective, co);
+}
+
+void solve_symbolic_row(const SolveInput& in, const SolveSettings& s, SolveOutput& out,
+                        SymbolicAlgorithm algorithm) {
+  PhaseTimer t(out.times, "solve", s.progress);
+  SymbolicOptions so;
+  so.objective = s.objective;
+  so.tr = s.tr;
+  so.algorithm = algorithm;
+  so.domain = s.domain;
+  so.order = s.order == settings::StateOrder::by_variable   ? game::StateOrder::by_variable
+             : s.order == settings::StateOrder::interleaved ? game::StateOrder::interleaved
+                                                           : game::StateOrder::automatic;
+  so.relations = s.relations;
+  so.human_parts = s.human_parts;
+  so.deadline = s.deadline;
+  so.node_limit = s.node_limit;
+  so.progress = s.progress;
+  out.solution = solve_symbolic(in.arena, in.dfa, in.dfa_view.props, so);
+  if (out.solution->initial_value() == kOverflowCost) throw value_overflow_error("symbolic engine");
+}
+
+void solve_symbolic_vi(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  solve_symbolic_row(in, s, out, SymbolicAlgorithm::value_iteration);
+}
+
+void solve_symbolic_cost_layered(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  solve_symbolic_row(in, s, out, SymbolicAlgorithm::cost_layered);
+}
+
+RegretOptions regret_options(const SolveSettings& s, Engine engine, RegretAlgorithm algorithm) {
+  RegretOptions o;
+  o.budget = s.budget;
+  o.engine = engine;
+  o.tr = s.tr;
+  o.algorithm = algorithm;
+  o.count_graphs = s.count_graphs;
+  o.utility_zero_code = s.utility_zero_code;
+  o.deadline = s.deadline;
+  o.node_limit = s.node_limit;
+  o.progress = s.progress;
+  return o;
+}
+
+void solve_regret_vi(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  PhaseTimer t(out.times, "solve", s.progress);
+  const RegretInput ri{in.arena, in.dfa, in.dfa_view, in.game};
+  out.regret = solve_regret_explicit(
+      ri, regret_options(s, Engine::explicit_state, RegretAlgorithm::reference));
+}
+
+void solve_regret_fast_row(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  PhaseTimer t(out.times, "solve", s.progress);
+  const RegretInput ri{in.arena, in.dfa, in.dfa_view, in.game};
+  out.regret =
+      solve_regret_fast(ri, regret_options(s, Engine::explicit_state, RegretAlgorithm::fast));
+}
+
+void solve_regret_symbolic_row(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  PhaseTimer t(out.times, "solve", s.progress);
+  const RegretInput ri{in.arena, in.dfa, in.dfa_view, in.game};
+  out.regret = solve_regret_symbolic(
+      ri, regret_options(s, Engine::symbolic, RegretAlgorithm::reference));
+}
+
+/// Admissible objectives: the reachable product as a turn-based game, solved within the
+/// budget (or ceil(reg_factor x min budget)).
+void solve_admissible_row(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  {
+    PhaseTimer t(out.times, "product", nullptr);
+    out.product = std::make_shared<game::ProductGame>(
+        game::build_product(*in.game, in.dfa_view, explore_options(s)));
+    out.turn_game = std::make_shared<game::TurnGame>(game::product_turn_game(*out.product));
+  }
+  PhaseTimer t(out.times, "solve", s.progress);
+  AdmissibleOptions ao;
+  ao.objective = admissible_objective(s.objective);
+  ao.budget = admissible_budget(*out.turn_game, s.budget);
+  ao.count_unrolled = s.count_graphs;
+  ao.deadline = s.deadline;
+  out.admissible = solve_admissible(*out.turn_game, ao);
+}
+
+using O = Objective;
+using A = Algorithm;
+constexpr auto kVi = "value-iteration rounds until no value changes (on the full product: "
+                     "the reference's count)";
+
+// The order is --list-engines'; within one engine and objective the first row that fits a
+// request is chosen when it names neither algorithm nor store, unless another is_default.
+const std::array<SolverRow, 9> kRows{{
+    {"explicit-compact", Engine::explicit_state, A::vi, ExplicitStore::compact,
+     {O::minmax, O::coop, O::qual}, true, false, ProductDomain::full, true, false, false, kVi,
+     "value iteration; human responses generated per post-robot state, no product stored",
+     solve_explicit_compact},
+    {"explicit-vi", Engine::explicit_state, A::vi, ExplicitStore::graph,
+     {O::minmax, O::coop, O::qual}, false, false, ProductDomain::full, true, true, false, kVi,
+     "value iteration on the materialized game and product (the oracle)", solve_explicit_vi},
+    {"explicit-dijkstra", Engine::explicit_state, A::dijkstra, ExplicitStore::graph,
+     {O::minmax, O::coop}, false, true, ProductDomain::reachable, true, true, false, nullptr,
+     "Dijkstra from the accepting states on the materialized product", solve_explicit_dijkstra},
+    {"symbolic-vi", Engine::symbolic, A::vi, std::nullopt, {O::minmax, O::coop, O::qual}, true,
+     false, ProductDomain::full, true, false, false,
+     "value-iteration rounds on decision diagrams (on the full product: the reference's count)",
+     "value iteration on ADDs over the encoded game x DFA", solve_symbolic_vi},
+    {"symbolic-cost-layered", Engine::symbolic, A::cost_layered, std::nullopt,
+     {O::minmax, O::coop, O::qual}, false, false, ProductDomain::reachable, true, false, false,
+     "cost layers expanded (one per distinct value up to the initial state's)",
+     "BDD layers by cost (a symbolic Dijkstra)", solve_symbolic_cost_layered},
+    {"regret-vi", Engine::explicit_state, A::vi, ExplicitStore::graph, {O::regret}, true, false,
+     ProductDomain::reachable, false, true, true,
+     "minmax, coop and regret value-iteration rounds on the game, G^u and G^br (the "
+     "reference's counts)",
+     "the reference pipeline: G^u, G^br and value iteration on each", solve_regret_vi},
+    {"regret-fast", Engine::explicit_state, A::fast, ExplicitStore::graph, {O::regret}, false,
+     true, ProductDomain::reachable, false, true, true, nullptr,
+     "regret-bounded Dijkstra on the product, no G^u / G^br (quasar's own)",
+     solve_regret_fast_row},
+    {"regret-symbolic", Engine::symbolic, A::vi, std::nullopt, {O::regret}, true, false,
+     ProductDomain::reachable, false, true, true,
+     "minmax, coop and regret value-iteration rounds on decision diagrams (the reference's "
+     "counts)",
+     "the reference pipeline on decision diagrams", solve_regret_symbolic_row},
+    {"admissible", Engine::explicit_state, A::vi, ExplicitStore::graph,
+     {O::admissible, O::admissible_winning, O::best_effort}, true, false,
+     ProductDomain::reachable, false, true, true, nullptr,
+     "permissive strategies on the reachable product as a turn-based game with a budget",
+     solve_admissible_row},
+}};
+
+bool fits(const SolverRow& r, Objective o, Engine e) {
+  return r.engine == e && r.objectives.contains(o);
+}
+
+/// "a, b and c".
+std::string and_list(const std::vector<std::string>& items, const char* last = " and ") {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == items.size() ? last : ", ") + items[i];
+  return out;
+}
+
+void add_unique(std::vector<std::string>& v, const std::string& s) {
+  for (const auto& x : v)
+    if (x == s) return;
+  v.push_back(s);
+}
+
+[[noreturn]] void no_algorithm(const SolverRequest& q) {
+  const std::string alg = settings::name(*q.algorithm);
+  std::vector<std::string> engines, objectives, here;
+  for (const auto& r : kRows) {
+    if (r.algorithm == *q.algorithm) {
+      add_unique(engines, settings::name(r.engine));
+      for (const auto& e : settings::Table<Objective>::entries)
+        if (r.objectives.contains(e.value)) add_unique(objectives, e.name);
+    }
+    if (fits(r, q.objective, q.engine)) add_unique(here, settings::name(r.algorithm));
+  }
+  std::string msg = "the " + alg + " algorithm ";
+  bool on_engine = false;
+  for (const auto& r : kRows) on_engine |= r.algorithm == *q.algorithm && r.engine == q.engine;
+  if (!on_engine)
+    msg += "runs on the " + and_list(engines, " or ") + " engine only";
+  else
+    msg += "solves " + and_list(objectives) + " only";
+  msg += " (--objective " + std::string(settings::name(q.objective)) + " on the " +
+         settings::name(q.engine) + " engine: --algorithm " + and_list(here, " or ") + ")";
+  throw Error(ErrorKind::usage, msg);
+}
+
+[[noreturn]] void no_store(const SolverRequest& q) {
+  const std::string store = settings::name(*q.store);
+  std::vector<std::string> objectives, algorithms;
+  for (const auto& r : kRows) {
+    if (r.store != q.store) continue;
+    for (const auto& e : settings::Table<Objective>::entries)
+      if (r.objectives.contains(e.value)) add_unique(objectives, e.name);
+    if (r.objectives.contains(q.objective)) add_unique(algorithms, settings::name(r.algorithm));
+  }
+  if (algorithms.empty())
+    throw Error(ErrorKind::usage,
+                "the " + store + " explicit store solves " + and_list(objectives) + " only");
+  const std::string named = q.algorithm ? settings::name(*q.algorithm) : "this algorithm";
+  throw Error(ErrorKind::usage, "the " + store + " explicit store runs " +
+                                    and_list(algorithms, " or ") + " only (--algorithm " + named +
+                                    " needs another store)");
+}
+
+}  // namespace
+
+std::span<const SolverRow> solver_rows() {
+  return kRows;
+}
+
+SolverChoice choose_solver(const SolverRequest& q) {
+  bool any = false;
+  std::vector<std::string> engines;
+  for (const auto& r : kRows) {
+    any |= fits(r, q.objective, q.engine);
+    if (r.objectives.contains(q.objective)) add_unique(engines, settings::name(r.engine));
+  }
+  if (!any)
+    throw Error(ErrorKind::usage, "--objective " + std::string(settings::name(q.objective)) +
+                                      " runs on the " + and_list(engines, " or ") +
+                                      " engine only");
+  if (q.store && q.engine == Engine::symbolic)
+    throw Error(ErrorKind::usage, "--explicit-store applies to the explicit engine only");
+  const SolverRow* pick = nullptr;
+  bool algorithm_fits = false;
+  for (const auto& r : kRows) {
+    if (!fits(r, q.objective, q.engine)) continue;
+    if (q.algorithm && r.algorithm != *q.algorithm) continue;
+    algorithm_fits = true;
+    if (q.store && r.store != q.store) continue;
+    // Without an algorithm or a store named, the engine's default for the objective.
+    if (!pick || (!q.algorithm && !q.store && r.is_default && !pick->is_default)) pick = &r;
+  }
+  if (!algorithm_fits) no_algorithm(q);
+  if (!pick) no_store(q);
+  SolverChoice c;
+  c.row = pick;
+  c.domain = pick->default_domain;
+  if (q.domain) {
+    if (pick->takes_domain)
+      c.domain = *q.domain;
+    else
+      c.notes.push_back("--product " + std::string(settings::name(*q.domain)) +
+                        " is ignored: the " + pick->name + " solver has its own product");
+  }
+  return c;
+}
+
+SolveOutput solve(const SolverChoice& choice, const SolveInput& input,
+                  const SolveSettings& settings) {
+  if (!choice.row) throw Error(ErrorKind::internal, "synth::solve: no solver chosen");
+  if (choice.row->needs_game && !input.game)
+    throw Error(ErrorKind::internal,
+                std::string("synth::solve: the ") + choice.row->name + " solver needs the game");
+  SolveOutput out;
+  SolveSettings s = settings;
+  s.domain = choice.domain;
+  choice.row->solve(input, s, out);
+  return out;
+}
+
+Algorithm default_algorithm(Objective objective, Engine engine) {
+  const SolverRow* pick = nullptr;
+  for (const auto& r : kRows)
+    if (fits(r, objective, engine) && (!pick || (r.is_default && !pick->is_default))) pick = &r;
+  return pick ? pick->algorithm : Algorithm::vi;
+}
+
+std::optional<Algorithm> settle_algorithm(Objective objective, Engine engine, Algorithm alg) {
+  bool was_fastest = false;
+  for (const auto& r : kRows) {
+    if (fits(r, objective, engine) && r.algorithm == alg) return std::nullopt;
+    was_fastest |= r.algorithm == alg && r.fastest;
+  }
+  if (was_fastest)
+    for (const auto& r : kRows)
+      if (fits(r, objective, engine) && r.fastest) return r.algorithm;
+  return default_algorithm(objective, engine);
+}
+
+bool takes_budget(Objective objective) {
+  for (const auto& r : kRows)
+    if (r.takes_budget && r.objectives.contains(objective)) return true;
+  return false;
+}
+
+std::string budget_objectives_text() {
+  std::vector<std::string> names;
+  for (const auto& e : settings::Table<Objective>::entries)
+    if (takes_budget(e.value)) names.push_back(e.name);
+  return and_list(names, " or ");
+}
+
+BudgetChoice check_budget(Objective objective, const std::optional<std::int64_t>& budget,
+                          const std::string& budget_name, const std::string& reg_factor) {
+  if (budget && !reg_factor.empty())
+    throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
+  if (!takes_budget(objective) && (budget || !reg_factor.empty()))
+    throw Error(ErrorKind::usage,
+                "--budget / --reg-factor need --objective " + budget_objectives_text());
+  BudgetChoice c;
+  c.budget = budget;
+  c.budget_name = budget_name;
+  if (budget && *budget < 0)
+    throw Error(ErrorKind::usage, "--budget " + std::to_string(*budget) + " is negative");
+  if (!reg_factor.empty()) c.factor = parse_reg_factor(reg_factor);
+  return c;
+}
+
+std::int64_t admissible_budget(const game::TurnGame& game, const BudgetChoice& choice) {
+  if (choice.budget) {
+    if (*choice.budget < 0)
+      throw Error(ErrorKind::usage, "--budget " + std::to_string(*choice.budget) + " is negative");
+    return *choice.budget;
+  }
+  const auto min = min_budget(game);
+  if (!min)
+    throw Error(ErrorKind::usage,
+                "the robot cannot always finish (no min budget), so --reg-factor has nothing to "
+                "scale: give --budget B");
+  BudgetChoice factor_only;
+  factor_only.factor = choice.factor;
+  return resolve_budget(*min, factor_only);
+}
+
+AdmissibleObjective admissible_objective(Objective o) {
+  switch (o) {
+    case Objective::admissible:
+      return AdmissibleObjective::admissible;
+    case Objective::admissible_winning:
+      return AdmissibleObjective::admissible_winning;
+    case Objective::best_effort:
+      return AdmissibleObjective::best_effort;
+    default:
+      throw Error(ErrorKind::internal, "admissible_objective: not an admissible objective");
+  }
+}
+
+}  // namespace quasar::synth

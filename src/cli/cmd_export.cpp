@@ -40,6 +40,7 @@ int run_export(const ExportArgs& a, CLI::App* app) {
   ro.need_explicit_game = true;
   const std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
   print_warnings(io::world_warnings(r->arena));
+  print_warnings(r->notes);  // what resolving the settings changed
   const std::string text = io::prism_model(*r);
   ro.deadline.check("export");
   if (a.out.empty() || a.out == "-") {

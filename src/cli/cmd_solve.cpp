@@ -263,6 +263,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   ro.progress = &progress;
   std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
   print_warnings(io::world_warnings(r->arena));
+  print_warnings(r->notes);  // what resolving the settings changed
   if (r->regret) return report_regret(a, sc, *r, policy, ro.deadline, notes);
   if (r->admissible) return report_admissible_run(*r, a.json, a.verify);
   const synth::Solution& sol = *r->solution;

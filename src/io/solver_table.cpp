@@ -75,8 +75,8 @@ std::string algorithm_help() {
   std::vector<std::string> defaults;
   for (const auto& r : synth::solver_rows())
     if (r.is_default && r.algorithm != settings::Algorithm::vi)
-      defaults.push_back(joined(objective_names(r), ", ") + " on the " +
-                         settings::name(r.engine) + " engine: " + settings::name(r.algorithm));
+      defaults.push_back(joined(objective_names(r), ", ") + " on the " + settings::name(r.engine) +
+                         " engine: " + settings::name(r.algorithm));
   out += ". Default vi";
   if (!defaults.empty()) out += " (" + joined(defaults, "; ") + ")";
   return out + "; the table: --list-engines";

@@ -432,7 +432,9 @@ std::string Result::prism_model() const {
 }
 
 std::vector<std::string> Result::warnings() const {
-  return io::world_warnings(state_->run->arena);
+  std::vector<std::string> w = io::world_warnings(state_->run->arena);
+  w.insert(w.end(), state_->run->notes.begin(), state_->run->notes.end());
+  return w;
 }
 
 Dfa dfa(const std::string& formula, const std::string& backend, double timeout_s) {

@@ -138,7 +138,8 @@ class Result {
   /// The `quasar solve --json` object (docs/formats.md, "quasar-result/1"), as JSON text.
   std::string json() const;
   /// The world's warnings (io::world_warnings; the "warnings" list of json()): no action
-  /// is the human's, a human action has a cost, the problem names another domain.
+  /// is the human's, a human action has a cost, the problem names another domain; then
+  /// what resolving the options changed (e.g. an algorithm the objective has no solver for).
   std::vector<std::string> warnings() const;
 
   /// Optimal robot actions at a state given by its true atoms (atom spellings or the

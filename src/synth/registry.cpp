@@ -85,7 +85,7 @@ void solve_symbolic_row(const SolveInput& in, const SolveSettings& s, SolveOutpu
   so.domain = s.domain;
   so.order = s.order == settings::StateOrder::by_variable   ? game::StateOrder::by_variable
              : s.order == settings::StateOrder::interleaved ? game::StateOrder::interleaved
-                                                           : game::StateOrder::automatic;
+                                                            : game::StateOrder::automatic;
   so.relations = s.relations;
   so.human_parts = s.human_parts;
   so.deadline = s.deadline;
@@ -134,8 +134,8 @@ void solve_regret_fast_row(const SolveInput& in, const SolveSettings& s, SolveOu
 void solve_regret_symbolic_row(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
   PhaseTimer t(out.times, "solve", s.progress);
   const RegretInput ri{in.arena, in.dfa, in.dfa_view, in.game};
-  out.regret = solve_regret_symbolic(
-      ri, regret_options(s, Engine::symbolic, RegretAlgorithm::reference));
+  out.regret =
+      solve_regret_symbolic(ri, regret_options(s, Engine::symbolic, RegretAlgorithm::reference));
 }
 
 /// Admissible objectives: the reachable product as a turn-based game, solved within the
@@ -158,47 +158,139 @@ void solve_admissible_row(const SolveInput& in, const SolveSettings& s, SolveOut
 
 using O = Objective;
 using A = Algorithm;
-constexpr auto kVi = "value-iteration rounds until no value changes (on the full product: "
-                     "the reference's count)";
+constexpr auto kVi =
+    "value-iteration rounds until no value changes (on the full product: "
+    "the reference's count)";
 
 // The order is --list-engines'; within one engine and objective the first row that fits a
 // request is chosen when it names neither algorithm nor store, unless another is_default.
 const std::array<SolverRow, 9> kRows{{
-    {"explicit-compact", Engine::explicit_state, A::vi, ExplicitStore::compact,
-     {O::minmax, O::coop, O::qual}, true, false, ProductDomain::full, true, false, false, kVi,
+    {"explicit-compact",
+     Engine::explicit_state,
+     A::vi,
+     ExplicitStore::compact,
+     {O::minmax, O::coop, O::qual},
+     true,
+     false,
+     ProductDomain::full,
+     true,
+     false,
+     false,
+     kVi,
      "value iteration; human responses generated per post-robot state, no product stored",
      solve_explicit_compact},
-    {"explicit-vi", Engine::explicit_state, A::vi, ExplicitStore::graph,
-     {O::minmax, O::coop, O::qual}, false, false, ProductDomain::full, true, true, false, kVi,
-     "value iteration on the materialized game and product (the oracle)", solve_explicit_vi},
-    {"explicit-dijkstra", Engine::explicit_state, A::dijkstra, ExplicitStore::graph,
-     {O::minmax, O::coop}, false, true, ProductDomain::reachable, true, true, false, nullptr,
-     "Dijkstra from the accepting states on the materialized product", solve_explicit_dijkstra},
-    {"symbolic-vi", Engine::symbolic, A::vi, std::nullopt, {O::minmax, O::coop, O::qual}, true,
-     false, ProductDomain::full, true, false, false,
+    {"explicit-vi",
+     Engine::explicit_state,
+     A::vi,
+     ExplicitStore::graph,
+     {O::minmax, O::coop, O::qual},
+     false,
+     false,
+     ProductDomain::full,
+     true,
+     true,
+     false,
+     kVi,
+     "value iteration on the materialized game and product (the oracle)",
+     solve_explicit_vi},
+    {"explicit-dijkstra",
+     Engine::explicit_state,
+     A::dijkstra,
+     ExplicitStore::graph,
+     {O::minmax, O::coop},
+     false,
+     true,
+     ProductDomain::reachable,
+     true,
+     true,
+     false,
+     nullptr,
+     "Dijkstra from the accepting states on the materialized product",
+     solve_explicit_dijkstra},
+    {"symbolic-vi",
+     Engine::symbolic,
+     A::vi,
+     std::nullopt,
+     {O::minmax, O::coop, O::qual},
+     true,
+     false,
+     ProductDomain::full,
+     true,
+     false,
+     false,
      "value-iteration rounds on decision diagrams (on the full product: the reference's count)",
-     "value iteration on ADDs over the encoded game x DFA", solve_symbolic_vi},
-    {"symbolic-cost-layered", Engine::symbolic, A::cost_layered, std::nullopt,
-     {O::minmax, O::coop, O::qual}, false, false, ProductDomain::reachable, true, false, false,
+     "value iteration on ADDs over the encoded game x DFA",
+     solve_symbolic_vi},
+    {"symbolic-cost-layered",
+     Engine::symbolic,
+     A::cost_layered,
+     std::nullopt,
+     {O::minmax, O::coop, O::qual},
+     false,
+     false,
+     ProductDomain::reachable,
+     true,
+     false,
+     false,
      "cost layers expanded (one per distinct value up to the initial state's)",
-     "BDD layers by cost (a symbolic Dijkstra)", solve_symbolic_cost_layered},
-    {"regret-vi", Engine::explicit_state, A::vi, ExplicitStore::graph, {O::regret}, true, false,
-     ProductDomain::reachable, false, true, true,
+     "BDD layers by cost (a symbolic Dijkstra)",
+     solve_symbolic_cost_layered},
+    {"regret-vi",
+     Engine::explicit_state,
+     A::vi,
+     ExplicitStore::graph,
+     {O::regret},
+     true,
+     false,
+     ProductDomain::reachable,
+     false,
+     true,
+     true,
      "minmax, coop and regret value-iteration rounds on the game, G^u and G^br (the "
      "reference's counts)",
-     "the reference pipeline: G^u, G^br and value iteration on each", solve_regret_vi},
-    {"regret-fast", Engine::explicit_state, A::fast, ExplicitStore::graph, {O::regret}, false,
-     true, ProductDomain::reachable, false, true, true, nullptr,
+     "the reference pipeline: G^u, G^br and value iteration on each",
+     solve_regret_vi},
+    {"regret-fast",
+     Engine::explicit_state,
+     A::fast,
+     ExplicitStore::graph,
+     {O::regret},
+     false,
+     true,
+     ProductDomain::reachable,
+     false,
+     true,
+     true,
+     nullptr,
      "regret-bounded Dijkstra on the product, no G^u / G^br (quasar's own)",
      solve_regret_fast_row},
-    {"regret-symbolic", Engine::symbolic, A::vi, std::nullopt, {O::regret}, true, false,
-     ProductDomain::reachable, false, true, true,
+    {"regret-symbolic",
+     Engine::symbolic,
+     A::vi,
+     std::nullopt,
+     {O::regret},
+     true,
+     false,
+     ProductDomain::reachable,
+     false,
+     true,
+     true,
      "minmax, coop and regret value-iteration rounds on decision diagrams (the reference's "
      "counts)",
-     "the reference pipeline on decision diagrams", solve_regret_symbolic_row},
-    {"admissible", Engine::explicit_state, A::vi, ExplicitStore::graph,
-     {O::admissible, O::admissible_winning, O::best_effort}, true, false,
-     ProductDomain::reachable, false, true, true, nullptr,
+     "the reference pipeline on decision diagrams",
+     solve_regret_symbolic_row},
+    {"admissible",
+     Engine::explicit_state,
+     A::vi,
+     ExplicitStore::graph,
+     {O::admissible, O::admissible_winning, O::best_effort},
+     true,
+     false,
+     ProductDomain::reachable,
+     false,
+     true,
+     true,
+     nullptr,
      "permissive strategies on the reachable product as a turn-based game with a budget",
      solve_admissible_row},
 }};
@@ -277,8 +369,7 @@ SolverChoice choose_solver(const SolverRequest& q) {
   }
   if (!any)
     throw Error(ErrorKind::usage, "--objective " + std::string(settings::name(q.objective)) +
-                                      " runs on the " + and_list(engines, " or ") +
-                                      " engine only");
+                                      " runs on the " + and_list(engines, " or ") + " engine only");
   if (q.store && q.engine == Engine::symbolic)
     throw Error(ErrorKind::usage, "--explicit-store applies to the explicit engine only");
   const SolverRow* pick = nullptr;

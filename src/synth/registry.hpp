@@ -40,9 +40,7 @@ class ObjectiveSet {
   constexpr ObjectiveSet(std::initializer_list<Objective> objectives) {
     for (Objective o : objectives) bits_ |= std::uint32_t{1} << static_cast<unsigned>(o);
   }
-  constexpr bool contains(Objective o) const {
-    return (bits_ >> static_cast<unsigned>(o)) & 1U;
-  }
+  constexpr bool contains(Objective o) const { return (bits_ >> static_cast<unsigned>(o)) & 1U; }
 
  private:
   std::uint32_t bits_ = 0;
@@ -78,7 +76,7 @@ struct SolveInput {
 struct SolveSettings {
   Objective objective = Objective::minmax;
   ProductDomain domain = ProductDomain::reachable;
-  TrMode tr = TrMode::partitioned;  ///< symbolic rows
+  TrMode tr = TrMode::partitioned;                               ///< symbolic rows
   settings::StateOrder order = settings::StateOrder::automatic;  ///< symbolic rows
   /// Symbolic rows' relation form and human-part split (performance knobs; benchmarks).
   game::RelationForm relations = game::RelationForm::framed;
@@ -118,11 +116,11 @@ struct SolverRow {
   /// apply to the objective the user switched to becomes the new objective's fastest one.
   bool fastest = false;
   ProductDomain default_domain = ProductDomain::reachable;
-  bool takes_domain = false;   ///< --product applies
-  bool needs_game = false;     ///< needs the explicit game (SolveInput::game)
-  bool takes_budget = false;   ///< --budget / --reg-factor apply
-  const char* iterations;      ///< what the iteration count means; nullptr: it has none
-  const char* summary;         ///< one line for --list-engines
+  bool takes_domain = false;  ///< --product applies
+  bool needs_game = false;    ///< needs the explicit game (SolveInput::game)
+  bool takes_budget = false;  ///< --budget / --reg-factor apply
+  const char* iterations;     ///< what the iteration count means; nullptr: it has none
+  const char* summary;        ///< one line for --list-engines
   SolveFunction solve;
 };
 

@@ -514,6 +514,13 @@ TEST(SolveRegret, MinMaxOneFlagAwayOnTheDemo) {
       run({"solve", src("examples/aria-lab/scenario.json"), "--objective", "minmax", "--json"}));
   EXPECT_EQ(j["objective"], "minmax");
   EXPECT_EQ(j["value"], 28);
+  // The scenario's fast (regret's fastest) becomes min-max's fastest, and the run says so.
+  EXPECT_EQ(j["algorithm"], "dijkstra");
+  EXPECT_TRUE(j["iterations"].is_null());
+  ASSERT_FALSE(j["warnings"].empty());
+  EXPECT_EQ(j["warnings"].back(),
+            "the scenario's algorithm fast has no solver for --objective minmax on the explicit "
+            "engine: using dijkstra (see quasar solve --list-engines)");
 }
 
 // §8.3 instances: regret 0 and the reference's G^u / G^br counts (release build only: the

@@ -62,10 +62,10 @@ TEST(Registry, DefaultsAreTodays) {
                "explicit-compact");
   EXPECT_STREQ(choose_solver(request(O::minmax, Engine::explicit_state, A::vi)).row->name,
                "explicit-compact");
-  EXPECT_STREQ(choose_solver(request(O::coop, Engine::explicit_state, std::nullopt,
-                                     ExplicitStore::graph))
-                   .row->name,
-               "explicit-vi");
+  EXPECT_STREQ(
+      choose_solver(request(O::coop, Engine::explicit_state, std::nullopt, ExplicitStore::graph))
+          .row->name,
+      "explicit-vi");
   EXPECT_STREQ(choose_solver(request(O::minmax, Engine::explicit_state, A::dijkstra)).row->name,
                "explicit-dijkstra");
   EXPECT_STREQ(choose_solver(request(O::qual, Engine::symbolic)).row->name, "symbolic-vi");
@@ -112,11 +112,11 @@ TEST(Registry, MismatchesNameWhatWouldFit) {
             "--objective admissible runs on the explicit engine only");
   EXPECT_EQ(usage_message(request(O::minmax, Engine::symbolic, A::vi, ExplicitStore::graph)),
             "--explicit-store applies to the explicit engine only");
-  EXPECT_EQ(usage_message(request(O::regret, Engine::explicit_state, std::nullopt,
-                                  ExplicitStore::compact)),
+  EXPECT_EQ(usage_message(
+                request(O::regret, Engine::explicit_state, std::nullopt, ExplicitStore::compact)),
             "the compact explicit store solves minmax, coop and qual only");
-  EXPECT_EQ(usage_message(request(O::minmax, Engine::explicit_state, A::dijkstra,
-                                  ExplicitStore::compact)),
+  EXPECT_EQ(usage_message(
+                request(O::minmax, Engine::explicit_state, A::dijkstra, ExplicitStore::compact)),
             "the compact explicit store runs vi only (--algorithm dijkstra needs another store)");
 }
 

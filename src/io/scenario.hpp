@@ -20,7 +20,8 @@
 //                                             (default F = 1.25; not both)
 //   "engine": "explicit" | "symbolic", "tr": "monolithic" | "partitioned"
 //   "algorithm": explicit "vi" | "dijkstra"; symbolic "vi" | "cost-layered";
-//                regret: "vi" (the reference pipeline) | "fast" (explicit only)
+//                regret: "vi" (the reference pipeline) | "fast" (explicit only; the
+//                explicit default: synth/registry.hpp)
 //   "ltlf_backend": "native" | "mona"
 //   "empty_trace": "reject" | "accept"         does the task's DFA accept the empty trace
 //                                             (accept: iff the formula holds on it, as

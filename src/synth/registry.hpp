@@ -37,6 +37,7 @@ using ProductDomain = settings::ProductDomain;
 /// A set of objectives (one bit per settings::Objective value).
 class ObjectiveSet {
  public:
+  constexpr ObjectiveSet() = default;
   constexpr ObjectiveSet(std::initializer_list<Objective> objectives) {
     for (Objective o : objectives) bits_ |= std::uint32_t{1} << static_cast<unsigned>(o);
   }
@@ -105,23 +106,24 @@ using SolveFunction = void (*)(const SolveInput&, const SolveSettings&, SolveOut
 
 /// One solver.
 struct SolverRow {
-  const char* name;  ///< stable identifier ("explicit-compact"; --list-engines, benchmarks)
-  Engine engine;
-  Algorithm algorithm;
-  std::optional<ExplicitStore> store;  ///< explicit rows only
-  ObjectiveSet objectives;
+  /// Stable identifier ("explicit-compact"): what --list-engines and the benchmarks call it.
+  const char* name = nullptr;
+  Engine engine = Engine::explicit_state;
+  Algorithm algorithm = Algorithm::vi;
+  std::optional<ExplicitStore> store = std::nullopt;  ///< explicit rows only
+  ObjectiveSet objectives{};
   /// The row chosen for its engine and objectives when no algorithm (and no store) is named.
   bool is_default = false;
   /// The fastest explicit solver of its objectives: a scenario's algorithm that does not
   /// apply to the objective the user switched to becomes the new objective's fastest one.
   bool fastest = false;
   ProductDomain default_domain = ProductDomain::reachable;
-  bool takes_domain = false;  ///< --product applies
-  bool needs_game = false;    ///< needs the explicit game (SolveInput::game)
-  bool takes_budget = false;  ///< --budget / --reg-factor apply
-  const char* iterations;     ///< what the iteration count means; nullptr: it has none
-  const char* summary;        ///< one line for --list-engines
-  SolveFunction solve;
+  bool takes_domain = false;         ///< --product applies
+  bool needs_game = false;           ///< needs the explicit game (SolveInput::game)
+  bool takes_budget = false;         ///< --budget / --reg-factor apply
+  const char* iterations = nullptr;  ///< what the iteration count means; nullptr: none
+  const char* summary = nullptr;     ///< one line for --list-engines
+  SolveFunction solve = nullptr;
 };
 
 /// Every solver, in the order --list-engines prints them.

@@ -72,6 +72,10 @@ TEST(Registry, DefaultsAreTodays) {
   EXPECT_STREQ(choose_solver(request(O::regret, Engine::symbolic)).row->name, "regret-symbolic");
   EXPECT_STREQ(choose_solver(request(O::regret, Engine::explicit_state, A::vi)).row->name,
                "regret-vi");
+  // Regret on the explicit engine defaults to the fast algorithm (the oracle is named: vi).
+  EXPECT_STREQ(choose_solver(request(O::regret, Engine::explicit_state)).row->name, "regret-fast");
+  EXPECT_EQ(default_algorithm(O::regret, Engine::explicit_state), A::fast);
+  EXPECT_EQ(default_algorithm(O::regret, Engine::symbolic), A::vi);
   EXPECT_STREQ(choose_solver(request(O::best_effort, Engine::explicit_state)).row->name,
                "admissible");
   // Value iteration iterates over the full product by default, the others the reachable.

@@ -191,23 +191,12 @@ void check_regret_flags(const SolveArgs& a, const CLI::App& app, const io::Scena
     throw Error(ErrorKind::usage, "--reg-factor: empty value (give a decimal >= 1, e.g. 1.25)");
 }
 
-int run_solve(const SolveArgs& a, CLI::App* app) {
+/// The scenario of a world run: file + flags, the budget flags, and the checks of the
+/// options that cannot apply (errors, or warnings added to `notes`).
+io::Scenario solve_scenario(const SolveArgs& a, CLI::App* app,
+                            std::optional<play::HumanPolicy>& policy,
+                            std::vector<std::string>& notes) {
   auto given = [&](const char* name) { return app->count(name) > 0; };
-  if (a.list_engines) {
-    if (a.json)
-      std::cout << io::solver_table_json().dump(1) << std::endl;
-    else
-      std::cout << io::solver_table_text();
-    return 0;
-  }
-  if (!a.world.scenario_file.empty() && io::is_game_file(a.world.scenario_file)) {
-    if (given("--budget") && given("--reg-factor"))
-      throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
-    GameSolveArgs g{a.solver.objective,          std::nullopt, a.reg_factor, a.json, a.verify,
-                    apply_limits(a.limits, *app)};
-    if (given("--budget")) g.budget = a.budget;
-    return solve_game_file(a.world.scenario_file, g, *app);
-  }
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   apply_solver_options(a.solver, *app, sc);
   if (given("--budget") && given("--reg-factor"))
@@ -221,7 +210,6 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     sc.reg_factor = a.reg_factor;
     sc.budget.reset();
   }
-  std::optional<play::HumanPolicy> policy;
   if (!a.rollout.empty()) policy = play::parse_policy(a.rollout);
   // Options that cannot apply are errors when the user expects them to change the result,
   // warnings when they only shape output that this run does not print.
@@ -230,7 +218,6 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
                 "--node-limit bounds decision diagrams: it applies to --engine symbolic only");
   if (given("--all-optimal") && !a.verify)
     throw Error(ErrorKind::usage, "--all-optimal is a --verify setting (add --verify)");
-  std::vector<std::string> notes;  // option warnings: printed now, listed under --json
   if (given("--seed") && !(policy && *policy == play::HumanPolicy::random))
     notes.push_back("--seed is ignored (it seeds --rollout random)");
   if (given("--max-steps") && !policy) notes.push_back("--max-steps is ignored without --rollout");
@@ -249,30 +236,60 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   if (a.explain && sc.objective != synth::Objective::minmax)
     throw Error(ErrorKind::usage, "--explain explains min-max values (--objective minmax)");
 
-  io::RunOptions ro;
-  ro.deadline = apply_limits(a.limits, *app);
-  ro.node_limit = a.limits.node_limit;
-  ro.verify = a.verify;
-  ro.all_optimal = a.all_optimal;
-  ro.need_explicit_game =
-      policy.has_value() || !a.out.strategy_out.empty() || a.explain || !a.html.empty();
-  ro.count_graphs = a.count_graphs;
-  ro.utility_zero_code = a.utility_zero_code;
-  ro.allow_admissible = true;
-  StderrProgress progress;
-  ro.progress = &progress;
-  std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
-  print_warnings(io::world_warnings(r->arena));
-  print_warnings(r->notes);  // what resolving the settings changed
-  if (r->regret) return report_regret(a, sc, *r, policy, ro.deadline, notes);
-  if (r->admissible) return report_admissible_run(*r, a.json, a.verify);
+  return sc;
+}
+
+/// The --json object of a min-max / coop / qual run.
+nlohmann::json minmax_json(const SolveArgs& a, const io::RunResult& run,
+                           const std::vector<std::string>& notes,
+                           const std::optional<play::HumanPolicy>& policy,
+                           const std::optional<play::Rollout>& roll,
+                           const std::optional<LostGame>& lost,
+                           const std::optional<play::WorstCase>& worst,
+                           const WrittenOutputs& written) {
+  const io::RunResult* r = &run;
+  nlohmann::json j = io::result_json(*r);
+  for (const auto& n : notes) j["warnings"].push_back(n);
+  if (roll) j["rollout"] = io::rollout_json(r->arena, *r->game, *roll, *policy, a.seed);
+  if (lost) {
+    j["counter_play"] = counter_play_json(*r, lost->play);
+    j["explanation"] = io::explanation_json(*r, lost->explanation);
+  }
+  if (worst) {
+    nlohmann::json iv = nlohmann::json::array();
+    for (const auto& x : worst->interventions)
+      iv.push_back(
+          {{"step", x.step + 1},
+           {"human", play::format_op(r->arena, x.human_op)},
+           {"value_after", x.value_after},
+           {"value_if_pass", x.value_if_pass == dd::kInf ? nlohmann::json(nullptr)
+                                                         : nlohmann::json(x.value_if_pass)}});
+    j["explain"] = {
+        {"worst_case_cost", worst->play.steps.empty() ? 0 : worst->play.steps.back().cost_so_far},
+        {"steps", worst->play.steps.size()},
+        {"interventions", iv}};
+  }
+  nlohmann::json consts = nlohmann::json::object();
+  for (const auto& [name, v] : r->constant_props) consts[name] = v;
+  if (!r->constant_props.empty()) j["constant_atoms"] = consts;
+  j["strategy_files"] = written.written;
+  j["errors"] = written.failed;
+  j["memory_mb"] = peak_memory_mb();
+  return j;
+}
+
+/// Output of a min-max / coop / qual run (the pipeline has run).
+int report_minmax(const SolveArgs& a, const io::Scenario& sc, io::RunResult& run,
+                  const std::optional<play::HumanPolicy>& policy, const Deadline& deadline,
+                  const std::vector<std::string>& notes) {
+  io::RunResult* r = &run;
   const synth::Solution& sol = *r->solution;
   const bool win = r->winning();
   const auto stats = sol.stats();
 
   // A lost game is explained by the human's counter-strategy and a witness play.
   std::optional<LostGame> lost;
-  if (!win) lost = explain_lost(*r, ro.deadline, a.explain);
+  if (!win) lost = explain_lost(*r, deadline, a.explain);
   std::string rollout_text;
   std::optional<play::Rollout> roll;
   if (policy && win) {
@@ -280,9 +297,9 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     rollout_text = play::format_rollout(r->arena, *r->game, *roll);
   }
   const std::string html_text = replay_html(a, *r, policy, lost ? &*lost : nullptr);
-  ro.deadline.check("output");
+  deadline.check("output");
   // Strategy files (each written atomically; one that cannot be produced spares the rest).
-  const WrittenOutputs written = write_strategies(a.out, *r, lost ? &*lost : nullptr, ro.deadline);
+  const WrittenOutputs written = write_strategies(a.out, *r, lost ? &*lost : nullptr, deadline);
   if (!html_text.empty()) io::write_file_atomic(a.html, html_text);
   const bool unfinished = roll && !roll->reached;
   std::optional<play::WorstCase> worst;
@@ -295,34 +312,9 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   const std::uint64_t prod_edges = sizes.product_edges.value_or(0);
 
   if (a.json) {
-    nlohmann::json j = io::result_json(*r);
-    for (const auto& n : notes) j["warnings"].push_back(n);
-    if (roll) j["rollout"] = io::rollout_json(r->arena, *r->game, *roll, *policy, a.seed);
-    if (lost) {
-      j["counter_play"] = counter_play_json(*r, lost->play);
-      j["explanation"] = io::explanation_json(*r, lost->explanation);
-    }
-    if (worst) {
-      nlohmann::json iv = nlohmann::json::array();
-      for (const auto& x : worst->interventions)
-        iv.push_back(
-            {{"step", x.step + 1},
-             {"human", play::format_op(r->arena, x.human_op)},
-             {"value_after", x.value_after},
-             {"value_if_pass", x.value_if_pass == dd::kInf ? nlohmann::json(nullptr)
-                                                           : nlohmann::json(x.value_if_pass)}});
-      j["explain"] = {
-          {"worst_case_cost", worst->play.steps.empty() ? 0 : worst->play.steps.back().cost_so_far},
-          {"steps", worst->play.steps.size()},
-          {"interventions", iv}};
-    }
-    nlohmann::json consts = nlohmann::json::object();
-    for (const auto& [name, v] : r->constant_props) consts[name] = v;
-    if (!r->constant_props.empty()) j["constant_atoms"] = consts;
-    j["strategy_files"] = written.written;
-    j["errors"] = written.failed;
-    j["memory_mb"] = peak_memory_mb();
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
+    std::cout << minmax_json(a, *r, notes, policy, roll, lost, worst, written)
+                     .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
+              << std::endl;
   } else {
     std::ostringstream os;
     if (!sc.name.empty()) os << "scenario:    " << sc.name << "\n";
@@ -402,6 +394,47 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   if (!written.failed.empty()) return 1;
   if (unfinished) return 3;
   return win ? 0 : 2;
+}
+
+int run_solve(const SolveArgs& a, CLI::App* app) {
+  auto given = [&](const char* name) { return app->count(name) > 0; };
+  if (a.list_engines) {
+    if (a.json)
+      std::cout << io::solver_table_json().dump(1) << std::endl;
+    else
+      std::cout << io::solver_table_text();
+    return 0;
+  }
+  if (!a.world.scenario_file.empty() && io::is_game_file(a.world.scenario_file)) {
+    if (given("--budget") && given("--reg-factor"))
+      throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
+    GameSolveArgs g{a.solver.objective,          std::nullopt, a.reg_factor, a.json, a.verify,
+                    apply_limits(a.limits, *app)};
+    if (given("--budget")) g.budget = a.budget;
+    return solve_game_file(a.world.scenario_file, g, *app);
+  }
+  std::optional<play::HumanPolicy> policy;
+  std::vector<std::string> notes;  // option warnings: printed now, listed under --json
+  const io::Scenario sc = solve_scenario(a, app, policy, notes);
+
+  io::RunOptions ro;
+  ro.deadline = apply_limits(a.limits, *app);
+  ro.node_limit = a.limits.node_limit;
+  ro.verify = a.verify;
+  ro.all_optimal = a.all_optimal;
+  ro.need_explicit_game =
+      policy.has_value() || !a.out.strategy_out.empty() || a.explain || !a.html.empty();
+  ro.count_graphs = a.count_graphs;
+  ro.utility_zero_code = a.utility_zero_code;
+  ro.allow_admissible = true;
+  StderrProgress progress;
+  ro.progress = &progress;
+  std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
+  print_warnings(io::world_warnings(r->arena));
+  print_warnings(r->notes);  // what resolving the settings changed
+  if (r->regret) return report_regret(a, sc, *r, policy, ro.deadline, notes);
+  if (r->admissible) return report_admissible_run(*r, a.json, a.verify);
+  return report_minmax(a, sc, *r, policy, ro.deadline, notes);
 }
 
 }  // namespace

@@ -290,6 +290,83 @@ std::string default_domain(const std::string& turns) {
          (turns == "alternating" ? "/franka-hri-alternating.pddl" : "/franka-hri.pddl");
 }
 
+namespace {
+
+/// The solver keys: objective, engine, tr, algorithm, ltlf_backend, empty_trace, product,
+/// explicit_store, budget, reg_factor.
+void read_solver_keys(const json& j, Scenario& sc, const std::string& source_name) {
+  as_usage_input(source_name, [&] {
+    if (j.contains("objective"))
+      sc.objective = parse_objective(get_string(j, "objective", source_name));
+    if (j.contains("engine")) sc.engine = parse_engine(get_string(j, "engine", source_name));
+    if (j.contains("tr")) sc.tr = parse_tr(get_string(j, "tr", source_name));
+    if (j.contains("algorithm"))
+      sc.algorithm = parse_algorithm(get_string(j, "algorithm", source_name));
+    return 0;
+  });
+  if (j.contains("ltlf_backend")) sc.ltlf_backend = get_string(j, "ltlf_backend", source_name);
+  if (j.contains("empty_trace")) {
+    sc.empty_trace = get_string(j, "empty_trace", source_name);
+    if (sc.empty_trace != "accept" && sc.empty_trace != "reject")
+      bad(source_name, "\"empty_trace\" must be \"accept\" or \"reject\"");
+  }
+  if (j.contains("product")) {
+    const std::string p = get_string(j, "product", source_name);
+    sc.product =
+        as_usage_input(source_name, [&] { return settings::parse<settings::ProductDomain>(p); });
+  }
+  if (j.contains("explicit_store")) {
+    const std::string st = get_string(j, "explicit_store", source_name);
+    sc.explicit_store =
+        as_usage_input(source_name, [&] { return settings::parse<settings::ExplicitStore>(st); });
+  }
+  if (j.contains("budget") && j.contains("reg_factor"))
+    bad(source_name, "give \"budget\" or \"reg_factor\", not both");
+  if (j.contains("budget")) {
+    sc.budget = get_int(j["budget"], "budget", 0, kMaxBudget, source_name);
+    sc.budget_name = "\"budget\" (" + source_name + ")";
+  }
+  if (j.contains("reg_factor")) {
+    const json& f = j["reg_factor"];
+    // A JSON number prints as its shortest decimal ("1.25"), parsed exactly.
+    sc.reg_factor = f.is_string() ? f.get<std::string>() : f.dump();
+    as_usage_input(source_name,
+                   [&] { return synth::parse_reg_factor(sc.reg_factor, "\"reg_factor\""); });
+  }
+}
+
+/// "expect" (the reference numbers) and "labels".
+void read_expect_and_labels(const json& j, Scenario& sc, const std::string& source_name,
+                            const KeyPositions& where) {
+  if (j.contains("expect")) {
+    const json& e = j["expect"];
+    if (!e.is_object()) bad(source_name, "\"expect\" must be an object");
+    check_keys(e, {"min_budget", "budget", "value", "iterations"}, "expect.", source_name, where);
+    if (e.contains("min_budget"))
+      sc.expect_min_budget =
+          get_int(e["min_budget"], "expect.min_budget", 0, INT64_MAX - 2, source_name);
+    if (e.contains("budget"))
+      sc.expect_budget = get_int(e["budget"], "expect.budget", 0, INT64_MAX - 2, source_name);
+    if (e.contains("value"))
+      sc.expect_value = e["value"].is_null()
+                            ? -1
+                            : get_int(e["value"], "expect.value", 0, INT64_MAX - 2, source_name);
+    if (e.contains("iterations"))
+      sc.expect_iterations =
+          std::uint32_t(get_int(e["iterations"], "expect.iterations", 0, UINT32_MAX, source_name));
+  }
+  if (j.contains("labels")) {
+    if (!j["labels"].is_object()) bad(source_name, "\"labels\" must be an object");
+    for (auto it = j["labels"].begin(); it != j["labels"].end(); ++it) {
+      if (!it.value().is_string())
+        bad(source_name, "label of \"" + it.key() + "\" must be a string");
+      sc.labels[it.key()] = it.value().get<std::string>();
+    }
+  }
+}
+
+}  // namespace
+
 Scenario parse_scenario(const std::string& text, const std::string& base_dir,
                         const std::string& source_name) {
   const KeyPositions where = scan_json(text, source_name);
@@ -365,69 +442,8 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
         sc.set[it.key()] = get_exact_number(it.value(), "set." + it.key(), source_name);
     }
     if (j.contains("unit_costs")) sc.unit_costs = get_bool(j, "unit_costs", source_name);
-    as_usage_input(source_name, [&] {
-      if (j.contains("objective"))
-        sc.objective = parse_objective(get_string(j, "objective", source_name));
-      if (j.contains("engine")) sc.engine = parse_engine(get_string(j, "engine", source_name));
-      if (j.contains("tr")) sc.tr = parse_tr(get_string(j, "tr", source_name));
-      if (j.contains("algorithm"))
-        sc.algorithm = parse_algorithm(get_string(j, "algorithm", source_name));
-      return 0;
-    });
-    if (j.contains("ltlf_backend")) sc.ltlf_backend = get_string(j, "ltlf_backend", source_name);
-    if (j.contains("empty_trace")) {
-      sc.empty_trace = get_string(j, "empty_trace", source_name);
-      if (sc.empty_trace != "accept" && sc.empty_trace != "reject")
-        bad(source_name, "\"empty_trace\" must be \"accept\" or \"reject\"");
-    }
-    if (j.contains("product")) {
-      const std::string p = get_string(j, "product", source_name);
-      sc.product =
-          as_usage_input(source_name, [&] { return settings::parse<settings::ProductDomain>(p); });
-    }
-    if (j.contains("explicit_store")) {
-      const std::string st = get_string(j, "explicit_store", source_name);
-      sc.explicit_store =
-          as_usage_input(source_name, [&] { return settings::parse<settings::ExplicitStore>(st); });
-    }
-    if (j.contains("budget") && j.contains("reg_factor"))
-      bad(source_name, "give \"budget\" or \"reg_factor\", not both");
-    if (j.contains("budget")) {
-      sc.budget = get_int(j["budget"], "budget", 0, kMaxBudget, source_name);
-      sc.budget_name = "\"budget\" (" + source_name + ")";
-    }
-    if (j.contains("reg_factor")) {
-      const json& f = j["reg_factor"];
-      // A JSON number prints as its shortest decimal ("1.25"), parsed exactly.
-      sc.reg_factor = f.is_string() ? f.get<std::string>() : f.dump();
-      as_usage_input(source_name,
-                     [&] { return synth::parse_reg_factor(sc.reg_factor, "\"reg_factor\""); });
-    }
-    if (j.contains("expect")) {
-      const json& e = j["expect"];
-      if (!e.is_object()) bad(source_name, "\"expect\" must be an object");
-      check_keys(e, {"min_budget", "budget", "value", "iterations"}, "expect.", source_name, where);
-      if (e.contains("min_budget"))
-        sc.expect_min_budget =
-            get_int(e["min_budget"], "expect.min_budget", 0, INT64_MAX - 2, source_name);
-      if (e.contains("budget"))
-        sc.expect_budget = get_int(e["budget"], "expect.budget", 0, INT64_MAX - 2, source_name);
-      if (e.contains("value"))
-        sc.expect_value = e["value"].is_null()
-                              ? -1
-                              : get_int(e["value"], "expect.value", 0, INT64_MAX - 2, source_name);
-      if (e.contains("iterations"))
-        sc.expect_iterations = std::uint32_t(
-            get_int(e["iterations"], "expect.iterations", 0, UINT32_MAX, source_name));
-    }
-    if (j.contains("labels")) {
-      if (!j["labels"].is_object()) bad(source_name, "\"labels\" must be an object");
-      for (auto it = j["labels"].begin(); it != j["labels"].end(); ++it) {
-        if (!it.value().is_string())
-          bad(source_name, "label of \"" + it.key() + "\" must be a string");
-        sc.labels[it.key()] = it.value().get<std::string>();
-      }
-    }
+    read_solver_keys(j, sc, source_name);
+    read_expect_and_labels(j, sc, source_name, where);
   } catch (const json::exception& e) {
     // Every key is type-checked above; this only guards against a missed case.
     bad(source_name, std::string("bad value: ") + e.what());

@@ -22,6 +22,7 @@
 #include "game/explicit_game.hpp"
 #include "game/load.hpp"
 #include "io/pipeline.hpp"
+#include "io/task_dfa.hpp"
 #include "ltlf/dfa.hpp"
 #include "ltlf/translate.hpp"
 #include "pddl/pddl.hpp"
@@ -75,11 +76,12 @@ int run_game(const GameArgs& a, CLI::App* app) {
   std::optional<game::ProductGame> prod;
   std::uint32_t dfa_states = 0;
   if (!sc.task.empty()) {
+    // The same task automaton as `solve`: syntax errors named <task>, a constant atom
+    // noted and fixed rather than an error.
     dd::Manager mgr;
-    ltlf::TranslateOptions to;
-    to.deadline = eo.deadline;
-    to.backend = ltlf::parse_backend(sc.ltlf_backend);
-    ltlf::Dfa dfa = ltlf::translate(sc.task, mgr, to);
+    std::vector<std::pair<std::string, bool>> constants;
+    const ltlf::Dfa dfa = io::task_dfa(sc, arena, mgr, eo.deadline, constants);
+    for (const auto& [atom, v] : constants) print_warnings({io::constant_atom_note(atom, v)});
     dfa_states = dfa.num_states();
     game::DfaView view = game::dfa_view(dfa, arena.task, io::scenario_aliases(sc, arena.task));
     phase("dfa");

@@ -10,6 +10,7 @@
 #include "common/error.hpp"
 #include "game/load.hpp"
 #include "io/game_file.hpp"
+#include "io/task_dfa.hpp"
 #include "ltlf/parser.hpp"
 #include "ltlf/translate.hpp"
 #include "synth/registry.hpp"
@@ -123,42 +124,57 @@ CheckedRequest check_request(const Scenario& sc, const RunOptions& opt) {
   return c;
 }
 
-/// The task's DFA, with the atoms that are constants in this world fixed (the "dfa" phase).
-void translate_task(RunResult& r, const RunOptions& opt) {
-  const Scenario& sc = r.scenario;
-  dd::Options mo;
-  mo.node_limit = opt.node_limit;
-  r.manager = std::make_unique<dd::Manager>(mo);
+}  // namespace
+
+std::string constant_atom_note(const std::string& atom, bool value) {
+  return "the atom '" + atom + "' can never " +
+         (value ? "be false (a static fact of the problem)" : "hold (no reachable state has it)") +
+         "; it is read as " + (value ? "true" : "false");
+}
+
+ltlf::Dfa task_dfa(const Scenario& sc, const game::Arena& arena, dd::Manager& manager,
+                   const Deadline& deadline, std::vector<std::pair<std::string, bool>>& constants) {
   ltlf::TranslateOptions lo;
   lo.backend = ltlf::parse_backend(sc.ltlf_backend);
   lo.empty_trace = ltlf::parse_empty_trace(sc.empty_trace);
-  lo.deadline = opt.deadline;
+  lo.deadline = deadline;
   // Syntax errors name the task (positions are within the formula text).
   ltlf::FormulaStore store;
   ltlf::ParseOptions po;
   po.source_name = "<task>";
-  r.dfa = ltlf::translate(store, ltlf::parse(store, sc.task, po), *r.manager, lo);
-  const game::AliasTable aliases = scenario_aliases(sc, r.arena.task);
+  ltlf::Dfa dfa = ltlf::translate(store, ltlf::parse(store, sc.task, po), manager, lo);
+  const game::AliasTable aliases = scenario_aliases(sc, arena.task);
   // Well-formed atoms that no reachable state has (or static ones) are constants: the
   // task is solved with them fixed, and the result says so.
   std::vector<std::pair<std::size_t, bool>> fixed;
-  const auto& props = r.dfa.propositions();
+  const auto& props = dfa.propositions();
   for (std::size_t i = 0; i < props.size(); ++i) {
     bool resolves = true;
     try {
-      game::resolve_proposition(r.arena.task, props[i], aliases);
+      game::resolve_proposition(arena.task, props[i], aliases);
     } catch (const Error& e) {
       if (e.kind() != ErrorKind::input) throw;
       resolves = false;
     }
     if (resolves) continue;
-    const auto c = game::constant_proposition(r.arena.task, props[i], aliases);
+    const auto c = game::constant_proposition(arena.task, props[i], aliases);
     if (!c) continue;  // dfa_view reports it
     fixed.emplace_back(i, *c);
-    r.constant_props.emplace_back(props[i], *c);
+    constants.emplace_back(props[i], *c);
   }
-  if (!fixed.empty()) r.dfa = ltlf::fix_propositions(r.dfa, fixed);
-  r.dfa_view = game::dfa_view(r.dfa, r.arena.task, aliases);
+  if (!fixed.empty()) dfa = ltlf::fix_propositions(dfa, fixed);
+  return dfa;
+}
+
+namespace {
+
+/// The task's DFA and its view on the world (the "dfa" phase).
+void translate_task(RunResult& r, const RunOptions& opt) {
+  dd::Options mo;
+  mo.node_limit = opt.node_limit;
+  r.manager = std::make_unique<dd::Manager>(mo);
+  r.dfa = task_dfa(r.scenario, r.arena, *r.manager, opt.deadline, r.constant_props);
+  r.dfa_view = game::dfa_view(r.dfa, r.arena.task, scenario_aliases(r.scenario, r.arena.task));
 }
 
 /// Bits of one product state: the solver's own count when it has one, else the DFA's and

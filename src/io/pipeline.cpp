@@ -209,6 +209,23 @@ void verify_run(RunResult& r, const RunOptions& opt) {
 
 }  // namespace
 
+// The scenario functions that read the solver registry live here, so that the scenario
+// parser alone (scenario.cpp, as the fuzz target links it) needs no engine.
+Algorithm resolved_algorithm(const Scenario& sc) {
+  return sc.algorithm ? *sc.algorithm : synth::default_algorithm(sc.objective, sc.engine);
+}
+
+void settle_algorithm(Scenario& sc) {
+  if (!sc.algorithm) return;
+  const auto settled = synth::settle_algorithm(sc.objective, sc.engine, *sc.algorithm);
+  if (!settled) return;
+  sc.notes.push_back("the scenario's algorithm " + std::string(to_string(*sc.algorithm)) +
+                     " has no solver for --objective " + to_string(sc.objective) + " on the " +
+                     to_string(sc.engine) + " engine: using " + to_string(*settled) +
+                     " (see quasar solve --list-engines)");
+  sc.algorithm = settled;
+}
+
 std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& opt) {
   auto r = std::make_unique<RunResult>();
   r->scenario = sc;

@@ -20,7 +20,6 @@
 #include "common/text.hpp"
 #include "game/arena.hpp"
 #include "io/json_text.hpp"
-#include "synth/registry.hpp"
 #include "synth/regret.hpp"
 
 #ifndef QUASAR_DOMAINS_DIR
@@ -450,21 +449,6 @@ Scenario parse_scenario(const std::string& text, const std::string& base_dir,
   }
   if (sc.domain.empty()) sc.domain = default_domain(sc.turns);
   return sc;
-}
-
-Algorithm resolved_algorithm(const Scenario& sc) {
-  return sc.algorithm ? *sc.algorithm : synth::default_algorithm(sc.objective, sc.engine);
-}
-
-void settle_algorithm(Scenario& sc) {
-  if (!sc.algorithm) return;
-  const auto settled = synth::settle_algorithm(sc.objective, sc.engine, *sc.algorithm);
-  if (!settled) return;
-  sc.notes.push_back("the scenario's algorithm " + std::string(to_string(*sc.algorithm)) +
-                     " has no solver for --objective " + to_string(sc.objective) + " on the " +
-                     to_string(sc.engine) + " engine: using " + to_string(*settled) +
-                     " (see quasar solve --list-engines)");
-  sc.algorithm = settled;
 }
 
 Scenario load_scenario(const std::string& path) {

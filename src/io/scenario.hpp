@@ -118,7 +118,7 @@ std::string domains_dir();
 /// After the engine and/or the objective were changed without naming an algorithm: a
 /// scenario algorithm that the new (objective, engine) has no solver for is replaced as
 /// synth::settle_algorithm says (the registry's table), and the change is added to
-/// sc.notes.
+/// sc.notes. (Defined in pipeline.cpp, with resolved_algorithm: they read the registry.)
 void settle_algorithm(Scenario& sc);
 
 /// The algorithm a run of `sc` uses: the named one, else the registry's default for its

@@ -112,6 +112,12 @@ def test_page_keeps_every_sweep_with_its_commit(tmp_path):
 FAKE_QUASAR = """#!/usr/bin/env python3
 import json, sys
 args = sys.argv[1:]
+if "--list-engines" in args:  # the solver table figures.py reads its engines' flags from
+    rows = ["explicit-vi", "explicit-compact", "explicit-dijkstra", "symbolic-vi",
+            "symbolic-cost-layered", "regret-fast"]
+    print(json.dumps({"format": "quasar-engines/1",
+                      "engines": [{"name": r, "flags": ["--solver", r]} for r in rows]}))
+    sys.exit(0)
 budget = int(args[args.index("--budget") + 1]) if "--budget" in args else 24
 print(json.dumps({"value": budget // 6, "min_budget": 24, "budget": budget,
                   "product": {"states": 100 + budget}}))

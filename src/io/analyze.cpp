@@ -48,7 +48,7 @@ namespace {
 Scenario base_of(const Scenario& scenario) {
   Scenario base = scenario;
   if (base.objective == synth::Objective::regret) base.objective = synth::Objective::minmax;
-  if (base.algorithm == Algorithm::fast) base.algorithm = Algorithm::vi;
+  if (base.algorithm == Algorithm::fast) base.algorithm.reset();
   return base;
 }
 

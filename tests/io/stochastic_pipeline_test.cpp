@@ -26,7 +26,7 @@ std::unique_ptr<RunResult> run(const std::string& name, synth::Objective objecti
                                std::optional<std::uint32_t> bound = std::nullopt) {
   Scenario sc = load_scenario(world(name));
   sc.objective = objective;
-  settle_algorithm(sc, false, true);
+  sc.algorithm.reset();  // the stochastic objectives have one algorithm
   sc.intervention_probability = p;
   sc.budget = budget;
   if (bound) sc.human_bound = bound;

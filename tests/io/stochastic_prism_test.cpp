@@ -20,7 +20,7 @@ std::unique_ptr<RunResult> run(const std::string& name, synth::Objective o, Rati
   Scenario sc = load_scenario(std::string(QUASAR_SOURCE_DIR) + "/examples/tests/games/minmax-" +
                               name + ".json");
   sc.objective = o;
-  settle_algorithm(sc, false, true);
+  sc.algorithm.reset();  // the stochastic objectives have one algorithm
   sc.intervention_probability = p;
   sc.budget = budget;
   RunOptions ro;

@@ -79,7 +79,8 @@ TEST(TrustUnbounded, CostLayeredWithAHugeWeightComputesOnlyDistinctValues) {
 // naming how B was chosen; `fast` (no unrolling) solves it at once with the same regret.
 TEST(TrustUnbounded, RegretBudgetBeyondTheUnrollingLimitIsRefusedFirst) {
   const std::string sc = src("examples/tests/regret/regret-f2.json");
-  const Result vi = run({"solve", sc, "--budget", "100000"});
+  // The explicit engine's regret default is fast (no unrolling): name the reference pipeline.
+  const Result vi = run({"solve", sc, "--budget", "100000", "--algorithm", "vi"});
   EXPECT_EQ(vi.code, 1);
   EXPECT_NE(vi.err.find("--budget 100000: the reference pipeline (--algorithm vi) unrolls the "
                         "game by utility, one layer per unit of budget (100001 layers), and takes "
@@ -89,18 +90,18 @@ TEST(TrustUnbounded, RegretBudgetBeyondTheUnrollingLimitIsRefusedFirst) {
   const Result sym = run({"solve", sc, "--budget", "100000", "--engine", "symbolic"});
   EXPECT_EQ(sym.code, 1);
   EXPECT_NE(sym.err.find("the symbolic regret engine unrolls"), std::string::npos) << sym.err;
-  const Result factor = run({"solve", sc, "--reg-factor", "5000"});
+  const Result factor = run({"solve", sc, "--reg-factor", "5000", "--algorithm", "vi"});
   EXPECT_EQ(factor.code, 1);
   EXPECT_NE(factor.err.find("B = ceil(--reg-factor x min budget) = "), std::string::npos)
       << factor.err;
-  const auto fast =
-      json_of(run({"solve", sc, "--budget", "100000", "--algorithm", "fast", "--json"}));
+  const auto fast = json_of(run({"solve", sc, "--budget", "100000", "--json"}));  // fast
   EXPECT_EQ(fast["value"], 7);
   EXPECT_EQ(fast["budget"], 100000);
   // Just above the limit: refused; below it the reference pipeline runs, and agrees.
-  EXPECT_NE(run({"solve", sc, "--budget", "4097"}).err.find("--budget 4097: the reference"),
+  EXPECT_NE(run({"solve", sc, "--budget", "4097", "--algorithm", "vi"})
+                .err.find("--budget 4097: the reference"),
             std::string::npos);
-  const auto below = json_of(run({"solve", sc, "--budget", "1000", "--json"}));
+  const auto below = json_of(run({"solve", sc, "--budget", "1000", "--algorithm", "vi", "--json"}));
   EXPECT_EQ(below["value"], 7);
 }
 

@@ -75,19 +75,7 @@ int export_stochastic(const ExportArgs& a, CLI::App* app, io::Scenario sc) {
 
 int run_export(const ExportArgs& a, CLI::App* app) {
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
-  if (app->count("--human-model"))
-    sc.human_model = settings::parse<settings::HumanModel>(a.human_model);
-  if (app->count("--intervention-probability"))
-    sc.intervention_probability =
-        Rational::parse(a.intervention_probability, "--intervention-probability");
-  for (const auto& spec : a.human_weights) {
-    const auto eq = spec.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw Error(ErrorKind::usage, "--human-weight '" + spec + "': write SCHEMA=W");
-    std::string name = spec.substr(0, eq);
-    for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    sc.human_weights[name] = Rational::parse(spec.substr(eq + 1), "--human-weight " + name);
-  }
+  apply_human_model_options(a.human_model, a.intervention_probability, a.human_weights, *app, sc);
   const bool stochastic =
       sc.human_model == settings::HumanModel::stochastic || settings::is_stochastic(sc.objective);
   if (!stochastic && (a.format == "prism-explicit" || app->count("--budget") ||

@@ -188,23 +188,12 @@ void check_regret_flags(const SolveArgs& a, const CLI::App& app, const io::Scena
     throw Error(ErrorKind::usage, "--reg-factor: empty value (give a decimal >= 1, e.g. 1.25)");
 }
 
-int run_solve(const SolveArgs& a, CLI::App* app) {
+/// The scenario of a world run: the file and flags, the budget flags, and the checks of the
+/// options that cannot apply (errors, or warnings added to `notes`).
+io::Scenario solve_scenario(const SolveArgs& a, CLI::App* app,
+                            std::optional<play::HumanPolicy>& policy,
+                            std::vector<std::string>& notes) {
   auto given = [&](const char* name) { return app->count(name) > 0; };
-  if (a.list_engines) {
-    if (a.json)
-      std::cout << io::solver_table_json().dump(1) << std::endl;
-    else
-      std::cout << io::solver_table_text();
-    return 0;
-  }
-  if (!a.world.scenario_file.empty() && io::is_game_file(a.world.scenario_file)) {
-    if (given("--budget") && given("--reg-factor"))
-      throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
-    GameSolveArgs g{a.solver.objective,          std::nullopt, a.reg_factor, a.json, a.verify,
-                    apply_limits(a.limits, *app)};
-    if (given("--budget")) g.budget = a.budget;
-    return solve_game_file(a.world.scenario_file, g, *app);
-  }
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   apply_solver_options(a.solver, *app, sc);
   if (given("--budget") && given("--reg-factor"))
@@ -218,9 +207,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     sc.reg_factor = a.reg_factor;
     sc.budget.reset();
   }
-  std::optional<play::HumanPolicy> policy;
   if (!a.rollout.empty()) policy = play::parse_policy(a.rollout);
-  const PlayRequest q{policy, a.seed, a.max_steps, a.epsilon, a.simulate};
   // Options that cannot apply are errors when the user expects them to change the result,
   // warnings when they only shape output that this run does not print.
   if (given("--node-limit") && sc.engine != synth::Engine::symbolic)
@@ -228,7 +215,6 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
                 "--node-limit bounds decision diagrams: it applies to --engine symbolic only");
   if (given("--all-optimal") && !a.verify)
     throw Error(ErrorKind::usage, "--all-optimal is a --verify setting (add --verify)");
-  std::vector<std::string> notes;  // option warnings: printed now, listed under --json
   const bool stochastic = settings::is_stochastic(sc.objective);
   if (stochastic && (policy || !a.out.strategy_out.empty() || !a.html.empty() || a.explain))
     throw Error(ErrorKind::usage,
@@ -260,6 +246,197 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   }
   if (a.explain && sc.objective != synth::Objective::minmax)
     throw Error(ErrorKind::usage, "--explain explains min-max values (--objective minmax)");
+  return sc;
+}
+
+/// What a min-max / coop / qual run did, as more outputs than the result itself.
+struct MinmaxOutputs {
+  const PlayRequest& q;
+  const PlayResults& plays;
+  const std::optional<LostGame>& lost;
+  const std::optional<play::WorstCase>& worst;
+  const WrittenOutputs& written;
+  const std::string& html_text;
+};
+
+/// The --json object of a min-max / coop / qual run.
+nlohmann::json minmax_json(const io::RunResult& run, const std::vector<std::string>& notes,
+                           const MinmaxOutputs& o) {
+  const io::RunResult* r = &run;
+  const auto& [q, plays, lost, worst, written, html_text] = o;
+  (void)html_text;
+  nlohmann::json j = io::result_json(*r);
+  for (const auto& n : notes) j["warnings"].push_back(n);
+  put_plays(j, plays, q, *r);
+  if (lost) {
+    j["counter_play"] = counter_play_json(*r, lost->play);
+    j["explanation"] = io::explanation_json(*r, lost->explanation);
+  }
+  if (worst) {
+    nlohmann::json iv = nlohmann::json::array();
+    for (const auto& x : worst->interventions)
+      iv.push_back(
+          {{"step", x.step + 1},
+           {"human", play::format_op(r->arena, x.human_op)},
+           {"value_after", x.value_after},
+           {"value_if_pass", x.value_if_pass == dd::kInf ? nlohmann::json(nullptr)
+                                                         : nlohmann::json(x.value_if_pass)}});
+    j["explain"] = {
+        {"worst_case_cost", worst->play.steps.empty() ? 0 : worst->play.steps.back().cost_so_far},
+        {"steps", worst->play.steps.size()},
+        {"interventions", iv}};
+  }
+  nlohmann::json consts = nlohmann::json::object();
+  for (const auto& [name, v] : r->constant_props) consts[name] = v;
+  if (!r->constant_props.empty()) j["constant_atoms"] = consts;
+  j["strategy_files"] = written.written;
+  j["errors"] = written.failed;
+  j["memory_mb"] = peak_memory_mb();
+  return j;
+}
+
+/// The text report of a min-max / coop / qual run.
+std::string minmax_text(const SolveArgs& a, const io::Scenario& sc, const io::RunResult& run,
+                        const std::optional<play::HumanPolicy>& policy, const MinmaxOutputs& o) {
+  const io::RunResult* r = &run;
+  const auto& [q, plays, lost, worst, written, html_text] = o;
+  const synth::Solution& sol = *r->solution;
+  const bool win = r->winning();
+  const auto stats = sol.stats();
+  const io::RunSizes sizes = io::run_sizes(*r);
+  const std::uint64_t game_states = sizes.game_states, prod_states = sizes.product_states;
+  const bool have_game = sizes.game_edges.has_value(), have_prod = sizes.product_edges.has_value();
+  const std::uint64_t game_edges = sizes.game_edges.value_or(0);
+  const std::uint64_t prod_edges = sizes.product_edges.value_or(0);
+  std::ostringstream os;
+  if (!sc.name.empty()) os << "scenario:    " << sc.name << "\n";
+  os << "objective:   " << io::to_string(sc.objective) << ", engine " << io::to_string(sc.engine);
+  if (sc.engine == synth::Engine::symbolic) os << " (" << io::to_string(sc.tr) << ")";
+  os << ", algorithm " << io::to_string(r->solver->algorithm) << "\n";
+  if (win) {
+    const char* what = sc.objective == synth::Objective::minmax ? " (min budget)"
+                       : sc.objective == synth::Objective::coop ? " (cooperative value)"
+                                                                : " (winning)";
+    os << "value:       " << sol.initial_value() << what << "\n";
+  } else {
+    os << "value:       no winning strategy: "
+       << (r->arena.human_ops.empty()
+               ? "no play reaches the task (the human has no action here, so the world "
+                 "itself prevents it)\n"
+               : "the human can always prevent the task\n");
+  }
+  for (const auto& [name, v] : r->constant_props)
+    os << "note:        the atom '" << name << "' can never "
+       << (v ? "be false (a static fact of the problem)" : "hold (no reachable state has it)")
+       << "; it is read as " << (v ? "true" : "false") << "\n";
+  if (!r->solver->iterations)
+    os << "iterations:  - (" << io::to_string(r->solver->algorithm) << ")\n";
+  else
+    os << "iterations:  " << sol.iterations() << "\n";
+  os << "game:        " << game_states << " states";
+  if (have_game) os << ", " << game_edges << " edges";
+  os << "\nproduct:     " << prod_states << " states";
+  if (have_prod) os << ", " << prod_edges << " edges";
+  os << " (DFA: " << r->dfa.num_states() << " states)\n";
+  os << "bool vars:   " << r->bool_vars << "\n";
+  os << "time:        ";
+  for (const auto& [k, v] : r->times)
+    os << k << " " << std::fixed << std::setprecision(3) << v << "s, ";
+  os << "total " << std::fixed << std::setprecision(3) << r->total_seconds() << "s\n";
+  if (a.stats && !stats.empty()) {
+    os << "stats:       ";
+    bool first = true;
+    for (const auto& [k, v] : stats) {
+      os << (first ? "" : ", ") << k << " " << v;
+      first = false;
+    }
+    os << "\n";
+  }
+  if (r->check)
+    os << "verified:    " << (r->check->ok ? "yes" : "NO") << " (" << r->check->message << ")\n";
+  for (const auto& p : written.written)
+    os << (lost ? "counter-strategy: written to " : "strategy:    written to ") << p << "\n";
+  if (!html_text.empty()) os << "replay page: written to " << a.html << "\n";
+  if (lost)
+    os << "\nwhy: the human has a counter to every robot action.\n"
+       << io::format_explanation(*r, lost->explanation);
+  if (policy && !win) os << "rollout:     none (no winning strategy)\n";
+  os << plays_text(plays, q, *r);
+  if (worst) {
+    // With --rollout adversarial the worst case is the play just printed: not twice.
+    const std::string worst_text = play::format_rollout(r->arena, *r->game, worst->play);
+    const bool same =
+        plays.rollout && play::format_rollout(r->arena, *r->game, *plays.rollout) == worst_text;
+    os << "\nworst case (the adversarial human):"
+       << (same ? std::string(" the rollout above\n") : "\n" + worst_text)
+       << "interventions that raise its cost:\n"
+       << play::format_interventions(r->arena, *worst);
+  }
+  return os.str();
+}
+
+/// Output of a min-max / coop / qual run (the pipeline has run): plays, explanation of a
+/// lost game, strategy files, the page, the report; the exit code.
+int report_minmax(const SolveArgs& a, const io::Scenario& sc, io::RunResult& run,
+                  const PlayRequest& q, const Deadline& deadline,
+                  const std::vector<std::string>& notes) {
+  io::RunResult* r = &run;
+  const std::optional<play::HumanPolicy>& policy = q.rollout;
+  const synth::Solution& sol = *r->solution;
+  const bool win = r->winning();
+
+  // A lost game is explained by the human's counter-strategy and a witness play.
+  std::optional<LostGame> lost;
+  if (!win) lost = explain_lost(*r, deadline, a.explain);
+  const PlayResults plays = win ? run_plays(q, *r) : PlayResults{};
+  const std::string html_text = replay_html(a, *r, policy, lost ? &*lost : nullptr);
+  deadline.check("output");
+  // Strategy files (each written atomically; one that cannot be produced spares the rest).
+  const WrittenOutputs written = write_strategies(a.out, *r, lost ? &*lost : nullptr, deadline);
+  if (!html_text.empty()) io::write_file_atomic(a.html, html_text);
+  std::optional<play::WorstCase> worst;
+  if (a.explain && win) worst = play::explain_worst_case(*r->game, r->dfa_view, sol, a.max_steps);
+
+  const MinmaxOutputs o{q, plays, lost, worst, written, html_text};
+  if (a.json)
+    std::cout
+        << minmax_json(*r, notes, o).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
+        << std::endl;
+  else
+    std::cout << minmax_text(a, sc, *r, policy, o);
+  for (const auto& f : written.failed) std::cerr << "quasar: " << f << "\n";
+  const bool unfinished = report_unfinished(plays, q, sc.objective);
+  if (r->check && !r->check->ok) {
+    std::cerr << "quasar: internal error: strategy verification failed: " << r->check->message
+              << "\n";
+    return 1;
+  }
+  if (!written.failed.empty()) return 1;
+  if (unfinished) return 3;
+  return win ? 0 : 2;
+}
+
+int run_solve(const SolveArgs& a, CLI::App* app) {
+  auto given = [&](const char* name) { return app->count(name) > 0; };
+  if (a.list_engines) {
+    if (a.json)
+      std::cout << io::solver_table_json().dump(1) << std::endl;
+    else
+      std::cout << io::solver_table_text();
+    return 0;
+  }
+  if (!a.world.scenario_file.empty() && io::is_game_file(a.world.scenario_file)) {
+    if (given("--budget") && given("--reg-factor"))
+      throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
+    GameSolveArgs g{a.solver.objective,          std::nullopt, a.reg_factor, a.json, a.verify,
+                    apply_limits(a.limits, *app)};
+    if (given("--budget")) g.budget = a.budget;
+    return solve_game_file(a.world.scenario_file, g, *app);
+  }
+  std::optional<play::HumanPolicy> policy;
+  std::vector<std::string> notes;  // option warnings: printed now, listed under --json
+  const io::Scenario sc = solve_scenario(a, app, policy, notes);
+  const PlayRequest q{policy, a.seed, a.max_steps, a.epsilon, a.simulate};
 
   io::RunOptions ro;
   ro.deadline = apply_limits(a.limits, *app);
@@ -280,134 +457,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     return report_admissible_run(*r, {a.json, a.verify, a.out, q, a.html}, ro.deadline);
   if (r->expected || r->budget_probability)
     return report_stochastic_run(*r, {a.json, a.simulate, a.seed, notes});
-  const synth::Solution& sol = *r->solution;
-  const bool win = r->winning();
-  const auto stats = sol.stats();
-
-  // A lost game is explained by the human's counter-strategy and a witness play.
-  std::optional<LostGame> lost;
-  if (!win) lost = explain_lost(*r, ro.deadline, a.explain);
-  const PlayResults plays = win ? run_plays(q, *r) : PlayResults{};
-  const std::string html_text = replay_html(a, *r, policy, lost ? &*lost : nullptr);
-  ro.deadline.check("output");
-  // Strategy files (each written atomically; one that cannot be produced spares the rest).
-  const WrittenOutputs written = write_strategies(a.out, *r, lost ? &*lost : nullptr, ro.deadline);
-  if (!html_text.empty()) io::write_file_atomic(a.html, html_text);
-  std::optional<play::WorstCase> worst;
-  if (a.explain && win) worst = play::explain_worst_case(*r->game, r->dfa_view, sol, a.max_steps);
-
-  const io::RunSizes sizes = io::run_sizes(*r);
-  const std::uint64_t game_states = sizes.game_states, prod_states = sizes.product_states;
-  const bool have_game = sizes.game_edges.has_value(), have_prod = sizes.product_edges.has_value();
-  const std::uint64_t game_edges = sizes.game_edges.value_or(0);
-  const std::uint64_t prod_edges = sizes.product_edges.value_or(0);
-
-  if (a.json) {
-    nlohmann::json j = io::result_json(*r);
-    for (const auto& n : notes) j["warnings"].push_back(n);
-    put_plays(j, plays, q, *r);
-    if (lost) {
-      j["counter_play"] = counter_play_json(*r, lost->play);
-      j["explanation"] = io::explanation_json(*r, lost->explanation);
-    }
-    if (worst) {
-      nlohmann::json iv = nlohmann::json::array();
-      for (const auto& x : worst->interventions)
-        iv.push_back(
-            {{"step", x.step + 1},
-             {"human", play::format_op(r->arena, x.human_op)},
-             {"value_after", x.value_after},
-             {"value_if_pass", x.value_if_pass == dd::kInf ? nlohmann::json(nullptr)
-                                                           : nlohmann::json(x.value_if_pass)}});
-      j["explain"] = {
-          {"worst_case_cost", worst->play.steps.empty() ? 0 : worst->play.steps.back().cost_so_far},
-          {"steps", worst->play.steps.size()},
-          {"interventions", iv}};
-    }
-    nlohmann::json consts = nlohmann::json::object();
-    for (const auto& [name, v] : r->constant_props) consts[name] = v;
-    if (!r->constant_props.empty()) j["constant_atoms"] = consts;
-    j["strategy_files"] = written.written;
-    j["errors"] = written.failed;
-    j["memory_mb"] = peak_memory_mb();
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
-  } else {
-    std::ostringstream os;
-    if (!sc.name.empty()) os << "scenario:    " << sc.name << "\n";
-    os << "objective:   " << io::to_string(sc.objective) << ", engine " << io::to_string(sc.engine);
-    if (sc.engine == synth::Engine::symbolic) os << " (" << io::to_string(sc.tr) << ")";
-    os << ", algorithm " << io::to_string(r->solver->algorithm) << "\n";
-    if (win) {
-      const char* what = sc.objective == synth::Objective::minmax ? " (min budget)"
-                         : sc.objective == synth::Objective::coop ? " (cooperative value)"
-                                                                  : " (winning)";
-      os << "value:       " << sol.initial_value() << what << "\n";
-    } else {
-      os << "value:       no winning strategy: "
-         << (r->arena.human_ops.empty()
-                 ? "no play reaches the task (the human has no action here, so the world "
-                   "itself prevents it)\n"
-                 : "the human can always prevent the task\n");
-    }
-    for (const auto& [name, v] : r->constant_props)
-      os << "note:        the atom '" << name << "' can never "
-         << (v ? "be false (a static fact of the problem)" : "hold (no reachable state has it)")
-         << "; it is read as " << (v ? "true" : "false") << "\n";
-    if (!r->solver->iterations)
-      os << "iterations:  - (" << io::to_string(r->solver->algorithm) << ")\n";
-    else
-      os << "iterations:  " << sol.iterations() << "\n";
-    os << "game:        " << game_states << " states";
-    if (have_game) os << ", " << game_edges << " edges";
-    os << "\nproduct:     " << prod_states << " states";
-    if (have_prod) os << ", " << prod_edges << " edges";
-    os << " (DFA: " << r->dfa.num_states() << " states)\n";
-    os << "bool vars:   " << r->bool_vars << "\n";
-    os << "time:        ";
-    for (const auto& [k, v] : r->times)
-      os << k << " " << std::fixed << std::setprecision(3) << v << "s, ";
-    os << "total " << std::fixed << std::setprecision(3) << r->total_seconds() << "s\n";
-    if (a.stats && !stats.empty()) {
-      os << "stats:       ";
-      bool first = true;
-      for (const auto& [k, v] : stats) {
-        os << (first ? "" : ", ") << k << " " << v;
-        first = false;
-      }
-      os << "\n";
-    }
-    if (r->check)
-      os << "verified:    " << (r->check->ok ? "yes" : "NO") << " (" << r->check->message << ")\n";
-    for (const auto& p : written.written)
-      os << (lost ? "counter-strategy: written to " : "strategy:    written to ") << p << "\n";
-    if (!html_text.empty()) os << "replay page: written to " << a.html << "\n";
-    if (lost)
-      os << "\nwhy: the human has a counter to every robot action.\n"
-         << io::format_explanation(*r, lost->explanation);
-    if (policy && !win) os << "rollout:     none (no winning strategy)\n";
-    os << plays_text(plays, q, *r);
-    if (worst) {
-      // With --rollout adversarial the worst case is the play just printed: not twice.
-      const std::string worst_text = play::format_rollout(r->arena, *r->game, worst->play);
-      const bool same =
-          plays.rollout && play::format_rollout(r->arena, *r->game, *plays.rollout) == worst_text;
-      os << "\nworst case (the adversarial human):"
-         << (same ? std::string(" the rollout above\n") : "\n" + worst_text)
-         << "interventions that raise its cost:\n"
-         << play::format_interventions(r->arena, *worst);
-    }
-    std::cout << os.str();
-  }
-  for (const auto& f : written.failed) std::cerr << "quasar: " << f << "\n";
-  const bool unfinished = report_unfinished(plays, q, sc.objective);
-  if (r->check && !r->check->ok) {
-    std::cerr << "quasar: internal error: strategy verification failed: " << r->check->message
-              << "\n";
-    return 1;
-  }
-  if (!written.failed.empty()) return 1;
-  if (unfinished) return 3;
-  return win ? 0 : 2;
+  return report_minmax(a, sc, *r, q, ro.deadline, notes);
 }
 
 }  // namespace

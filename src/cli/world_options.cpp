@@ -166,14 +166,13 @@ void print_warnings(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "quasar: warning: " << w << '\n';
 }
 
-void apply_solver_options(const SolverArgs& a, const CLI::App& app, io::Scenario& sc) {
-  auto given = [&](const char* name) { return app.count(name) > 0; };
-  if (given("--objective")) sc.objective = io::parse_objective(a.objective);
-  if (given("--human-model")) sc.human_model = settings::parse<settings::HumanModel>(a.human_model);
-  if (given("--intervention-probability"))
-    sc.intervention_probability =
-        Rational::parse(a.intervention_probability, "--intervention-probability");
-  for (const auto& spec : a.human_weights) {
+void apply_human_model_options(const std::string& model, const std::string& probability,
+                               const std::vector<std::string>& weights, const CLI::App& app,
+                               io::Scenario& sc) {
+  if (app.count("--human-model") > 0) sc.human_model = settings::parse<settings::HumanModel>(model);
+  if (app.count("--intervention-probability") > 0)
+    sc.intervention_probability = Rational::parse(probability, "--intervention-probability");
+  for (const auto& spec : weights) {
     const auto eq = spec.find('=');
     if (eq == std::string::npos || eq == 0)
       throw Error(ErrorKind::usage, "--human-weight '" + spec + "': write SCHEMA=W");
@@ -181,6 +180,12 @@ void apply_solver_options(const SolverArgs& a, const CLI::App& app, io::Scenario
     for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     sc.human_weights[name] = Rational::parse(spec.substr(eq + 1), "--human-weight " + name);
   }
+}
+
+void apply_solver_options(const SolverArgs& a, const CLI::App& app, io::Scenario& sc) {
+  auto given = [&](const char* name) { return app.count(name) > 0; };
+  if (given("--objective")) sc.objective = io::parse_objective(a.objective);
+  apply_human_model_options(a.human_model, a.intervention_probability, a.human_weights, app, sc);
   if (given("--engine")) sc.engine = io::parse_engine(a.engine);
   if (given("--tr")) sc.tr = io::parse_tr(a.tr);
   if (given("--algorithm")) sc.algorithm = io::parse_algorithm(a.algorithm);

@@ -52,6 +52,12 @@ io::Scenario world_scenario(const WorldArgs& args, const CLI::App& app, TaskUse 
 /// world prints io::world_warnings of it this way (and lists them under --json).
 void print_warnings(const std::vector<std::string>& warnings);
 
+/// The stochastic human's flags (--human-model, --intervention-probability, --human-weight
+/// SCHEMA=W, each read exactly) applied to `sc`: one reader for solve, play and export.
+void apply_human_model_options(const std::string& model, const std::string& probability,
+                               const std::vector<std::string>& weights, const CLI::App& app,
+                               io::Scenario& sc);
+
 /// Applies the solver flags given on `app` to `sc` (flags override the file).
 void apply_solver_options(const SolverArgs& args, const CLI::App& app, io::Scenario& sc);
 

@@ -125,15 +125,15 @@ json witness_play_json(const RunResult& r, const Explanation& e) {
   const play::Witness& w = e.witness;
   play::Play p;
   p.objective = synth::Objective::minmax;
-  p.initial = {w.initial.game_state, w.initial.dfa_state, 0, dd::kInf};
+  p.initial = {w.initial.game_state, w.initial.dfa_state, {}};  // min-max: no memory
   std::int64_t total = 0;
   for (const auto& s : w.steps) {
     play::Step st;
-    st.before = {s.before.game_state, s.before.dfa_state, 0, dd::kInf};
+    st.before = {s.before.game_state, s.before.dfa_state, {}};
     st.robot_op = s.robot_op;
     st.cost = s.cost;
     st.human_op = s.human_op;
-    st.after = {s.after.game_state, s.after.dfa_state, 0, dd::kInf};
+    st.after = {s.after.game_state, s.after.dfa_state, {}};
     total += s.cost;
     st.cost_so_far = total;
     p.steps.push_back(st);

@@ -72,7 +72,8 @@ namespace {
 /// Labels ("labels": {"b0": "A"}) must name objects of the problem: a label for a
 /// misspelt object would silently draw nothing.
 void check_labels(const Scenario& sc, const pddl::Task& task) {
-  for (const auto& [object, label] : sc.labels) {
+  for (const auto& entry : sc.labels) {
+    const std::string& object = entry.first;  // a lambda cannot capture a structured binding
     const bool known = std::any_of(task.objects.begin(), task.objects.end(), [&](const auto& o) {
       return canonical(o.name) == canonical(object);
     });

@@ -14,6 +14,7 @@
 #include "cli/progress.hpp"
 #include "cli/resources.hpp"
 #include "cli/world_options.hpp"
+#include "common/checked.hpp"
 #include "common/error.hpp"
 #include "io/pipeline.hpp"
 #include "io/play_record.hpp"
@@ -46,13 +47,13 @@ class TextIo : public play::PlayIo {
     const play::Position& at = p.current();
     out_ << "\n-- step " << (p.steps.size() + 1) << " --  cost so far " << p.total_cost()
          << ", DFA state " << at.dfa_state << ", value "
-         << play::value_text(p.steps.empty() ? p.initial_value : p.steps.back().value_after);
+         << value_text(p.steps.empty() ? p.initial_value : p.steps.back().value_after);
     if (p.regret) {
-      out_ << " (regret), u " << at.memory.word[0] << ", b " << play::value_text(at.memory.word[1]);
+      out_ << " (regret), u " << at.memory.word[0] << ", b " << value_text(at.memory.word[1]);
     } else {
       // Other memories (admissible: cost, promise, lock) by their names.
       for (std::size_t i = 0; i < p.memory.size(); ++i)
-        out_ << (i ? ", " : " (") << p.memory[i] << " " << play::value_text(at.memory.word[i])
+        out_ << (i ? ", " : " (") << p.memory[i] << " " << value_text(at.memory.word[i])
              << (i + 1 == p.memory.size() ? ")" : "");
     }
     out_ << "\n   " << io::state_summary(r_.arena, *r_.game, at.game_state) << "\n";
@@ -61,12 +62,12 @@ class TextIo : public play::PlayIo {
       for (std::size_t i = 0; i < options.size(); ++i)
         out_ << "   " << (choosing ? std::to_string(i + 1) + ") " : "  ")
              << (options[i].optimal ? "* " : "  ") << op(options[i].op) << "  [cost "
-             << options[i].cost << ", value " << play::value_text(options[i].value) << "]"
+             << options[i].cost << ", value " << value_text(options[i].value) << "]"
              << (i == chosen ? "  <- default" : "") << "\n";
     } else {
       out_ << "   robot's optimal actions:";
       for (const auto& o : options)
-        if (o.optimal) out_ << " " << op(o.op) << " [" << play::value_text(o.value) << "]";
+        if (o.optimal) out_ << " " << op(o.op) << " [" << value_text(o.value) << "]";
       out_ << "\n";
     }
     if (choosing) {
@@ -84,7 +85,7 @@ class TextIo : public play::PlayIo {
     out_ << "   human's responses:\n";
     for (std::size_t i = 0; i < resp.size(); ++i)
       out_ << "   " << (i + 1) << ") " << op(resp[i].human_op) << "  [value then "
-           << play::value_text(resp[i].value) << "]\n";
+           << value_text(resp[i].value) << "]\n";
     names_.clear();
     for (const auto& r : resp) names_.push_back(op(r.human_op));
     prompt_ = "human response (" +
@@ -195,9 +196,8 @@ int run_play(const PlayArgs& a, CLI::App* app) {
             << "task " << sc.task << "; objective " << io::to_string(sc.objective);
   if (r->regret) {
     const auto& rep = r->regret->report();
-    std::cout << ", regret " << play::value_text(rep.regret) << " (budget "
-              << play::value_text(rep.budget) << ", min budget " << play::value_text(rep.min_budget)
-              << ")\n";
+    std::cout << ", regret " << value_text(rep.regret) << " (budget " << value_text(rep.budget)
+              << ", min budget " << value_text(rep.min_budget) << ")\n";
   } else if (r->admissible) {
     const auto& adm = *r->admissible;
     std::cout << ", value " << (adm.value ? std::to_string(*adm.value) : std::string("inf"))
@@ -205,7 +205,7 @@ int run_play(const PlayArgs& a, CLI::App* app) {
               << (adm.coop_value ? std::to_string(*adm.coop_value) : std::string("inf"))
               << " (budget " << adm.budget << ")\n";
   } else {
-    std::cout << ", value " << play::value_text(r->solution->initial_value()) << "\n";
+    std::cout << ", value " << value_text(r->solution->initial_value()) << "\n";
   }
   if (!r->playable()) {
     std::cout << (r->arena.human_ops.empty()
@@ -235,8 +235,7 @@ int run_play(const PlayArgs& a, CLI::App* app) {
                 : p.cut_off ? "play cut off by --max-steps after " + steps
                             : "play ended: " + p.end + " after " + steps)
             << ": total cost " << p.total_cost() << "\n";
-  if (auto reg = p.play_regret())
-    std::cout << "regret of this play: " << play::value_text(*reg) << "\n";
+  if (auto reg = p.play_regret()) std::cout << "regret of this play: " << value_text(*reg) << "\n";
   if (!a.record.empty() || !a.html.empty()) {
     const auto j = io::play_json(*r, p);
     if (!a.record.empty()) {

@@ -21,6 +21,7 @@
 #include "cli/solve_outputs.hpp"
 #include "cli/solve_stochastic.hpp"
 #include "cli/world_options.hpp"
+#include "common/checked.hpp"
 #include "common/error.hpp"
 #include "io/explain.hpp"
 #include "io/game_file.hpp"
@@ -53,10 +54,6 @@ struct SolveArgs {
   bool utility_zero_code = false;
   bool stats = false;  ///< the engine's counters on a "stats:" line (always in --json)
 };
-
-std::string value_text(dd::Value v) {
-  return v == dd::kInf ? "inf" : std::to_string(v);
-}
 
 std::string counts_text(const std::optional<synth::RegretGraphCounts>& c, const char* leaf_name) {
   if (!c) return "not computed (--count-graphs)";

@@ -34,6 +34,21 @@ inline std::int64_t add_checked(std::int64_t a, std::int64_t b, const std::strin
   return r;
 }
 
+/// a + b: infinity absorbs; a finite sum that wraps or would read as infinity throws
+/// Error(kind, message) (for the checkers, which share no value code with the engines, and
+/// the regret engines).
+inline std::int64_t add_exact(std::int64_t a, std::int64_t b, ErrorKind kind, const char* message) {
+  if (a == kInfCost || b == kInfCost) return kInfCost;
+  std::int64_t r = 0;
+  if (__builtin_add_overflow(a, b, &r) || r == kInfCost) throw Error(kind, message);
+  return r;
+}
+
+/// "inf" for infinity, else the number: how every text output writes a value.
+inline std::string value_text(std::int64_t v) {
+  return v == kInfCost ? std::string("inf") : std::to_string(v);
+}
+
 /// The error an engine reports when a value saturated at kOverflowCost.
 inline Error value_overflow_error(const std::string& engine) {
   return Error(ErrorKind::input,

@@ -15,8 +15,9 @@ CompactGame::CompactGame(CompactGame&&) noexcept = default;
 CompactGame& CompactGame::operator=(CompactGame&&) noexcept = default;
 
 std::uint64_t CompactGame::num_responses(std::uint32_t c) const {
-  const std::uint32_t b = base(c);
-  return 1 + (human_end[b] - human_begin[b]) - (excl_begin[c + 1] - excl_begin[c]);
+  const std::uint32_t base_state = base(c);
+  return 1 + (human_end[base_state] - human_begin[base_state]) -
+         (excl_begin[c + 1] - excl_begin[c]);
 }
 
 std::uint64_t CompactGame::num_edges() const {
@@ -122,18 +123,18 @@ struct Explorer {
     if (!bounded || layout.get(bkey, kvar) > 0) human.applicable_packed(bkey, out);
   }
   /// H(b) from b's key (copied: interning may move the store's keys).
-  void ensure_human(std::uint32_t b, const std::uint64_t* bkey) {
-    if (g.human_begin[b] != kNone) return;
-    human_ops_at(bkey, base_ops);
+  void ensure_human(std::uint32_t base_state, const std::uint64_t* base_key) {
+    if (g.human_begin[base_state] != kNone) return;
+    human_ops_at(base_key, base_ops);
     const auto begin = static_cast<std::uint32_t>(g.human_target.size());
     for (std::uint32_t h : base_ops) {
-      human.apply_packed(h, bkey, u.data());
+      human.apply_packed(h, base_key, u.data());
       u[k_word] -= k_one;
       g.human_target.push_back(intern(u.data()));
       g.human_op.push_back(h);
     }
-    g.human_begin[b] = begin;
-    g.human_end[b] = static_cast<std::uint32_t>(g.human_target.size());
+    g.human_begin[base_state] = begin;
+    g.human_end[base_state] = static_cast<std::uint32_t>(g.human_target.size());
   }
   /// The human responses after robot choice a (target tid) that are reached.
   void respond(std::uint32_t tid) {

@@ -72,8 +72,9 @@ class CompactGame {
   std::uint32_t base(std::uint32_t c) const {
     return turns == TurnModel::alternating ? choice_state[c] : target[c];
   }
-  std::span<const std::uint32_t> human(std::uint32_t b) const {
-    return {human_target.data() + human_begin[b], human_target.data() + human_end[b]};
+  std::span<const std::uint32_t> human(std::uint32_t base_state) const {
+    return {human_target.data() + human_begin[base_state],
+            human_target.data() + human_end[base_state]};
   }
   std::span<const std::uint32_t> exclusions(std::uint32_t c) const {
     return {excl_pos.data() + excl_begin[c], excl_pos.data() + excl_begin[c + 1]};

@@ -14,7 +14,9 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "common/limits.hpp"
@@ -52,6 +54,74 @@ struct ExplicitGame {
   GameGraph graph;
   std::uint32_t num_vars = 0;
   std::vector<std::uint32_t> state_values;
+
+  /// The variable values of game state s (the one way to read them).
+  std::span<const std::uint32_t> values(std::uint32_t s) const {
+    return {state_values.data() + std::size_t(s) * num_vars, num_vars};
+  }
+};
+
+/// Reverse edges of a game graph in CSR form: for each target state t, the responses into
+/// it, [begin[t], begin[t+1]) in response order, each with its response index and its
+/// choice; and each choice's state. Built by reverse_edges (optionally restricted).
+struct ReverseEdges {
+  std::vector<std::uint32_t> begin;         ///< size num_states()+1
+  std::vector<std::uint32_t> resp;          ///< the response of each entry
+  std::vector<std::uint32_t> choice;        ///< the choice of each entry
+  std::vector<std::uint32_t> choice_state;  ///< per choice of the graph: its state
+
+  std::uint32_t num_into(std::uint32_t t) const { return begin[t + 1] - begin[t]; }
+  /// The choices with a response into t (once per response).
+  std::span<const std::uint32_t> choices_into(std::uint32_t t) const {
+    return {choice.data() + begin[t], num_into(t)};
+  }
+};
+
+/// The reverse edges of any CSR graph with choice_begin / resp_begin / resp_target (a
+/// GameGraph, or the regret engines' leaf graphs), keeping the responses r of choice c
+/// with keep(c, r) (targets kept must be < num_states).
+template <class Graph, class Keep>
+ReverseEdges reverse_edges(const Graph& g, Keep keep) {
+  const std::uint32_t n = std::uint32_t(g.choice_begin.size() - 1);
+  const std::uint32_t nc = std::uint32_t(g.resp_begin.size() - 1);
+  ReverseEdges rv;
+  rv.choice_state.resize(nc);
+  for (std::uint32_t s = 0; s < n; ++s)
+    for (std::uint32_t c = g.choice_begin[s]; c < g.choice_begin[s + 1]; ++c)
+      rv.choice_state[c] = s;
+  rv.begin.assign(std::size_t(n) + 1, 0);
+  for (std::uint32_t c = 0; c < nc; ++c)
+    for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r)
+      if (keep(c, r)) ++rv.begin[g.resp_target[r] + 1];
+  for (std::size_t i = 1; i < rv.begin.size(); ++i) rv.begin[i] += rv.begin[i - 1];
+  rv.resp.resize(rv.begin.back());
+  rv.choice.resize(rv.begin.back());
+  std::vector<std::uint32_t> fill(rv.begin.begin(), rv.begin.end() - 1);
+  for (std::uint32_t c = 0; c < nc; ++c)
+    for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r)
+      if (keep(c, r)) {
+        const std::uint32_t k = fill[g.resp_target[r]]++;
+        rv.resp[k] = r;
+        rv.choice[k] = c;
+      }
+  return rv;
+}
+
+inline ReverseEdges reverse_edges(const GameGraph& g) {
+  return reverse_edges(g, [](std::uint32_t, std::uint32_t) { return true; });
+}
+
+/// Game states by their variable values (hash index; built once, then read-only).
+class StateIndex {
+ public:
+  explicit StateIndex(const ExplicitGame& game);
+  /// The game state with these values, or -1 (also for a wrong number of values).
+  std::int64_t find(std::span<const std::uint32_t> values) const;
+
+ private:
+  static std::uint64_t hash(std::span<const std::uint32_t> values);
+  const ExplicitGame& game_;
+  std::unordered_multimap<std::uint64_t, std::uint32_t> by_hash_;
 };
 
 /// Product of an ExplicitGame with a DFA: product state p = (game_state[p], dfa_state[p]).
@@ -111,5 +181,25 @@ ProductGame build_product(const ExplicitGame& game, const DfaView& dfa,
 /// Label of a game state under a list of propositions.
 std::vector<bool> label_of(const ExplicitGame& game, std::uint32_t state,
                            std::span<const Proposition> props);
+
+/// "Label a state, step the DFA": the letter the DFA reads at a state (letter[i] = props[i]
+/// holds there) and the DFA's successor on it. Keeps one letter buffer (not thread-safe;
+/// one stepper per thread).
+class DfaStepper {
+ public:
+  /// Error(usage) "<who>: incomplete DFA view" when the view cannot step.
+  DfaStepper(const DfaView& dfa, const char* who);
+  /// The letter at a state with these variable values (valid until the next call).
+  std::span<const bool> letter(std::span<const std::uint32_t> values) const;
+  /// The DFA state after z on the letter of a state with these values.
+  std::uint32_t step(std::uint32_t z, std::span<const std::uint32_t> values) const {
+    return dfa_.step(z, letter(values));
+  }
+  const DfaView& dfa() const { return dfa_; }
+
+ private:
+  const DfaView& dfa_;
+  std::unique_ptr<bool[]> letter_;
+};
 
 }  // namespace quasar::game

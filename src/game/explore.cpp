@@ -136,8 +136,8 @@ std::uint64_t reference_edges(const GameGraph& g, TurnModel turns) {
 std::vector<bool> label_of(const ExplicitGame& game, std::uint32_t state,
                            std::span<const Proposition> props) {
   std::vector<bool> out(props.size());
-  const std::uint32_t* v = &game.state_values[std::size_t(state) * game.num_vars];
-  for (std::size_t i = 0; i < props.size(); ++i) out[i] = v[props[i].var] == props[i].value;
+  const auto v = game.values(state);
+  for (std::size_t i = 0; i < props.size(); ++i) out[i] = holds(props[i], v);
   return out;
 }
 

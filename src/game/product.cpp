@@ -88,9 +88,8 @@ ProductGame build_product(const ExplicitGame& game, const DfaView& dfa,
   std::string key(np, '0');
   auto label_of_state = [&](std::uint32_t s) {
     if (label_id[s] != kUnknown) return label_id[s];
-    const std::uint32_t* v = &game.state_values[std::size_t(s) * game.num_vars];
-    for (std::size_t i = 0; i < np; ++i)
-      key[i] = v[dfa.props[i].var] == dfa.props[i].value ? '1' : '0';
+    const auto v = game.values(s);
+    for (std::size_t i = 0; i < np; ++i) key[i] = holds(dfa.props[i], v) ? '1' : '0';
     auto [it, fresh] = label_index.emplace(key, static_cast<std::uint32_t>(labels.size()));
     if (fresh) {
       labels.push_back(key);
@@ -109,7 +108,7 @@ ProductGame build_product(const ExplicitGame& game, const DfaView& dfa,
   };
 
   ProductGame prod;
-  GameGraph& pg = prod.graph;
+  GameGraph& product = prod.graph;
   // (s, z) -> product id: a dense table when |S|·|Z| is moderate, else a hash index.
   const std::uint64_t pairs = std::uint64_t(g.num_states()) * nz;
   const bool dense = pairs <= options.dense_product_limit;
@@ -140,33 +139,33 @@ ProductGame build_product(const ExplicitGame& game, const DfaView& dfa,
     return id;
   };
   if (options.progress) options.progress->phase("product");
-  pg.initial = intern(g.initial, dfa.initial);
+  product.initial = intern(g.initial, dfa.initial);
   for (std::uint32_t p = 0; p < prod.game_state.size(); ++p) {
     // The clock every 64 states: one state of a large world can take a millisecond
     // (hundreds of operators), so 1024 overshot --timeout by seconds.
     if ((p & 63u) == 0) options.deadline.check("product construction");
     if ((p & 1023u) == 0) {
       if (options.progress) options.progress->step(p, 0);
-      if (pg.resp_target.size() > 0xf0000000ull)
+      if (product.resp_target.size() > 0xf0000000ull)
         throw Error(ErrorKind::memory_limit, "too many product edges for 32-bit indices");
     }
-    pg.choice_begin.push_back(static_cast<std::uint32_t>(pg.choice_op.size()));
+    product.choice_begin.push_back(static_cast<std::uint32_t>(product.choice_op.size()));
     if (prod.accepting[p]) continue;  // accepting product states are terminal
     const std::uint32_t s = prod.game_state[p], z = prod.dfa_state[p];
     for (std::uint32_t c = g.choice_begin[s]; c < g.choice_begin[s + 1]; ++c) {
-      pg.choice_op.push_back(g.choice_op[c]);
-      pg.choice_cost.push_back(g.choice_cost[c]);
-      pg.resp_begin.push_back(static_cast<std::uint32_t>(pg.resp_target.size()));
+      product.choice_op.push_back(g.choice_op[c]);
+      product.choice_cost.push_back(g.choice_cost[c]);
+      product.resp_begin.push_back(static_cast<std::uint32_t>(product.resp_target.size()));
       for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r) {
         const std::uint32_t s2 = g.resp_target[r];
         const std::uint32_t z2 = dfa_step(z, label_of_state(s2));
-        pg.resp_target.push_back(intern(s2, z2));
-        pg.resp_op.push_back(g.resp_op[r]);
+        product.resp_target.push_back(intern(s2, z2));
+        product.resp_op.push_back(g.resp_op[r]);
       }
     }
   }
-  pg.choice_begin.push_back(static_cast<std::uint32_t>(pg.choice_op.size()));
-  pg.resp_begin.push_back(static_cast<std::uint32_t>(pg.resp_target.size()));
+  product.choice_begin.push_back(static_cast<std::uint32_t>(product.choice_op.size()));
+  product.resp_begin.push_back(static_cast<std::uint32_t>(product.resp_target.size()));
   return prod;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/checked.hpp"
 #include "common/error.hpp"
 #include "io/explain.hpp"
 #include "io/pipeline.hpp"
@@ -33,10 +34,6 @@ dd::Value value_of(Scenario sc, synth::Objective objective, const Deadline& dead
 
 json value_json(dd::Value v) {
   return v == dd::kInf ? json(nullptr) : json(v);
-}
-
-std::string text(dd::Value v) {
-  return v == dd::kInf ? "inf" : std::to_string(v);
 }
 
 }  // namespace
@@ -359,8 +356,8 @@ std::string format_analysis(const Analysis& a) {
   os << "by human bound K:\n  " << std::left << std::setw(6) << "K" << std::setw(12) << "min budget"
      << "coop value\n";
   for (const auto& p : a.by_human_bound)
-    os << "  " << std::setw(6) << p.human_bound << std::setw(12) << text(p.min_budget)
-       << text(p.coop_value) << "\n";
+    os << "  " << std::setw(6) << p.human_bound << std::setw(12) << value_text(p.min_budget)
+       << value_text(p.coop_value) << "\n";
   if (a.bound_stable) os << "  (the same for every larger K: the values stopped changing)\n";
   os << "by budget B (regret strategy):\n";
   if (a.by_budget.empty())
@@ -369,12 +366,12 @@ std::string format_analysis(const Analysis& a) {
     os << "  " << std::setw(8) << "B"
        << "regret\n";
   for (const auto& p : a.by_budget)
-    os << "  " << std::setw(8) << p.budget << text(p.regret)
+    os << "  " << std::setw(8) << p.budget << value_text(p.regret)
        << (a.default_budget && p.budget == *a.default_budget ? "   <- the default budget" : "")
        << "\n";
   os << "by goal (min budget):\n";
   for (std::size_t i = 0; i < a.by_goal.size(); ++i)
-    os << "  " << std::setw(12) << text(a.by_goal[i].min_budget)
+    os << "  " << std::setw(12) << value_text(a.by_goal[i].min_budget)
        << (i + 1 == a.by_goal.size() ? "the whole task: " : "") << a.by_goal[i].goal << "\n";
   return os.str();
 }

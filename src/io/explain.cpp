@@ -55,7 +55,7 @@ json position_json(const RunResult& r, const play::PlayState& p, bool dead) {
          {"dfa", p.dfa_state},
          {"dead", dead}};
   if (r.game->num_vars > r.arena.task.variables.size())
-    j["k"] = r.game->state_values[std::size_t(p.game_state + 1) * r.game->num_vars - 1];
+    j["k"] = r.game->values(p.game_state).back();
   return j;
 }
 

@@ -93,21 +93,21 @@ std::vector<std::string> world_warnings(const game::Arena& arena) {
 }
 
 game::Arena load_world(const Scenario& sc, const Deadline& deadline) {
-  game::LoadOptions lo;
+  game::LoadOptions load_options;
   if (sc.weight) {
     if (!valid_weight(*sc.weight))
       throw Error(ErrorKind::usage, "the weighting factor must be an integer in [1, 2^53]");
-    lo.weight = *sc.weight;
+    load_options.weight = *sc.weight;
   }
-  lo.numeric = sc.set;
-  lo.facts = sc.facts;
-  lo.arena.human.prefixes = sc.human_prefixes;
-  lo.arena.human.names = sc.human_names;
-  lo.arena.turns = game::parse_turn_model(sc.turns);
-  lo.arena.human_bound = sc.human_bound;
-  lo.arena.unit_costs = sc.unit_costs;
-  lo.translate.deadline = deadline;
-  game::Arena arena = game::load_arena(sc.domain, sc.problem, lo);
+  load_options.numeric = sc.set;
+  load_options.facts = sc.facts;
+  load_options.arena.human.prefixes = sc.human_prefixes;
+  load_options.arena.human.names = sc.human_names;
+  load_options.arena.turns = game::parse_turn_model(sc.turns);
+  load_options.arena.human_bound = sc.human_bound;
+  load_options.arena.unit_costs = sc.unit_costs;
+  load_options.translate.deadline = deadline;
+  game::Arena arena = game::load_arena(sc.domain, sc.problem, load_options);
   check_labels(sc, arena.task);
   return arena;
 }
@@ -166,7 +166,8 @@ void check_stochastic_settings(const Scenario& sc) {
 }
 
 /// Stochastic objectives: the reachable product as an MDP under the human's distribution.
-void solve_stochastic_run(RunResult& r, const game::ExploreOptions& eo, const RunOptions& opt) {
+void solve_stochastic_run(RunResult& r, const game::ExploreOptions& explore_options,
+                          const RunOptions& opt) {
   const Scenario& sc = r.scenario;
   r.human.intervention = sc.intervention_probability.value_or(Rational(1, 2));
   r.human.weights = sc.human_weights;
@@ -175,18 +176,20 @@ void solve_stochastic_run(RunResult& r, const game::ExploreOptions& eo, const Ru
                                 : "the human weights (--human-weight / \"human_weights\")");
   {
     synth::PhaseTimer t(r.times, "product", nullptr);
-    r.product = std::make_shared<game::ProductGame>(game::build_product(*r.game, r.dfa_view, eo));
+    r.product = std::make_shared<game::ProductGame>(
+        game::build_product(*r.game, r.dfa_view, explore_options));
     r.mdp =
         std::make_shared<synth::StochasticMdp>(synth::stochastic_mdp(*r.product, r.arena, r.human));
   }
-  synth::StochasticOptions so;
-  so.deadline = opt.deadline;
+  synth::StochasticOptions stochastic_options;
+  stochastic_options.deadline = opt.deadline;
   {
     synth::PhaseTimer t(r.times, "solve", opt.progress);
     if (sc.objective == synth::Objective::expected)
-      r.expected = synth::solve_expected(*r.mdp, so);
+      r.expected = synth::solve_expected(*r.mdp, stochastic_options);
     else
-      r.budget_probability = synth::solve_budget_probability(*r.mdp, *sc.budget, so);
+      r.budget_probability =
+          synth::solve_budget_probability(*r.mdp, *sc.budget, stochastic_options);
   }
   if (!opt.verify) return;
   synth::PhaseTimer t(r.times, "verify", opt.progress);
@@ -206,15 +209,16 @@ std::string constant_atom_note(const std::string& atom, bool value) {
 
 ltlf::Dfa task_dfa(const Scenario& sc, const game::Arena& arena, dd::Manager& manager,
                    const Deadline& deadline, std::vector<std::pair<std::string, bool>>& constants) {
-  ltlf::TranslateOptions lo;
-  lo.backend = ltlf::parse_backend(sc.ltlf_backend);
-  lo.empty_trace = ltlf::parse_empty_trace(sc.empty_trace);
-  lo.deadline = deadline;
+  ltlf::TranslateOptions translate_options;
+  translate_options.backend = ltlf::parse_backend(sc.ltlf_backend);
+  translate_options.empty_trace = ltlf::parse_empty_trace(sc.empty_trace);
+  translate_options.deadline = deadline;
   // Syntax errors name the task (positions are within the formula text).
   ltlf::FormulaStore store;
-  ltlf::ParseOptions po;
-  po.source_name = "<task>";
-  ltlf::Dfa dfa = ltlf::translate(store, ltlf::parse(store, sc.task, po), manager, lo);
+  ltlf::ParseOptions parse_options;
+  parse_options.source_name = "<task>";
+  ltlf::Dfa dfa = ltlf::translate(store, ltlf::parse(store, sc.task, parse_options), manager,
+                                  translate_options);
   const game::AliasTable aliases = scenario_aliases(sc, arena.task);
   // Well-formed atoms that no reachable state has (or static ones) are constants: the
   // task is solved with them fixed, and the result says so.
@@ -267,16 +271,17 @@ void verify_run(RunResult& r, const RunOptions& opt) {
   const synth::CheckGame cg{*r.game, r.dfa_view};
   if (r.regret) {
     const synth::RegretReport& rep = r.regret->report();
-    synth::RegretCheckOptions co;
-    co.all_optimal = opt.all_optimal;
-    co.deadline = opt.deadline;
-    r.regret_check = synth::check_regret_strategy(cg, rep.budget, rep.regret, *r.regret, co);
+    synth::RegretCheckOptions check_options;
+    check_options.all_optimal = opt.all_optimal;
+    check_options.deadline = opt.deadline;
+    r.regret_check =
+        synth::check_regret_strategy(cg, rep.budget, rep.regret, *r.regret, check_options);
     return;
   }
-  synth::CheckOptions co;
-  co.all_optimal = opt.all_optimal;
-  co.deadline = opt.deadline;
-  r.check = synth::check_solution(cg, *r.solution, co);
+  synth::CheckOptions check_options;
+  check_options.all_optimal = opt.all_optimal;
+  check_options.deadline = opt.deadline;
+  r.check = synth::check_solution(cg, *r.solution, check_options);
 }
 
 }  // namespace
@@ -323,23 +328,23 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     translate_task(*r, opt);
   }
   if (stochastic) {
-    game::ExploreOptions eo;
-    eo.deadline = opt.deadline;
-    eo.progress = opt.progress;
+    game::ExploreOptions explore_options;
+    explore_options.deadline = opt.deadline;
+    explore_options.progress = opt.progress;
     {
       synth::PhaseTimer t(r->times, "explore", nullptr);  // game::explore reports its own phase
-      r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, eo));
+      r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, explore_options));
     }
-    solve_stochastic_run(*r, eo, opt);
+    solve_stochastic_run(*r, explore_options, opt);
     return r;
   }
   const synth::SolverRow& row = *req->choice.row;
   if (row.needs_game || opt.verify || opt.need_explicit_game) {
     synth::PhaseTimer t(r->times, "explore", nullptr);  // game::explore reports its own phase
-    game::ExploreOptions eo;
-    eo.deadline = opt.deadline;
-    eo.progress = opt.progress;
-    r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, eo));
+    game::ExploreOptions explore_options;
+    explore_options.deadline = opt.deadline;
+    explore_options.progress = opt.progress;
+    r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, explore_options));
   }
   synth::SolveSettings ss;
   ss.objective = sc.objective;

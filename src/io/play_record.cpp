@@ -49,8 +49,7 @@ World world_of(const pddl::Task& task) {
 json state_json(const game::Arena& arena, const game::ExplicitGame& game, const World& w,
                 const play::Position& p, const std::vector<std::string>& memory) {
   const auto& task = arena.task;
-  std::span<const std::uint32_t> vals(
-      game.state_values.data() + std::size_t(p.game_state) * game.num_vars, game.num_vars);
+  const std::span<const std::uint32_t> vals = game.values(p.game_state);
   json atoms = json::array();
   json boxes = json::object();
   json robot = {{"at", nullptr}, {"holding", nullptr}, {"heading_to", nullptr}};

@@ -13,15 +13,11 @@ json value_or_null(dd::Value v) {
   return v == dd::kInf ? json(nullptr) : json(v);
 }
 
-std::span<const std::uint32_t> values_of(const game::ExplicitGame& g, std::uint32_t s) {
-  return {g.state_values.data() + std::size_t(s) * g.num_vars, g.num_vars};
-}
-
 /// atoms, k (bounded games only) and dfa of a product state, added to `out`.
 void put_state(json& out, const game::Arena& arena, const game::ExplicitGame& game,
                const play::Position& ps) {
   out["atoms"] = atoms_json(arena, game, ps.game_state);
-  if (game.num_vars > arena.task.variables.size()) out["k"] = values_of(game, ps.game_state).back();
+  if (game.num_vars > arena.task.variables.size()) out["k"] = game.values(ps.game_state).back();
   out["dfa"] = ps.dfa_state;
 }
 
@@ -30,7 +26,7 @@ void put_state(json& out, const game::Arena& arena, const game::ExplicitGame& ga
 json atoms_json(const game::Arena& arena, const game::ExplicitGame& game,
                 std::uint32_t game_state) {
   json atoms = json::array();
-  for (std::uint32_t a : game::true_atoms(arena.task, values_of(game, game_state)))
+  for (std::uint32_t a : game::true_atoms(arena.task, game.values(game_state)))
     atoms.push_back(game::atom_name(arena.task.atoms[a]));
   return atoms;
 }

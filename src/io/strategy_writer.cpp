@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/checked.hpp"
 #include "common/error.hpp"
 #include "common/files.hpp"
 #include "io/dot_text.hpp"
@@ -37,15 +38,11 @@ json op_json(const game::Arena& arena, const game::GameGraph& gr, std::int64_t c
 
 json vars_json(const game::Arena& arena, const game::ExplicitGame& game, std::uint32_t s) {
   const auto& vars = arena.task.variables;
-  const std::uint32_t* v = game.state_values.data() + std::size_t(s) * game.num_vars;
+  const auto v = game.values(s);
   json assign = json::object();
   for (std::size_t k = 0; k < vars.size() && k < game.num_vars; ++k)
     assign[vars[k].name] = vars[k].values.at(v[k]);
   return assign;
-}
-
-std::string value_text(dd::Value v) {
-  return v == dd::kInf ? std::string("inf") : std::to_string(v);
 }
 
 // The inside of a DOT string literal (io::dot_string without its quotes).
@@ -82,7 +79,7 @@ json strategy_json(const game::Arena& arena, const game::ExplicitGame& game,
   for (std::size_t i = 0; i < outcome.nodes.size(); ++i) {
     const auto& n = outcome.nodes[i];
     const std::uint32_t s = n.position.game_state;
-    const std::uint32_t* v = game.state_values.data() + std::size_t(s) * game.num_vars;
+    const auto v = game.values(s);
     json st{{"id", i},
             {"atoms", atoms_json(arena, game, s)},
             {"vars", vars_json(arena, game, s)},

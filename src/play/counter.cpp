@@ -4,13 +4,13 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "common/checked.hpp"
 #include "common/error.hpp"
 #include "play/stepper.hpp"
 
 namespace quasar::play {
 
 using detail::Stepper;
-using detail::values_of;
 
 CounterStrategy counter_strategy(const game::ExplicitGame& game, const game::DfaView& dfa,
                                  const synth::Solution& solution, std::uint64_t max_nodes,
@@ -20,7 +20,7 @@ CounterStrategy counter_strategy(const game::ExplicitGame& game, const game::Dfa
   if (gr.num_states() == 0) return out;
   Stepper st(game, dfa);
   auto losing = [&](std::uint32_t s, std::uint32_t z) {
-    return !st.accepting(z) && solution.value(values_of(game, s), z) == dd::kInf;
+    return !st.accepting(z) && solution.value(game.values(s), z) == dd::kInf;
   };
   if (!losing(gr.initial, dfa.initial))
     throw Error(ErrorKind::usage, "counter-strategy: the robot wins from the initial state");
@@ -162,7 +162,7 @@ WorstCase explain_worst_case(const game::ExplicitGame& game, const game::DfaView
 
 std::string format_interventions(const game::Arena& arena, const WorstCase& w) {
   std::ostringstream os;
-  auto v = [](dd::Value x) { return x == dd::kInf ? std::string("inf") : std::to_string(x); };
+  const auto v = [](dd::Value x) { return value_text(x); };
   for (const auto& iv : w.interventions) {
     os << "  step " << iv.step + 1 << ": the human plays " << format_op(arena, iv.human_op)
        << ": remaining cost " << v(iv.value_after);

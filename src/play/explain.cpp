@@ -26,27 +26,12 @@ std::vector<std::uint32_t> choice_owner(const GameGraph& g) {
   return owner;
 }
 
-/// Reverse edges in CSR form: for each target state, the choices with a response into it
-/// (once per response), restricted to the responses `keep` accepts.
-struct Reverse {
-  std::vector<std::uint32_t> begin, choice;
-  std::span<const std::uint32_t> of(std::uint32_t q) const {
-    return {choice.data() + begin[q], begin[q + 1] - begin[q]};
-  }
-};
-Reverse reverse(const GameGraph& g, const std::function<bool(std::uint32_t, std::uint32_t)>& keep) {
-  Reverse rv;
-  rv.begin.assign(std::size_t(g.num_states()) + 1, 0);
-  for (std::uint32_t c = 0; c < g.num_choices(); ++c)
-    for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r)
-      if (keep(c, r)) ++rv.begin[g.resp_target[r] + 1];
-  for (std::size_t i = 1; i < rv.begin.size(); ++i) rv.begin[i] += rv.begin[i - 1];
-  rv.choice.resize(rv.begin.back());
-  std::vector<std::uint32_t> fill(rv.begin.begin(), rv.begin.end() - 1);
-  for (std::uint32_t c = 0; c < g.num_choices(); ++c)
-    for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r)
-      if (keep(c, r)) rv.choice[fill[g.resp_target[r]]++] = c;
-  return rv;
+/// Reverse edges (game::ReverseEdges): for each target state, the choices with a response
+/// into it (once per response), restricted to the responses `keep` accepts.
+using Reverse = game::ReverseEdges;
+template <class Keep>
+Reverse reverse(const GameGraph& g, Keep keep) {
+  return game::reverse_edges(g, keep);
 }
 
 /// The pass response of a choice, or -1 (the pass, when there is one, comes first).
@@ -69,7 +54,7 @@ Set winning_set(const ProductGame& p, const std::vector<std::uint32_t>& owner,
     if (p.accepting[s]) win[s] = 1, queue.push_back(s);
   for (std::size_t i = 0; i < queue.size(); ++i) {
     if ((i & 0xfff) == 0) deadline.check("explanation");
-    for (std::uint32_t c : rv.of(queue[i]))
+    for (std::uint32_t c : rv.choices_into(queue[i]))
       if (--left[c] == 0 && !win[owner[c]]) win[owner[c]] = 1, queue.push_back(owner[c]);
   }
   return win;
@@ -99,7 +84,7 @@ Set pass_layer(const ProductGame& p, const std::vector<std::uint32_t>& owner,
     if (ok && pass < 0 && !in[owner[c]]) in[owner[c]] = 1, queue.push_back(owner[c]);
   }
   for (std::size_t i = 0; i < queue.size(); ++i)
-    for (std::uint32_t c : pass_rev.of(queue[i]))
+    for (std::uint32_t c : pass_rev.choices_into(queue[i]))
       if (eligible[c] && !in[owner[c]]) in[owner[c]] = 1, queue.push_back(owner[c]);
   return in;
 }
@@ -118,7 +103,7 @@ std::vector<dd::Value> pass_cost(const ProductGame& p, const std::vector<std::ui
     const auto [d, q] = pq.top();
     pq.pop();
     if (d != dist[q]) continue;
-    for (std::uint32_t c : pass_rev.of(q)) {
+    for (std::uint32_t c : pass_rev.choices_into(q)) {
       const dd::Value nd = add_saturating(d, std::max<std::int64_t>(0, g.choice_cost[c]));
       if (nd < dist[owner[c]]) dist[owner[c]] = nd, pq.push({nd, owner[c]});
     }
@@ -165,7 +150,7 @@ void compute_ranks(Analysis& a, const Deadline& deadline) {
   for (std::size_t i = 0; i < queue.size(); ++i) {
     if ((i & 0xfff) == 0) deadline.check("explanation");
     const std::uint32_t q = queue[i];
-    for (std::uint32_t c : rv.of(q)) {
+    for (std::uint32_t c : rv.choices_into(q)) {
       if (done[c]) continue;
       done[c] = 1;
       const std::uint32_t s = a.owner[c];

@@ -141,10 +141,6 @@ std::vector<ResponseEffect> response_effects(std::span<const HumanOption> respon
   return out;
 }
 
-std::string value_text(dd::Value v) {
-  return v == dd::kInf ? "inf" : std::to_string(v);
-}
-
 PlayCommand parse_command(std::string_view line, std::size_t n,
                           std::optional<std::size_t> default_index) {
   while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);

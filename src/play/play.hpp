@@ -162,7 +162,4 @@ struct ResponseEffect {
 };
 std::vector<ResponseEffect> response_effects(std::span<const HumanOption> responses);
 
-/// Text of a value: "inf" for kInf.
-std::string value_text(dd::Value v);
-
 }  // namespace quasar::play

@@ -9,8 +9,6 @@
 
 namespace quasar::play {
 
-using detail::values_of;
-
 Outcome strategy_outcome(const synth::Strategy& strategy, std::uint64_t max_nodes,
                          const Deadline& deadline) {
   Outcome out;
@@ -147,7 +145,7 @@ std::string format_op(const game::Arena& arena, std::uint32_t op) {
 
 std::string format_state(const game::Arena& arena, const game::ExplicitGame& game,
                          std::uint32_t game_state) {
-  const auto vals = values_of(game, game_state);
+  const auto vals = game.values(game_state);
   std::string out = "[";
   bool first = true;
   for (std::uint32_t a : game::true_atoms(arena.task, vals)) {

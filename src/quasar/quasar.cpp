@@ -134,10 +134,6 @@ std::uint32_t dfa_or_initial(const io::RunResult& r, std::optional<std::uint32_t
   return z;
 }
 
-std::span<const std::uint32_t> values_of(const game::ExplicitGame& g, std::uint32_t s) {
-  return {g.state_values.data() + std::size_t(s) * g.num_vars, g.num_vars};
-}
-
 std::vector<std::string> strings(const nlohmann::json& a) {
   std::vector<std::string> out;
   for (const auto& x : a) out.push_back(x.get<std::string>());
@@ -146,7 +142,7 @@ std::vector<std::string> strings(const nlohmann::json& a) {
 
 std::optional<std::uint32_t> k_of(const io::RunResult& r, std::uint32_t game_state) {
   if (!r.arena.human_bound) return std::nullopt;
-  return values_of(*r.game, game_state).back();
+  return r.game->values(game_state).back();
 }
 
 dd::Value b_value(const std::optional<std::int64_t>& b) {

@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "common/checked.hpp"
 #include "common/error.hpp"
 
 namespace quasar::synth {
@@ -17,44 +18,20 @@ namespace {
 using dd::kInf;
 using dd::Value;
 
-// Written here rather than shared with the engines (the checker shares no value code).
+// The checker shares no value code with the engines: only common/checked.hpp's arithmetic.
 Value sat_add(Value a, Value b) {
-  if (a == kInf || b == kInf) return kInf;
-  Value r = 0;
-  if (__builtin_add_overflow(a, b, &r) || r == kInf)
-    throw Error(ErrorKind::input, "checker: a play's cost overflows 64-bit integers");
-  return r;
-}
-
-std::string value_str(Value v) {
-  return v == kInf ? std::string("inf") : std::to_string(v);
+  return add_exact(a, b, ErrorKind::input, "checker: a play's cost overflows 64-bit integers");
 }
 
 /// On-the-fly product over the game graph: node = (game state, DFA state).
 class Explorer {
  public:
-  explicit Explorer(const CheckGame& g) : g_(g) {
-    if (!g.dfa.step || g.dfa.accepting.size() != g.dfa.num_states)
-      throw Error(ErrorKind::usage, "checker: incomplete DFA view");
-    label_ = std::make_unique<bool[]>(g.dfa.props.size() + 1);
-  }
+  explicit Explorer(const CheckGame& g) : g_(g), stepper_(checked_view(g), "checker") {}
 
-  std::span<const std::uint32_t> values(std::uint32_t s) const {
-    return {g_.game.state_values.data() + std::size_t(s) * g_.game.num_vars, g_.game.num_vars};
-  }
+  std::span<const std::uint32_t> values(std::uint32_t s) const { return g_.game.values(s); }
 
   /// DFA state after moving to game state s from DFA state z (reads s's label).
-  std::uint32_t step(std::uint32_t z, std::uint32_t s) {
-    const auto vals = values(s);
-    const auto& props = g_.dfa.props;
-    for (std::size_t i = 0; i < props.size(); ++i) {
-      const auto& p = props[i];
-      if (p.var >= vals.size())
-        throw Error(ErrorKind::usage, "checker: proposition variable out of range");
-      label_[i] = vals[p.var] == p.value;
-    }
-    return g_.dfa.step(z, std::span<const bool>(label_.get(), props.size()));
-  }
+  std::uint32_t step(std::uint32_t z, std::uint32_t s) { return stepper_.step(z, values(s)); }
 
   std::uint32_t node(std::uint32_t s, std::uint32_t z) {
     const std::uint64_t k = (std::uint64_t(s) << 32) | z;
@@ -89,8 +66,18 @@ class Explorer {
   }
 
  private:
+  /// The DFA view, once its propositions are known to read existing variables.
+  static const game::DfaView& checked_view(const CheckGame& g) {
+    if (!g.dfa.step || g.dfa.accepting.size() != g.dfa.num_states)
+      throw Error(ErrorKind::usage, "checker: incomplete DFA view");
+    for (const auto& p : g.dfa.props)
+      if (p.var >= g.game.num_vars)
+        throw Error(ErrorKind::usage, "checker: proposition variable out of range");
+    return g.dfa;
+  }
+
   const CheckGame& g_;
-  std::unique_ptr<bool[]> label_;  // not vector<bool>: Dfa::successor takes a bool span
+  game::DfaStepper stepper_;
   std::unordered_map<std::uint64_t, std::uint32_t> ids_;
   std::vector<std::uint32_t> state_, dfa_;
 };
@@ -324,7 +311,7 @@ std::string certify_values(Explorer& ex, std::uint32_t root, Objective objective
   std::vector<Value> v(ex.size());
   for (std::uint32_t u = 0; u < ex.size(); ++u) v[u] = values(ex.values(ex.state(u)), ex.dfa(u));
   if (v[root] != claimed)
-    return "the solution's value at the initial state (" + value_str(v[root]) +
+    return "the solution's value at the initial state (" + value_text(v[root]) +
            ") differs from the claimed value";
   bool min_cost_ok = true;
   for (std::uint32_t u = 0; u < ex.size(); ++u) {
@@ -342,11 +329,11 @@ std::string certify_values(Explorer& ex, std::uint32_t root, Objective objective
         m = objective == Objective::coop ? std::min(m, v[fp.succ[i]]) : std::max(m, v[fp.succ[i]]);
       const std::string op = std::to_string(gr.choice_op[fp.choice_id[c]]);
       if (v[u] != kInf && sat_add(cc, m) < v[u])
-        return "value " + value_str(v[u]) + " at " + ex.describe(u) + " is not optimal: operator " +
-               op + " achieves " + value_str(sat_add(cc, m));
+        return "value " + value_text(v[u]) + " at " + ex.describe(u) +
+               " is not optimal: operator " + op + " achieves " + value_text(sat_add(cc, m));
       if (v[u] == kInf && sat_add(cc, m) != kInf)
         return "infinite value at " + ex.describe(u) + " but operator " + op + " achieves " +
-               value_str(sat_add(cc, m));
+               value_text(sat_add(cc, m));
     }
   }
   res.optimality_certified = min_cost_ok;
@@ -388,8 +375,8 @@ CheckResult check_strategy(const CheckGame& g, Objective objective, dd::Value cl
     return fail("the strategy's outcome never reaches the task");
   if (objective != Objective::qual && res.achieved != claimed)
     return fail("the strategy's " + std::string(objective == Objective::coop ? "best" : "worst") +
-                "-case cost is " + value_str(res.achieved) + ", but the claimed value is " +
-                value_str(claimed));
+                "-case cost is " + value_text(res.achieved) + ", but the claimed value is " +
+                value_text(claimed));
   res.ok = true;
   res.message = "strategy verified over " + std::to_string(out.nodes.size()) + " outcome states";
 

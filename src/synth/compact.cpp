@@ -16,14 +16,8 @@ using dd::kInf;
 using dd::Value;
 using game::CompactGame;
 
-Value add_cost(std::int64_t cost, Value v) {
-  if (v == kInf) return kInf;
-  Value out = 0;
-  // Saturating, as the graph engine: an overflowing choice is worse than every
-  // representable one; the solve reports an overflow if the initial value saturated.
-  (void)out;
-  return add_saturating(cost, v);
-}
+// Sums saturate (add_saturating), as the graph engine: an overflowing choice is worse than
+// every representable one; the solve reports an overflow if the initial value saturated.
 
 /// CSR of `count` lists filled by two passes over `for_each(add)`.
 struct Csr {
@@ -45,8 +39,8 @@ struct Csr {
 /// Calls f(y) for every non-excluded human response of choice c (not the pass).
 template <class F>
 void for_each_human(const CompactGame& g, std::uint32_t c, const F& f) {
-  const std::uint32_t b = g.base(c);
-  const auto hs = g.human(b);
+  const std::uint32_t base_state = g.base(c);
+  const auto hs = g.human(base_state);
   const auto ex = g.exclusions(c);
   std::size_t e = 0;
   for (std::uint32_t i = 0; i < hs.size(); ++i) {
@@ -77,7 +71,7 @@ dd::Value CompactSolution::q_value(std::uint32_t c, std::uint32_t z) const {
     }
   });
   if (dead) return kInf;
-  return add_cost(objective_ == Objective::qual ? 1 : g.choice_cost[c], m);
+  return add_saturating(objective_ == Objective::qual ? 1 : g.choice_cost[c], m);
 }
 
 dd::Value CompactSolution::initial_value() const {
@@ -145,8 +139,7 @@ void CompactSolution::build_labels(const game::DfaView& dfa) {
   label_.resize(g.num_ids());
   for (std::uint32_t id = 0; id < g.num_ids(); ++id) {
     const auto v = g.values(id);
-    for (std::size_t i = 0; i < np; ++i)
-      key[i] = v[dfa.props[i].var] == dfa.props[i].value ? '1' : '0';
+    for (std::size_t i = 0; i < np; ++i) key[i] = game::holds(dfa.props[i], v) ? '1' : '0';
     auto [it, fresh] = index.emplace(key, std::uint32_t(labels.size()));
     if (fresh) labels.push_back(key);
     label_[id] = it->second;
@@ -229,15 +222,16 @@ struct CompactSolution::Sweep {
                    for (std::uint32_t c = 0; c < g.num_choices(); ++c) add(g.target[c], c);
                  }),
         human_rev(g.num_ids(), [&](const auto& add) {
-          for (std::uint32_t b = 0; b < g.num_ids(); ++b)
-            for (std::uint32_t y : g.human(b)) add(y, b);
+          for (std::uint32_t base_state = 0; base_state < g.num_ids(); ++base_state)
+            for (std::uint32_t y : g.human(base_state)) add(y, base_state);
         }) {
     const std::size_t n = dom.size();
     S.w_.assign(n, kInf);
     m.assign(n, kInf);
     if (adversarial)
-      for (std::uint32_t b = 0; b < g.num_ids(); ++b)
-        if (g.human(b).empty()) std::fill_n(m.begin() + std::size_t(b) * nz, nz, 0);
+      for (std::uint32_t base_state = 0; base_state < g.num_ids(); ++base_state)
+        if (g.human(base_state).empty())
+          std::fill_n(m.begin() + std::size_t(base_state) * nz, nz, 0);
     if (zero_cost) S.best_.assign(n, 0xffffffffu);
     is_dirty.assign(n, 0);
     is_cand.assign(n, 0);
@@ -266,8 +260,8 @@ struct CompactSolution::Sweep {
       for (std::uint32_t z = 0; z < nz; ++z) {
         if (S.next_z(y, z) != z2) continue;
         for (std::uint32_t c : pass_rev[y]) add_cand(g.choice_state[c], z);
-        for (std::uint32_t b : human_rev[y]) {
-          const std::uint32_t q = b * nz + z;
+        for (std::uint32_t base_state : human_rev[y]) {
+          const std::uint32_t q = base_state * nz + z;
           if (!is_dirty[q]) {
             is_dirty[q] = 1;
             dirty.push_back(q);
@@ -280,19 +274,19 @@ struct CompactSolution::Sweep {
   void refresh_aggregates() {
     for (std::uint32_t q : dirty) {
       is_dirty[q] = 0;
-      const std::uint32_t b = q / nz, z = q % nz;
+      const std::uint32_t base_state = q / nz, z = q % nz;
       Value agg = adversarial ? 0 : kInf;
-      for (std::uint32_t y : g.human(b)) {
+      for (std::uint32_t y : g.human(base_state)) {
         const Value v = S.w_[std::size_t(y) * nz + S.next_z(y, z)];
         agg = adversarial ? std::max(agg, v) : std::min(agg, v);
       }
       m[q] = agg;
       // Choices whose human responses are H(b).
       if (alternating) {
-        for (std::uint32_t c = g.choice_begin[b]; c < g.choice_end[b]; ++c)
+        for (std::uint32_t c = g.choice_begin[base_state]; c < g.choice_end[base_state]; ++c)
           add_cand(g.choice_state[c], z);
       } else {
-        for (std::uint32_t c : pass_rev[b]) add_cand(g.choice_state[c], z);
+        for (std::uint32_t c : pass_rev[base_state]) add_cand(g.choice_state[c], z);
       }
     }
   }
@@ -302,7 +296,7 @@ struct CompactSolution::Sweep {
     const Value pass = S.w_[std::size_t(t) * nz + S.next_z(t, z)];
     const Value h = m[p_base];
     const Value v = adversarial ? std::max(pass, h) : std::min(pass, h);
-    return add_cost(qual ? 1 : g.choice_cost[c], v);
+    return add_saturating(qual ? 1 : g.choice_cost[c], v);
   }
   /// The best choice of every candidate; improvements are collected in `updates`.
   void best_choices() {

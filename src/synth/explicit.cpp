@@ -16,43 +16,13 @@ using dd::kInf;
 using dd::Value;
 using game::GameGraph;
 
-// Saturating: an overflowing choice is worse than every representable one; solve_product
-// reports an overflow if a final value saturated.
-Value add_sat(Value a, Value b) {
-  return add_saturating(a, b);
-}
+// Sums saturate (add_saturating): an overflowing choice is worse than every representable
+// one; solve_product reports an overflow if a final value saturated.
 
-/// Reverse adjacency of a game graph: for each target state, the responses leading to it;
-/// and for each response its choice, for each choice its state.
-struct Reverse {
-  std::vector<std::uint32_t> pred_begin;  // size n+1
-  std::vector<std::uint32_t> pred_resp;   // response indices
-  std::vector<std::uint32_t> resp_choice;
-  std::vector<std::uint32_t> choice_state;
-
-  explicit Reverse(const GameGraph& g) {
-    const std::uint32_t n = g.num_states();
-    const std::uint32_t nc = g.num_choices();
-    const std::size_t nr = g.resp_target.size();
-    choice_state.resize(nc);
-    for (std::uint32_t s = 0; s < n; ++s)
-      for (std::uint32_t c = g.choice_begin[s]; c < g.choice_begin[s + 1]; ++c) choice_state[c] = s;
-    resp_choice.resize(nr);
-    for (std::uint32_t c = 0; c < nc; ++c)
-      for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r) resp_choice[r] = c;
-    pred_begin.assign(std::size_t(n) + 1, 0);
-    for (std::size_t r = 0; r < nr; ++r) ++pred_begin[g.resp_target[r] + 1];
-    for (std::uint32_t s = 0; s < n; ++s) pred_begin[s + 1] += pred_begin[s];
-    pred_resp.resize(nr);
-    std::vector<std::uint32_t> fill(pred_begin.begin(), pred_begin.end() - 1);
-    for (std::size_t r = 0; r < nr; ++r) pred_resp[fill[g.resp_target[r]]++] = std::uint32_t(r);
-  }
-};
-
-void check_shape(const game::ProductGame& pg) {
-  const GameGraph& g = pg.graph;
+void check_shape(const game::ProductGame& product) {
+  const GameGraph& g = product.graph;
   const std::uint32_t n = g.num_states();
-  if (pg.accepting.size() != n || g.resp_begin.size() != std::size_t(g.num_choices()) + 1 ||
+  if (product.accepting.size() != n || g.resp_begin.size() != std::size_t(g.num_choices()) + 1 ||
       g.choice_cost.size() != g.num_choices() || (n > 0 && g.initial >= n))
     throw Error(ErrorKind::usage, "synth: malformed product game (array sizes disagree)");
 }
@@ -76,15 +46,15 @@ Value q_value(const GameGraph& g, std::uint32_t c, const std::vector<Value>& w, 
     }
   }
   if (g.resp_begin[c] == g.resp_begin[c + 1]) return kInf;  // no successor: cannot be played
-  return add_sat(g.choice_cost[c], m);
+  return add_saturating(g.choice_cost[c], m);
 }
 
 /// Synchronous value iteration (min-max or min-min), frontier-driven.
-ProductValues value_iteration(const game::ProductGame& pg, bool adversarial,
+ProductValues value_iteration(const game::ProductGame& product, bool adversarial,
                               const ExplicitOptions& opt) {
-  const GameGraph& g = pg.graph;
+  const GameGraph& g = product.graph;
   const std::uint32_t n = g.num_states();
-  const Reverse rev(g);
+  const game::ReverseEdges rev = game::reverse_edges(g);
   const bool zero_cost = has_zero_cost(g);
   ProductValues out;
   std::vector<Value>& w = out.value;
@@ -92,7 +62,7 @@ ProductValues value_iteration(const game::ProductGame& pg, bool adversarial,
   std::vector<std::uint32_t> best(zero_cost ? n : 0, UINT32_MAX);
   std::vector<std::uint32_t> changed;
   for (std::uint32_t p = 0; p < n; ++p)
-    if (pg.accepting[p]) {
+    if (product.accepting[p]) {
       w[p] = 0;
       changed.push_back(p);
     }
@@ -105,9 +75,9 @@ ProductValues value_iteration(const game::ProductGame& pg, bool adversarial,
     opt.deadline.check("value iteration");
     cand.clear();
     for (std::uint32_t t : changed)
-      for (std::uint32_t i = rev.pred_begin[t]; i < rev.pred_begin[t + 1]; ++i) {
-        const std::uint32_t s = rev.choice_state[rev.resp_choice[rev.pred_resp[i]]];
-        if (!mark[s] && !pg.accepting[s]) {
+      for (std::uint32_t i = rev.begin[t]; i < rev.begin[t + 1]; ++i) {
+        const std::uint32_t s = rev.choice_state[rev.choice[i]];
+        if (!mark[s] && !product.accepting[s]) {
           mark[s] = 1;
           cand.push_back(s);
         }
@@ -146,7 +116,7 @@ ProductValues value_iteration(const game::ProductGame& pg, bool adversarial,
   std::vector<std::uint32_t> tmp;
   for (std::uint32_t s = 0; s < n; ++s) {
     tmp.clear();
-    if (!pg.accepting[s] && w[s] != kInf) {
+    if (!product.accepting[s] && w[s] != kInf) {
       if (zero_cost) {
         tmp.push_back(best[s]);
       } else {
@@ -163,10 +133,10 @@ ProductValues value_iteration(const game::ProductGame& pg, bool adversarial,
 }
 
 /// Layered attractor for the qualitative game (§2.6), with per-choice counters.
-ProductValues attractor(const game::ProductGame& pg, const ExplicitOptions& opt) {
-  const GameGraph& g = pg.graph;
+ProductValues attractor(const game::ProductGame& product, const ExplicitOptions& opt) {
+  const GameGraph& g = product.graph;
   const std::uint32_t n = g.num_states();
-  const Reverse rev(g);
+  const game::ReverseEdges rev = game::reverse_edges(g);
   constexpr std::uint32_t kNever = UINT32_MAX;
   std::vector<std::uint32_t> layer(n, kNever);  // layer at which the state joined Win
   std::vector<std::uint32_t> missing(g.num_choices());
@@ -174,7 +144,7 @@ ProductValues attractor(const game::ProductGame& pg, const ExplicitOptions& opt)
     missing[c] = g.resp_begin[c + 1] - g.resp_begin[c];
   std::vector<std::uint32_t> frontier, next;
   for (std::uint32_t p = 0; p < n; ++p)
-    if (pg.accepting[p]) {
+    if (product.accepting[p]) {
       layer[p] = 0;
       frontier.push_back(p);
     }
@@ -187,8 +157,8 @@ ProductValues attractor(const game::ProductGame& pg, const ExplicitOptions& opt)
     if (frontier.empty()) break;                        // Win_j = Win_{j-1} (j > 0), or empty
     next.clear();
     for (std::uint32_t t : frontier)
-      for (std::uint32_t i = rev.pred_begin[t]; i < rev.pred_begin[t + 1]; ++i) {
-        const std::uint32_t c = rev.resp_choice[rev.pred_resp[i]];
+      for (std::uint32_t i = rev.begin[t]; i < rev.begin[t + 1]; ++i) {
+        const std::uint32_t c = rev.choice[i];
         if (--missing[c] == 0) {
           const std::uint32_t s = rev.choice_state[c];
           if (layer[s] == kNever) {
@@ -227,10 +197,11 @@ ProductValues attractor(const game::ProductGame& pg, const ExplicitOptions& opt)
 
 /// Dijkstra-like solver (costs ≥ 0). Min-max: a choice is ready once all its responses are
 /// settled; cooperative: once the first is.
-ProductValues dijkstra(const game::ProductGame& pg, bool adversarial, const ExplicitOptions& opt) {
-  const GameGraph& g = pg.graph;
+ProductValues dijkstra(const game::ProductGame& product, bool adversarial,
+                       const ExplicitOptions& opt) {
+  const GameGraph& g = product.graph;
   const std::uint32_t n = g.num_states();
-  const Reverse rev(g);
+  const game::ReverseEdges rev = game::reverse_edges(g);
   has_zero_cost(g);  // rejects negative costs
   std::vector<std::uint32_t> remaining(g.num_choices());
   for (std::uint32_t c = 0; c < g.num_choices(); ++c)
@@ -245,7 +216,7 @@ ProductValues dijkstra(const game::ProductGame& pg, bool adversarial, const Expl
   std::priority_queue<std::pair<Value, std::uint64_t>, std::vector<Item>, std::greater<Item>> heap;
   // Heap items carry (value, choice+1) so that ties settle via the lowest choice index.
   for (std::uint32_t p = 0; p < n; ++p)
-    if (pg.accepting[p]) heap.emplace(0, (std::uint64_t(p) << 32));
+    if (product.accepting[p]) heap.emplace(0, (std::uint64_t(p) << 32));
   if (opt.progress) opt.progress->phase("dijkstra");
   std::size_t pops = 0;
   while (!heap.empty()) {
@@ -258,14 +229,15 @@ ProductValues dijkstra(const game::ProductGame& pg, bool adversarial, const Expl
     settled[p] = 1;
     out.value[p] = v;
     if (c1 > 0) via[p] = c1 - 1;
-    for (std::uint32_t i = rev.pred_begin[p]; i < rev.pred_begin[p + 1]; ++i) {
-      const std::uint32_t c = rev.resp_choice[rev.pred_resp[i]];
+    for (std::uint32_t i = rev.begin[p]; i < rev.begin[p + 1]; ++i) {
+      const std::uint32_t c = rev.choice[i];
       if (remaining[c] == 0) continue;
       worst[c] = std::max(worst[c], v);
       if (--remaining[c] == 0) {
         const std::uint32_t s = rev.choice_state[c];
-        if (!settled[s] && !pg.accepting[s])
-          heap.emplace(add_sat(g.choice_cost[c], worst[c]), (std::uint64_t(s) << 32) | (c + 1));
+        if (!settled[s] && !product.accepting[s])
+          heap.emplace(add_saturating(g.choice_cost[c], worst[c]),
+                       (std::uint64_t(s) << 32) | (c + 1));
       }
     }
   }
@@ -274,7 +246,7 @@ ProductValues dijkstra(const game::ProductGame& pg, bool adversarial, const Expl
   std::vector<std::uint32_t> tmp;
   for (std::uint32_t s = 0; s < n; ++s) {
     tmp.clear();
-    if (!pg.accepting[s] && out.value[s] != kInf) {
+    if (!product.accepting[s] && out.value[s] != kInf) {
       if (zero_cost) {
         tmp.push_back(via[s]);
       } else {
@@ -289,11 +261,6 @@ ProductValues dijkstra(const game::ProductGame& pg, bool adversarial, const Expl
   }
   out.iterations = 0;
   return out;
-}
-
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
-  h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-  return h * 0xff51afd7ed558ccdULL;
 }
 
 }  // namespace
@@ -325,38 +292,24 @@ ExplicitSolution::ExplicitSolution(std::shared_ptr<const game::ExplicitGame> gam
       product_(std::move(product)),
       objective_(objective),
       values_(std::move(values)),
-      algorithm_(algorithm) {
+      algorithm_(algorithm),
+      states_(*game_) {
   const std::uint32_t n = product_->graph.num_states();
   if (values_.value.size() != n || product_->game_state.size() != n ||
       product_->dfa_state.size() != n)
     throw Error(ErrorKind::usage, "synth: values do not match the product game");
-  for (std::uint32_t p = 0; p < n; ++p) {
-    const std::uint32_t s = product_->game_state[p];
-    const std::span<const std::uint32_t> vals(
-        game_->state_values.data() + std::size_t(s) * game_->num_vars, game_->num_vars);
-    index_[key(vals, product_->dfa_state[p])].push_back(p);
-  }
-}
-
-std::uint64_t ExplicitSolution::key(std::span<const std::uint32_t> state,
-                                    std::uint32_t dfa_state) const {
-  std::uint64_t h = mix(0x1234567ULL, dfa_state);
-  for (std::uint32_t v : state) h = mix(h, v);
-  return h;
+  product_state_.reserve(n);
+  for (std::uint32_t p = 0; p < n; ++p)
+    product_state_.emplace(std::uint64_t(product_->game_state[p]) << 32 | product_->dfa_state[p],
+                           p);
 }
 
 std::int64_t ExplicitSolution::find(std::span<const std::uint32_t> state,
                                     std::uint32_t dfa_state) const {
-  if (state.size() != game_->num_vars) return -1;
-  auto it = index_.find(key(state, dfa_state));
-  if (it == index_.end()) return -1;
-  for (std::uint32_t p : it->second) {
-    if (product_->dfa_state[p] != dfa_state) continue;
-    const std::uint32_t* vals =
-        game_->state_values.data() + std::size_t(product_->game_state[p]) * game_->num_vars;
-    if (std::equal(state.begin(), state.end(), vals)) return p;
-  }
-  return -1;
+  const std::int64_t s = states_.find(state);
+  if (s < 0) return -1;
+  auto it = product_state_.find(std::uint64_t(s) << 32 | dfa_state);
+  return it == product_state_.end() ? -1 : std::int64_t(it->second);
 }
 
 dd::Value ExplicitSolution::initial_value() const {

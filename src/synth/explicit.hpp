@@ -84,8 +84,8 @@ class ExplicitSolution : public Solution {
   Objective objective_;
   ProductValues values_;
   ExplicitAlgorithm algorithm_;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> index_;  // hash -> candidates
-  std::uint64_t key(std::span<const std::uint32_t> state, std::uint32_t dfa_state) const;
+  game::StateIndex states_;                                         // values -> game state
+  std::unordered_map<std::uint64_t, std::uint32_t> product_state_;  // (game, DFA) -> p
 };
 
 /// Convenience: solve and wrap.

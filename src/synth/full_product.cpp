@@ -20,32 +20,28 @@ game::ProductGame full_product(const game::ExplicitGame& game, const game::DfaVi
                 "full product too large (" + std::to_string(n) + " states)");
   // DFA successor of z on the label of game state t, computed once per (t, z).
   std::vector<std::uint32_t> next(n);
-  auto label = std::make_unique<bool[]>(dfa.props.size() + 1);
+  const game::DfaStepper stepper(dfa, "full_product");
   for (std::uint32_t t = 0; t < ns; ++t) {
     if ((t & 0xff) == 0) deadline.check("product");
-    const std::uint32_t* v = game.state_values.data() + std::size_t(t) * game.num_vars;
-    for (std::size_t i = 0; i < dfa.props.size(); ++i)
-      label[i] = v[dfa.props[i].var] == dfa.props[i].value;
-    for (std::uint32_t z = 0; z < nz; ++z)
-      next[std::size_t(t) * nz + z] =
-          dfa.step(z, std::span<const bool>(label.get(), dfa.props.size()));
+    const std::span<const bool> letter = stepper.letter(game.values(t));
+    for (std::uint32_t z = 0; z < nz; ++z) next[std::size_t(t) * nz + z] = dfa.step(z, letter);
   }
-  game::ProductGame pg;
-  auto& out = pg.graph;
+  game::ProductGame product;
+  auto& out = product.graph;
   out.initial = g.initial * nz + dfa.initial;
   out.choice_begin.reserve(n + 1);
   out.choice_begin.push_back(0);
   out.resp_begin.push_back(0);
-  pg.game_state.resize(n);
-  pg.dfa_state.resize(n);
-  pg.accepting.resize(n);
+  product.game_state.resize(n);
+  product.dfa_state.resize(n);
+  product.accepting.resize(n);
   for (std::uint32_t s = 0; s < ns; ++s) {
     if ((s & 0xff) == 0) deadline.check("product");
     for (std::uint32_t z = 0; z < nz; ++z) {
       const std::size_t p = std::size_t(s) * nz + z;
-      pg.game_state[p] = s;
-      pg.dfa_state[p] = z;
-      pg.accepting[p] = dfa.accepting[z];
+      product.game_state[p] = s;
+      product.dfa_state[p] = z;
+      product.accepting[p] = dfa.accepting[z];
       if (!dfa.accepting[z]) {
         for (std::uint32_t c = g.choice_begin[s]; c < g.choice_begin[s + 1]; ++c) {
           out.choice_op.push_back(g.choice_op[c]);
@@ -61,7 +57,7 @@ game::ProductGame full_product(const game::ExplicitGame& game, const game::DfaVi
       out.choice_begin.push_back(std::uint32_t(out.choice_op.size()));
     }
   }
-  return pg;
+  return product;
 }
 
 }  // namespace quasar::synth

@@ -27,10 +27,10 @@ PhaseTimer::~PhaseTimer() {
 namespace {
 
 game::ExploreOptions explore_options(const SolveSettings& s) {
-  game::ExploreOptions eo;
-  eo.deadline = s.deadline;
-  eo.progress = s.progress;
-  return eo;
+  game::ExploreOptions explore_options;
+  explore_options.deadline = s.deadline;
+  explore_options.progress = s.progress;
+  return explore_options;
 }
 
 /// Explicit engine on the materialized game and product (value iteration or Dijkstra).
@@ -45,11 +45,11 @@ void solve_graph_store(const SolveInput& in, const SolveSettings& s, SolveOutput
              : game::build_product(*in.game, in.dfa_view, explore_options(s)));
   }
   PhaseTimer t(out.times, "solve", s.progress);
-  ExplicitOptions xo;
-  xo.algorithm = algorithm;
-  xo.deadline = s.deadline;
-  xo.progress = s.progress;
-  out.solution = solve_explicit(in.game, out.product, s.objective, xo);
+  ExplicitOptions explicit_options;
+  explicit_options.algorithm = algorithm;
+  explicit_options.deadline = s.deadline;
+  explicit_options.progress = s.progress;
+  out.solution = solve_explicit(in.game, out.product, s.objective, explicit_options);
 }
 
 void solve_explicit_vi(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
@@ -68,30 +68,31 @@ void solve_explicit_compact(const SolveInput& in, const SolveSettings& s, SolveO
         std::make_shared<game::CompactGame>(game::build_compact_game(in.arena, explore_options(s)));
   }
   PhaseTimer t(out.times, "solve", s.progress);
-  CompactOptions co;
-  co.full_product = s.domain == ProductDomain::full;
-  co.deadline = s.deadline;
-  co.progress = s.progress;
-  out.solution = solve_compact(out.compact, in.dfa_view, s.objective, co);
+  CompactOptions compact_options;
+  compact_options.full_product = s.domain == ProductDomain::full;
+  compact_options.deadline = s.deadline;
+  compact_options.progress = s.progress;
+  out.solution = solve_compact(out.compact, in.dfa_view, s.objective, compact_options);
 }
 
 void solve_symbolic_row(const SolveInput& in, const SolveSettings& s, SolveOutput& out,
                         SymbolicAlgorithm algorithm) {
   PhaseTimer t(out.times, "solve", s.progress);
-  SymbolicOptions so;
-  so.objective = s.objective;
-  so.tr = s.tr;
-  so.algorithm = algorithm;
-  so.domain = s.domain;
-  so.order = s.order == settings::StateOrder::by_variable   ? game::StateOrder::by_variable
-             : s.order == settings::StateOrder::interleaved ? game::StateOrder::interleaved
-                                                            : game::StateOrder::automatic;
-  so.relations = s.relations;
-  so.human_parts = s.human_parts;
-  so.deadline = s.deadline;
-  so.node_limit = s.node_limit;
-  so.progress = s.progress;
-  out.solution = solve_symbolic(in.arena, in.dfa, in.dfa_view.props, so);
+  SymbolicOptions symbolic_options;
+  symbolic_options.objective = s.objective;
+  symbolic_options.tr = s.tr;
+  symbolic_options.algorithm = algorithm;
+  symbolic_options.domain = s.domain;
+  symbolic_options.order =
+      s.order == settings::StateOrder::by_variable   ? game::StateOrder::by_variable
+      : s.order == settings::StateOrder::interleaved ? game::StateOrder::interleaved
+                                                     : game::StateOrder::automatic;
+  symbolic_options.relations = s.relations;
+  symbolic_options.human_parts = s.human_parts;
+  symbolic_options.deadline = s.deadline;
+  symbolic_options.node_limit = s.node_limit;
+  symbolic_options.progress = s.progress;
+  out.solution = solve_symbolic(in.arena, in.dfa, in.dfa_view.props, symbolic_options);
   if (out.solution->initial_value() == kOverflowCost) throw value_overflow_error("symbolic engine");
 }
 

@@ -38,7 +38,7 @@ struct CheckerProduct {
       }
       return it->second;
     };
-    std::unique_ptr<bool[]> buf(new bool[dfa.props.size() + 1]);
+    const game::DfaStepper stepper(dfa, "regret check");
     node(gg.initial, dfa.initial);
     for (std::uint32_t i = 0; i < s.size(); ++i) {
       if ((i & 0xfff) == 0) deadline.check("regret check (product)");
@@ -48,10 +48,7 @@ struct CheckerProduct {
       for (std::uint32_t c = gg.choice_begin[gs]; c < gg.choice_begin[gs + 1]; ++c)
         for (std::uint32_t r = gg.resp_begin[c]; r < gg.resp_begin[c + 1]; ++r) {
           const std::uint32_t t = gg.resp_target[r];
-          const std::uint32_t* vals = game.state_values.data() + std::size_t(t) * game.num_vars;
-          for (std::size_t k = 0; k < dfa.props.size(); ++k)
-            buf[k] = vals[dfa.props[k].var] == dfa.props[k].value;
-          const std::uint32_t q2 = dfa.step(z[i], {buf.get(), dfa.props.size()});
+          const std::uint32_t q2 = stepper.step(z[i], game.values(t));
           const std::uint32_t j = node(t, q2);  // may reallocate s, z
           succ.push_back(j);
         }
@@ -101,7 +98,7 @@ struct CheckerProduct {
   }
 
   /// ba of §6.3 at node i with utility u for the choice c (cVal of the others, ∞ beyond B).
-  Value ba(std::uint32_t i, Value u, std::uint32_t chosen, Value budget) const {
+  Value best_alternative(std::uint32_t i, Value u, std::uint32_t chosen, Value budget) const {
     const game::GameGraph& gg = game.graph;
     if (gg.choice_begin[s[i] + 1] - gg.choice_begin[s[i]] < 2) return kInf;
     Value best = kInf;
@@ -113,9 +110,7 @@ struct CheckerProduct {
     return best;
   }
 
-  std::span<const std::uint32_t> values(std::uint32_t i) const {
-    return {game.state_values.data() + std::size_t(s[i]) * game.num_vars, game.num_vars};
-  }
+  std::span<const std::uint32_t> values(std::uint32_t i) const { return game.values(s[i]); }
 };
 
 struct Key {
@@ -170,7 +165,7 @@ class Replay {
                    std::to_string(u2) + ")";
           return;
         }
-        const Value b2 = std::min(b, p_.ba(i, u, c, budget_));
+        const Value b2 = std::min(b, p_.best_alternative(i, u, c, budget_));
         for (std::uint32_t k = first; k < last && error_.empty(); ++k)
           res = std::max(res, worst(p_.succ[k], u2, b2));
       });
@@ -246,7 +241,7 @@ RegretCheckResult check_regret_strategy(const CheckGame& g, Value budget, Value 
       p.for_each_choice(k.node, [&](std::uint32_t c, std::uint32_t first, std::uint32_t last) {
         const Value u2 = k.u + p.game.graph.choice_cost[c];
         if (u2 > budget || !violation.empty()) return;  // over budget: losing, no constraint
-        const Value b2 = std::min(k.b, p.ba(k.node, k.u, c, budget));
+        const Value b2 = std::min(k.b, p.best_alternative(k.node, k.u, c, budget));
         Value m = 0;
         for (std::uint32_t s = first; s < last; ++s) m = std::max(m, visit({p.succ[s], u2, b2}));
         if (vx != kInf && m < vx)
@@ -277,7 +272,7 @@ namespace {
 class BruteForce {
  public:
   BruteForce(const CheckGame& g, Value budget, std::uint64_t max_nodes)
-      : g_(g), budget_(budget), max_nodes_(max_nodes) {}
+      : g_(g), stepper_(g.dfa, "brute force"), budget_(budget), max_nodes_(max_nodes) {}
 
   /// Min over strategies, max over plays, of the play's regret from (s, z) with utility u
   /// and best alternative b so far. kInf = cannot always finish within the budget.
@@ -290,11 +285,11 @@ class BruteForce {
       const Value u2 = u + gg.choice_cost[c];
       if (u2 > budget_) continue;
       // ba: the best total cost of another robot action at this point, the human helping.
-      Value ba = kInf;
+      Value best_alternative = kInf;
       if (gg.choice_begin[s + 1] - gg.choice_begin[s] > 1)
         for (std::uint32_t c2 = gg.choice_begin[s]; c2 < gg.choice_begin[s + 1]; ++c2)
-          if (c2 != c) ba = std::min(ba, coop_total(z, u, c2));
-      const Value b2 = std::min(b, ba);
+          if (c2 != c) best_alternative = std::min(best_alternative, coop_total(z, u, c2));
+      const Value b2 = std::min(b, best_alternative);
       Value worst = 0;
       for (std::uint32_t r = gg.resp_begin[c]; r < gg.resp_begin[c + 1] && worst != kInf; ++r) {
         const std::uint32_t t = gg.resp_target[r];
@@ -324,11 +319,7 @@ class BruteForce {
   }
 
   std::uint32_t step(std::uint32_t z, std::uint32_t t) const {
-    const auto& props = g_.dfa.props;
-    std::unique_ptr<bool[]> buf(new bool[props.size() + 1]);
-    const std::uint32_t* vals = g_.game.state_values.data() + std::size_t(t) * g_.game.num_vars;
-    for (std::size_t k = 0; k < props.size(); ++k) buf[k] = vals[props[k].var] == props[k].value;
-    return g_.dfa.step(z, {buf.get(), props.size()});
+    return stepper_.step(z, g_.game.values(t));
   }
 
   void tick() {
@@ -336,6 +327,7 @@ class BruteForce {
   }
 
   const CheckGame& g_;
+  game::DfaStepper stepper_;
   Value budget_;
   std::uint64_t max_nodes_, nodes_ = 0;
 };

@@ -79,63 +79,13 @@ namespace regret_detail {
 using dd::kInf;
 using dd::Value;
 
-Value add_sat(Value a, Value b) {
-  if (a == kInf || b == kInf) return kInf;
-  Value r = 0;
-  if (__builtin_add_overflow(a, b, &r) || r == kInf)
-    throw Error(ErrorKind::usage, "regret: value overflows 64-bit integers");
-  return r;
-}
-
-std::uint64_t ProductIndex::hash(std::span<const std::uint32_t> state) const {
-  std::uint64_t h = 0x243f6a8885a308d3ULL;
-  for (std::uint32_t v : state) {
-    h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-    h *= 0xff51afd7ed558ccdULL;
-  }
-  return h;
-}
-
-ProductIndex::ProductIndex(const game::ExplicitGame& game, std::uint32_t num_dfa)
-    : game_(game), num_dfa_(num_dfa) {
-  const std::uint32_t n = game.graph.num_states();
-  by_hash_.reserve(n);
-  for (std::uint32_t s = 0; s < n; ++s)
-    by_hash_.emplace(
-        hash({game.state_values.data() + std::size_t(s) * game.num_vars, game.num_vars}), s);
-}
-
-std::int64_t ProductIndex::find(std::span<const std::uint32_t> state,
-                                std::uint32_t dfa_state) const {
-  if (state.size() != game_.num_vars || dfa_state >= num_dfa_) return -1;
-  auto [lo, hi] = by_hash_.equal_range(hash(state));
-  for (auto it = lo; it != hi; ++it) {
-    const std::uint32_t* v = game_.state_values.data() + std::size_t(it->second) * game_.num_vars;
-    if (std::equal(state.begin(), state.end(), v))
-      return std::int64_t(it->second) * num_dfa_ + dfa_state;
-  }
-  return -1;
-}
-
 LeafValues leaf_value_iteration(const LeafGraph& g, bool adversarial, const Deadline& deadline,
                                 const char* phase) {
   const std::uint32_t n = g.num_states();
   const std::uint32_t nc = std::uint32_t(g.resp_begin.size() - 1);
-  // Reverse edges: target -> predecessor states.
-  std::vector<std::uint32_t> choice_state(nc);
-  for (std::uint32_t x = 0; x < n; ++x)
-    for (std::uint32_t c = g.choice_begin[x]; c < g.choice_begin[x + 1]; ++c) choice_state[c] = x;
-  std::vector<std::uint32_t> pred_begin(std::size_t(n) + 1, 0);
-  for (std::uint32_t t : g.resp_target)
-    if (t != kTrap) ++pred_begin[t + 1];
-  for (std::uint32_t x = 0; x < n; ++x) pred_begin[x + 1] += pred_begin[x];
-  std::vector<std::uint32_t> pred(pred_begin[n]);
-  {
-    std::vector<std::uint32_t> fill(pred_begin.begin(), pred_begin.end() - 1);
-    for (std::uint32_t c = 0; c < nc; ++c)
-      for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r)
-        if (g.resp_target[r] != kTrap) pred[fill[g.resp_target[r]]++] = choice_state[c];
-  }
+  // Reverse edges: target -> the states with a choice into it (the trap has none).
+  const game::ReverseEdges rev = game::reverse_edges(
+      g, [&](std::uint32_t, std::uint32_t r) { return g.resp_target[r] != kTrap; });
   auto q_of = [&](std::uint32_t c, const std::vector<Value>& w) {
     if (g.resp_begin[c] == g.resp_begin[c + 1]) return kInf;
     Value m = adversarial ? 0 : kInf;
@@ -165,10 +115,10 @@ LeafValues leaf_value_iteration(const LeafGraph& g, bool adversarial, const Dead
     deadline.check(phase);
     cand.clear();
     for (std::uint32_t t : changed)
-      for (std::uint32_t i = pred_begin[t]; i < pred_begin[t + 1]; ++i)
-        if (!mark[pred[i]]) {
-          mark[pred[i]] = 1;
-          cand.push_back(pred[i]);
+      for (std::uint32_t i = rev.begin[t]; i < rev.begin[t + 1]; ++i)
+        if (const std::uint32_t x = rev.choice_state[rev.choice[i]]; !mark[x]) {
+          mark[x] = 1;
+          cand.push_back(x);
         }
     updates.clear();
     for (std::uint32_t x : cand) {
@@ -211,25 +161,25 @@ std::int64_t UtilityGraph::find(std::uint32_t p, Value u) const {
   return it == index.end() ? -1 : std::int64_t(it->second);
 }
 
-UtilityGraph build_graph_of_utility(const game::ProductGame& pg, Value budget, std::int64_t c_max,
-                                    const RegretOptions& opt) {
-  const game::GameGraph& g = pg.graph;
-  UtilityGraph gu;
-  gu.budget = budget;
+UtilityGraph build_graph_of_utility(const game::ProductGame& product, Value budget,
+                                    std::int64_t c_max, const RegretOptions& opt) {
+  const game::GameGraph& g = product.graph;
+  UtilityGraph utility_graph;
+  utility_graph.budget = budget;
   const std::uint64_t width = std::uint64_t(budget) + 1;
   std::vector<std::vector<std::uint32_t>> layer(std::size_t(budget) + 1);
   auto intern = [&](std::uint32_t p, Value u) {
-    auto [it, fresh] =
-        gu.index.try_emplace(std::uint64_t(p) * width + std::uint64_t(u), gu.num_states());
+    auto [it, fresh] = utility_graph.index.try_emplace(std::uint64_t(p) * width + std::uint64_t(u),
+                                                       utility_graph.num_states());
     if (fresh) {
-      gu.prod.push_back(p);
-      gu.util.push_back(u);
+      utility_graph.prod.push_back(p);
+      utility_graph.util.push_back(u);
       layer[std::size_t(u)].push_back(it->second);
-      check_size(opt, gu.prod.size());
+      check_size(opt, utility_graph.prod.size());
     }
     return it->second;
   };
-  gu.initial = intern(g.initial, 0);
+  utility_graph.initial = intern(g.initial, 0);
   // States are finalised in utility order; CSR rows are filled in the order states are
   // expanded, so keep a per-state row and assemble at the end.
   std::vector<std::uint32_t> row_choices(0), row_resp;  // scratch
@@ -243,10 +193,10 @@ UtilityGraph build_graph_of_utility(const game::ProductGame& pg, Value budget, s
     auto& L = layer[std::size_t(u)];
     for (std::size_t i = 0; i < L.size(); ++i) {
       const std::uint32_t x = L[i];
-      const std::uint32_t p = gu.prod[x];
+      const std::uint32_t p = utility_graph.prod[x];
       max_u = std::max(max_u, u);
       if (rows.size() <= x) rows.resize(std::size_t(x) + 1);
-      if (pg.accepting[p]) {
+      if (product.accepting[p]) {
         ++leaves;
         leaf_vals.insert(u);
         continue;
@@ -254,7 +204,7 @@ UtilityGraph build_graph_of_utility(const game::ProductGame& pg, Value budget, s
       ++states;
       std::vector<std::uint32_t> row;
       for (std::uint32_t c = g.choice_begin[p]; c < g.choice_begin[p + 1]; ++c) {
-        const Value u2 = add_sat(u, g.choice_cost[c]);
+        const Value u2 = add_exact(u, g.choice_cost[c]);
         const std::uint32_t nr = g.resp_begin[c + 1] - g.resp_begin[c];
         row.push_back(c);
         row.push_back(nr);
@@ -274,31 +224,31 @@ UtilityGraph build_graph_of_utility(const game::ProductGame& pg, Value budget, s
     }
   }
   if (trap) max_u = std::max(max_u, budget);
-  const std::uint32_t n = gu.num_states();
+  const std::uint32_t n = utility_graph.num_states();
   rows.resize(n);
-  LeafGraph& lg = gu.graph;
+  LeafGraph& lg = utility_graph.graph;
   lg.is_leaf.resize(n);
   lg.leaf_value.assign(n, kInf);
   for (std::uint32_t x = 0; x < n; ++x) {
     const auto& row = rows[x];
-    lg.is_leaf[x] = pg.accepting[gu.prod[x]];
-    if (lg.is_leaf[x]) lg.leaf_value[x] = gu.util[x];
+    lg.is_leaf[x] = product.accepting[utility_graph.prod[x]];
+    if (lg.is_leaf[x]) lg.leaf_value[x] = utility_graph.util[x];
     for (std::size_t i = 0; i < row.size();) {
-      gu.choice_prod.push_back(row[i]);
+      utility_graph.choice_prod.push_back(row[i]);
       const std::uint32_t nr = row[i + 1];
       lg.resp_target.insert(lg.resp_target.end(), row.begin() + std::ptrdiff_t(i + 2),
                             row.begin() + std::ptrdiff_t(i + 2 + nr));
       lg.resp_begin.push_back(std::uint32_t(lg.resp_target.size()));
       i += 2 + nr;
     }
-    lg.choice_begin.push_back(std::uint32_t(gu.choice_prod.size()));
+    lg.choice_begin.push_back(std::uint32_t(utility_graph.choice_prod.size()));
   }
-  gu.counts.states = states;
-  gu.counts.leaves = leaves;
-  gu.counts.edges = edges;
-  gu.counts.leaf_values = sorted_values(leaf_vals);
-  gu.counts.fp_layer = std::uint32_t(max_u + c_max);
-  return gu;
+  utility_graph.counts.states = states;
+  utility_graph.counts.leaves = leaves;
+  utility_graph.counts.edges = edges;
+  utility_graph.counts.leaf_values = sorted_values(leaf_vals);
+  utility_graph.counts.fp_layer = std::uint32_t(max_u + c_max);
+  return utility_graph;
 }
 
 std::uint64_t BestResponseGraph::key(std::uint32_t x, Value b) {
@@ -312,55 +262,59 @@ std::int64_t BestResponseGraph::find(std::uint32_t x, Value bv) const {
   return it == index.end() ? -1 : std::int64_t(it->second);
 }
 
-BestResponseGraph build_graph_of_best_response(const UtilityGraph& gu, std::span<const Value> ba,
+BestResponseGraph build_graph_of_best_response(const UtilityGraph& utility_graph,
+                                               std::span<const Value> best_alternative,
                                                std::int64_t c_max, const RegretOptions& opt,
                                                std::uint64_t states_before) {
-  if (gu.budget >= Value(0xffffffffLL))
+  if (utility_graph.budget >= Value(0xffffffffLL))
     throw Error(ErrorKind::memory_limit, "regret: budget too large for the explicit engine");
-  const LeafGraph& ug = gu.graph;
-  BestResponseGraph br;
-  std::vector<std::vector<std::uint32_t>> layer(std::size_t(gu.budget) + 1);
+  const LeafGraph& utility_leaves = utility_graph.graph;
+  BestResponseGraph response_graph;
+  std::vector<std::vector<std::uint32_t>> layer(std::size_t(utility_graph.budget) + 1);
   std::vector<std::vector<std::uint32_t>> rows;
   auto intern = [&](std::uint32_t x, Value b) {
-    auto [it, fresh] =
-        br.index.try_emplace(BestResponseGraph::key(x, b), std::uint32_t(br.gu.size()));
+    auto [it, fresh] = response_graph.index.try_emplace(
+        BestResponseGraph::key(x, b), std::uint32_t(response_graph.utility_state.size()));
     if (fresh) {
-      br.gu.push_back(x);
-      br.b.push_back(b);
-      layer[std::size_t(gu.util[x])].push_back(it->second);
-      check_size(opt, states_before + br.gu.size());
+      response_graph.utility_state.push_back(x);
+      response_graph.b.push_back(b);
+      layer[std::size_t(utility_graph.util[x])].push_back(it->second);
+      check_size(opt, states_before + response_graph.utility_state.size());
     }
     return it->second;
   };
-  br.initial = intern(gu.initial, kInf);
+  response_graph.initial = intern(utility_graph.initial, kInf);
   Value max_u = 0;
   bool trap = false;
   std::set<Value> leaf_vals;
   std::uint64_t states = 0, leaves = 0, edges = 0;
-  for (Value u = 0; u <= gu.budget; ++u) {
+  for (Value u = 0; u <= utility_graph.budget; ++u) {
     opt.deadline.check("graph of best response");
     auto& L = layer[std::size_t(u)];
     for (std::size_t i = 0; i < L.size(); ++i) {
       const std::uint32_t y = L[i];
-      const std::uint32_t x = br.gu[y];
-      const Value b = br.b[y];
+      const std::uint32_t x = response_graph.utility_state[y];
+      const Value b = response_graph.b[y];
       max_u = std::max(max_u, u);
       if (rows.size() <= y) rows.resize(std::size_t(y) + 1);
-      if (ug.is_leaf[x]) {
+      if (utility_leaves.is_leaf[x]) {
         ++leaves;
         leaf_vals.insert(u - std::min(u, b));
         continue;
       }
       ++states;
       std::vector<std::uint32_t> row;
-      for (std::uint32_t c = ug.choice_begin[x]; c < ug.choice_begin[x + 1]; ++c) {
-        const Value b2 = std::min(b, ba[c]);
-        const std::uint32_t nr = ug.resp_begin[c + 1] - ug.resp_begin[c];
+      for (std::uint32_t c = utility_leaves.choice_begin[x]; c < utility_leaves.choice_begin[x + 1];
+           ++c) {
+        const Value b2 = std::min(b, best_alternative[c]);
+        const std::uint32_t nr = utility_leaves.resp_begin[c + 1] - utility_leaves.resp_begin[c];
         row.push_back(nr);
-        const bool over = nr > 0 && ug.resp_target[ug.resp_begin[c]] == kTrap;
+        const bool over =
+            nr > 0 && utility_leaves.resp_target[utility_leaves.resp_begin[c]] == kTrap;
         edges += over ? 1 : nr;  // as in G^u: one trap edge per over-budget action
-        for (std::uint32_t r = ug.resp_begin[c]; r < ug.resp_begin[c + 1]; ++r) {
-          const std::uint32_t t = ug.resp_target[r];
+        for (std::uint32_t r = utility_leaves.resp_begin[c]; r < utility_leaves.resp_begin[c + 1];
+             ++r) {
+          const std::uint32_t t = utility_leaves.resp_target[r];
           if (t == kTrap) {
             trap = true;
             row.push_back(kTrap);
@@ -372,17 +326,19 @@ BestResponseGraph build_graph_of_best_response(const UtilityGraph& gu, std::span
       rows[y] = std::move(row);
     }
   }
-  if (trap) max_u = std::max(max_u, gu.budget);
-  const std::uint32_t n = std::uint32_t(br.gu.size());
+  if (trap) max_u = std::max(max_u, utility_graph.budget);
+  const std::uint32_t n = std::uint32_t(response_graph.utility_state.size());
   rows.resize(n);
-  LeafGraph& lg = br.graph;
+  LeafGraph& lg = response_graph.graph;
   lg.is_leaf.resize(n);
   lg.leaf_value.assign(n, kInf);
   std::uint32_t nchoices = 0;
   for (std::uint32_t y = 0; y < n; ++y) {
-    const std::uint32_t x = br.gu[y];
-    lg.is_leaf[y] = ug.is_leaf[x];
-    if (lg.is_leaf[y]) lg.leaf_value[y] = gu.util[x] - std::min(gu.util[x], br.b[y]);
+    const std::uint32_t x = response_graph.utility_state[y];
+    lg.is_leaf[y] = utility_leaves.is_leaf[x];
+    if (lg.is_leaf[y])
+      lg.leaf_value[y] =
+          utility_graph.util[x] - std::min(utility_graph.util[x], response_graph.b[y]);
     const auto& row = rows[y];
     for (std::size_t i = 0; i < row.size();) {
       const std::uint32_t nr = row[i];
@@ -394,12 +350,12 @@ BestResponseGraph build_graph_of_best_response(const UtilityGraph& gu, std::span
     }
     lg.choice_begin.push_back(nchoices);
   }
-  br.counts.states = states;
-  br.counts.leaves = leaves;
-  br.counts.edges = edges;
-  br.counts.leaf_values = sorted_values(leaf_vals);
-  br.counts.fp_layer = std::uint32_t(max_u + c_max);
-  return br;
+  response_graph.counts.states = states;
+  response_graph.counts.leaves = leaves;
+  response_graph.counts.edges = edges;
+  response_graph.counts.leaf_values = sorted_values(leaf_vals);
+  response_graph.counts.fp_layer = std::uint32_t(max_u + c_max);
+  return response_graph;
 }
 
 std::int64_t max_robot_cost(const game::Arena& arena, const game::GameGraph& g) {

@@ -30,19 +30,22 @@ using namespace regret_detail;
 
 class FastRegretSolution : public RegretSolution {
  public:
-  FastRegretSolution(std::shared_ptr<const game::ExplicitGame> game, game::ProductGame pg,
+  FastRegretSolution(std::shared_ptr<const game::ExplicitGame> game, game::ProductGame product,
                      std::uint32_t num_dfa, Deadline deadline)
-      : game_(std::move(game)), pg_(std::move(pg)), index_(*game_, num_dfa), deadline_(deadline) {}
+      : game_(std::move(game)),
+        product_(std::move(product)),
+        index_(*game_, num_dfa),
+        deadline_(deadline) {}
 
   RegretReport report_;
   std::shared_ptr<const game::ExplicitGame> game_;
-  game::ProductGame pg_;
+  game::ProductGame product_;
   ProductIndex index_;
   Deadline deadline_;
   Value budget_ = 0;
   std::vector<Value> alt_;  // per product choice
   // Reverse edges of the product: target -> responses; response -> choice; choice -> state.
-  std::vector<std::uint32_t> pred_begin_, pred_choice_, choice_state_;
+  game::ReverseEdges rev_;
   mutable std::vector<std::vector<Value>> e_;  // E_r per r (empty = not computed yet)
 
   std::vector<std::uint32_t> reach_of_;  // full-product index -> reachable product state
@@ -55,29 +58,14 @@ class FastRegretSolution : public RegretSolution {
     return reach_of_[std::size_t(full)];
   }
 
-  void prepare() {
-    const game::GameGraph& g = pg_.graph;
-    const std::uint32_t n = g.num_states(), nc = g.num_choices();
-    choice_state_.resize(nc);
-    for (std::uint32_t p = 0; p < n; ++p)
-      for (std::uint32_t c = g.choice_begin[p]; c < g.choice_begin[p + 1]; ++c)
-        choice_state_[c] = p;
-    pred_begin_.assign(std::size_t(n) + 1, 0);
-    for (std::uint32_t t : g.resp_target) ++pred_begin_[t + 1];
-    for (std::uint32_t p = 0; p < n; ++p) pred_begin_[p + 1] += pred_begin_[p];
-    pred_choice_.resize(g.resp_target.size());
-    std::vector<std::uint32_t> fill(pred_begin_.begin(), pred_begin_.end() - 1);
-    for (std::uint32_t c = 0; c < nc; ++c)
-      for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r)
-        pred_choice_[fill[g.resp_target[r]]++] = c;
-  }
+  void prepare() { rev_ = game::reverse_edges(product_.graph); }
 
   /// E_r by a bucket-queue Dijkstra; values > B are ∞ (the slack never exceeds B).
   const std::vector<Value>& table(Value r) const {
     auto& e = e_[std::size_t(r)];
     if (!e.empty()) return e;
     deadline_.check("regret game");
-    const game::GameGraph& g = pg_.graph;
+    const game::GameGraph& g = product_.graph;
     const std::uint32_t n = g.num_states(), nc = g.num_choices();
     e.assign(n, kInf);
     std::vector<std::uint32_t> remaining(nc);
@@ -85,21 +73,20 @@ class FastRegretSolution : public RegretSolution {
     for (std::uint32_t c = 0; c < nc; ++c) remaining[c] = g.resp_begin[c + 1] - g.resp_begin[c];
     std::vector<std::vector<std::uint32_t>> bucket(std::size_t(budget_) + 1);
     for (std::uint32_t p = 0; p < n; ++p)
-      if (pg_.accepting[p]) bucket[0].push_back(p);
+      if (product_.accepting[p]) bucket[0].push_back(p);
     for (Value v = 0; v <= budget_; ++v) {
       auto& B = bucket[std::size_t(v)];
       for (std::size_t i = 0; i < B.size(); ++i) {
         const std::uint32_t p = B[i];
         if (e[p] != kInf) continue;
         e[p] = v;
-        for (std::uint32_t k = pred_begin_[p]; k < pred_begin_[p + 1]; ++k) {
-          const std::uint32_t c = pred_choice_[k];
+        for (const std::uint32_t c : rev_.choices_into(p)) {
           if (remaining[c] == 0) continue;
           worst[c] = std::max(worst[c], v);
           if (--remaining[c] != 0) continue;
           const Value m = g.choice_cost[c] + worst[c];
-          const std::uint32_t s = choice_state_[c];
-          if (m > budget_ || e[s] != kInf || pg_.accepting[s]) continue;
+          const std::uint32_t s = rev_.choice_state[c];
+          if (m > budget_ || e[s] != kInf || product_.accepting[s]) continue;
           if (alt_[c] != kInf && m > alt_[c] + r) continue;  // would raise the regret above r
           bucket[std::size_t(m)].push_back(s);
         }
@@ -110,7 +97,7 @@ class FastRegretSolution : public RegretSolution {
   }
 
   Value value_at(std::uint32_t p, Value u, Value b) const {
-    if (pg_.accepting[p]) return u - std::min(u, b);
+    if (product_.accepting[p]) return u - std::min(u, b);
     if (u < 0 || u > budget_) return kInf;
     auto ok = [&](Value r) {
       const Value cap = b == kInf ? budget_ : std::min(budget_, b + r);
@@ -128,7 +115,7 @@ class FastRegretSolution : public RegretSolution {
     return lo;
   }
 
-  Value ba_at(std::uint32_t c, Value u) const {
+  Value best_alternative_at(std::uint32_t c, Value u) const {
     if (alt_[c] == kInf) return kInf;
     const Value v = u + alt_[c];
     return v > budget_ ? kInf : v;
@@ -149,12 +136,12 @@ class FastRegretSolution : public RegretSolution {
     if (pi < 0) return ops;
     const std::uint32_t p = std::uint32_t(pi);
     const Value w = value_at(p, u, b);
-    if (w == kInf || pg_.accepting[p]) return ops;
-    const game::GameGraph& g = pg_.graph;
+    if (w == kInf || product_.accepting[p]) return ops;
+    const game::GameGraph& g = product_.graph;
     for (std::uint32_t c = g.choice_begin[p]; c < g.choice_begin[p + 1]; ++c) {
       const Value u2 = u + g.choice_cost[c];
       if (u2 > budget_) continue;
-      const Value b2 = std::min(b, ba_at(c, u));
+      const Value b2 = std::min(b, best_alternative_at(c, u));
       Value q = 0;
       for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1] && q != kInf; ++r)
         q = std::max(q, value_at(g.resp_target[r], u2, b2));
@@ -169,10 +156,10 @@ class FastRegretSolution : public RegretSolution {
     if (report_.min_budget == kInf) return kInf;
     const std::int64_t p = find(state, z);
     if (p < 0) return kInf;
-    const game::GameGraph& g = pg_.graph;
+    const game::GameGraph& g = product_.graph;
     for (std::uint32_t c = g.choice_begin[std::size_t(p)]; c < g.choice_begin[std::size_t(p) + 1];
          ++c)
-      if (g.choice_op[c] == op) return ba_at(c, u);
+      if (g.choice_op[c] == op) return best_alternative_at(c, u);
     return kInf;
   }
 };
@@ -186,12 +173,13 @@ std::unique_ptr<RegretSolution> solve_regret_fast(const RegretInput& in, const R
   eo.deadline = opt.deadline;
   auto sol = std::make_unique<FastRegretSolution>(
       in.game, game::build_product(game, in.dfa_view, eo), in.dfa_view.num_states, opt.deadline);
-  const game::ProductGame& pg = sol->pg_;
+  const game::ProductGame& product = sol->product_;
   // Only the reachable product is built (half of S x Z on the IROS'23 instances).
   sol->reach_of_.assign(std::size_t(game.graph.num_states()) * in.dfa_view.num_states, UINT32_MAX);
-  for (std::uint32_t p = 0; p < pg.graph.num_states(); ++p)
-    sol->reach_of_[std::size_t(pg.game_state[p]) * in.dfa_view.num_states + pg.dfa_state[p]] = p;
-  const game::GameGraph& g = pg.graph;
+  for (std::uint32_t p = 0; p < product.graph.num_states(); ++p)
+    sol->reach_of_[std::size_t(product.game_state[p]) * in.dfa_view.num_states +
+                   product.dfa_state[p]] = p;
+  const game::GameGraph& g = product.graph;
   RegretReport& rep = sol->report_;
   rep.stats.product_states = g.num_states();
 
@@ -200,14 +188,14 @@ std::unique_ptr<RegretSolution> solve_regret_fast(const RegretInput& in, const R
   ExplicitOptions xo;
   xo.algorithm = ExplicitAlgorithm::dijkstra;
   xo.deadline = opt.deadline;
-  rep.min_budget = solve_product(pg, Objective::minmax, xo).value[g.initial];
+  rep.min_budget = solve_product(product, Objective::minmax, xo).value[g.initial];
   if (rep.min_budget == kInf) return sol;
   const Value budget = resolve_budget(rep.min_budget, opt.budget);
   if (budget >= Value(1) << 31)
     throw Error(ErrorKind::memory_limit, "regret: budget too large for the fast engine");
   rep.budget = sol->budget_ = budget;
   if (opt.progress) opt.progress->phase("cooperative values");
-  const std::vector<Value> coop = solve_product(pg, Objective::coop, xo).value;
+  const std::vector<Value> coop = solve_product(product, Objective::coop, xo).value;
   rep.coop_value = coop[g.initial];  // ≤ min budget ≤ B
 
   // alt per choice: the best and second-best c(a) + min_h coop over the state's actions.
@@ -221,7 +209,7 @@ std::unique_ptr<RegretSolution> solve_regret_fast(const RegretInput& in, const R
       Value m = kInf;
       for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r)
         m = std::min(m, coop[g.resp_target[r]]);
-      const Value x = add_sat(g.choice_cost[c], m);
+      const Value x = add_exact(g.choice_cost[c], m);
       if (x < best) {
         second = best;
         best = x;
@@ -244,18 +232,23 @@ std::unique_ptr<RegretSolution> solve_regret_fast(const RegretInput& in, const R
   if (opt.count_graphs) {
     if (opt.progress) opt.progress->phase("graph counts");
     const std::int64_t c_max = max_robot_cost(in.arena, game.graph);
-    const UtilityGraph gu = build_graph_of_utility(pg, budget, c_max, opt);
-    std::vector<Value> ba(gu.choice_prod.size(), kInf);
-    std::set<Value> ba_set;
-    for (std::uint32_t x = 0; x < gu.num_states(); ++x)
-      for (std::uint32_t c = gu.graph.choice_begin[x]; c < gu.graph.choice_begin[x + 1]; ++c) {
-        ba[c] = sol->ba_at(gu.choice_prod[c], gu.util[x]);
-        if (ba[c] != kInf) ba_set.insert(ba[c]);
+    const UtilityGraph utility_graph = build_graph_of_utility(product, budget, c_max, opt);
+    std::vector<Value> best_alternative(utility_graph.choice_prod.size(), kInf);
+    std::set<Value> alternative_values;
+    for (std::uint32_t x = 0; x < utility_graph.num_states(); ++x)
+      for (std::uint32_t c = utility_graph.graph.choice_begin[x];
+           c < utility_graph.graph.choice_begin[x + 1]; ++c) {
+        best_alternative[c] =
+            sol->best_alternative_at(utility_graph.choice_prod[c], utility_graph.util[x]);
+        if (best_alternative[c] != kInf) alternative_values.insert(best_alternative[c]);
       }
-    rep.graph_of_utility = gu.counts;
-    rep.best_alternatives = std::vector<Value>(ba_set.begin(), ba_set.end());
+    rep.graph_of_utility = utility_graph.counts;
+    rep.best_alternatives =
+        std::vector<Value>(alternative_values.begin(), alternative_values.end());
     rep.graph_of_best_response =
-        build_graph_of_best_response(gu, ba, c_max, opt, gu.num_states()).counts;
+        build_graph_of_best_response(utility_graph, best_alternative, c_max, opt,
+                                     utility_graph.num_states())
+            .counts;
   }
   std::uint64_t tables = 0;
   for (const auto& t : sol->e_) tables += !t.empty();

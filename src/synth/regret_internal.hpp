@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "common/checked.hpp"
 #include "common/limits.hpp"
 #include "dd/dd.hpp"
 #include "game/explicit_game.hpp"
@@ -19,19 +20,25 @@ namespace quasar::synth::regret_detail {
 
 inline constexpr std::uint32_t kTrap = UINT32_MAX;
 
-dd::Value add_sat(dd::Value a, dd::Value b);
+/// a + b, infinity absorbing; Error(usage) when a finite sum does not fit.
+inline dd::Value add_exact(dd::Value a, dd::Value b) {
+  return quasar::add_exact(a, b, ErrorKind::usage, "regret: value overflows 64-bit integers");
+}
 
 /// (state values, DFA state) -> index of the full product (s * num_dfa + z), or -1.
 class ProductIndex {
  public:
-  ProductIndex(const game::ExplicitGame& game, std::uint32_t num_dfa);
-  std::int64_t find(std::span<const std::uint32_t> state, std::uint32_t dfa_state) const;
+  ProductIndex(const game::ExplicitGame& game, std::uint32_t num_dfa)
+      : states_(game), num_dfa_(num_dfa) {}
+  std::int64_t find(std::span<const std::uint32_t> state, std::uint32_t dfa_state) const {
+    if (dfa_state >= num_dfa_) return -1;
+    const std::int64_t s = states_.find(state);
+    return s < 0 ? -1 : s * num_dfa_ + dfa_state;
+  }
 
  private:
-  const game::ExplicitGame& game_;
+  game::StateIndex states_;
   std::uint32_t num_dfa_;
-  std::unordered_multimap<std::uint64_t, std::uint32_t> by_hash_;
-  std::uint64_t hash(std::span<const std::uint32_t> state) const;
 };
 
 /// A graph whose leaves carry values: state x has choices [choice_begin[x],
@@ -71,14 +78,14 @@ struct UtilityGraph {
   std::int64_t find(std::uint32_t p, dd::Value u) const;
 };
 
-UtilityGraph build_graph_of_utility(const game::ProductGame& pg, dd::Value budget,
+UtilityGraph build_graph_of_utility(const game::ProductGame& product, dd::Value budget,
                                     std::int64_t c_max, const RegretOptions& options);
 
 /// G^br over G^u (states (x, b)), given ba per G^u choice (kInf = none).
 struct BestResponseGraph {
   LeafGraph graph;
-  std::vector<std::uint32_t> gu;  ///< G^u state per G^br state
-  std::vector<dd::Value> b;       ///< best alternative so far per G^br state
+  std::vector<std::uint32_t> utility_state;  ///< G^u state per G^br state
+  std::vector<dd::Value> b;                  ///< best alternative so far per G^br state
   RegretGraphCounts counts;
   std::uint32_t initial = 0;
   std::unordered_map<std::uint64_t, std::uint32_t> index;  ///< key(x, b) -> state
@@ -86,9 +93,9 @@ struct BestResponseGraph {
   std::int64_t find(std::uint32_t x, dd::Value b) const;
 };
 
-BestResponseGraph build_graph_of_best_response(const UtilityGraph& gu,
-                                               std::span<const dd::Value> ba, std::int64_t c_max,
-                                               const RegretOptions& options,
+BestResponseGraph build_graph_of_best_response(const UtilityGraph& utility_graph,
+                                               std::span<const dd::Value> best_alternative,
+                                               std::int64_t c_max, const RegretOptions& options,
                                                std::uint64_t states_before);
 
 /// c_max of §3: the largest robot operator cost of the arena (of the game if it has none).

@@ -34,7 +34,9 @@
 #include <utility>
 #include <vector>
 
+#include "common/bits.hpp"
 #include "common/error.hpp"
+#include "dd/scoped_limits.hpp"
 #include "game/symbolic_game.hpp"
 #include "ltlf/dfa.hpp"
 #include "synth/regret.hpp"
@@ -50,34 +52,6 @@ using dd::Bdd;
 using dd::kInf;
 using dd::Value;
 using dd::Var;
-
-std::uint32_t bits_for(std::uint64_t n) {
-  std::uint32_t b = 0;
-  while ((std::uint64_t{1} << b) < n) ++b;
-  return b;
-}
-
-/// Kernel limits for the engine's own phases, removed on every exit (solve_symbolic, used
-/// for the min budget, sets and removes its own).
-class KernelLimits {
- public:
-  KernelLimits(dd::Manager& m, const RegretOptions& o) : m_(m) {
-    if (o.node_limit) m_.set_node_limit(o.node_limit);
-    if (o.deadline.is_set()) m_.set_deadline(o.deadline);
-    node_ = o.node_limit != 0;
-    deadline_ = o.deadline.is_set();
-  }
-  ~KernelLimits() {
-    if (node_) m_.set_node_limit(0);
-    if (deadline_) m_.set_deadline(Deadline{});
-  }
-  KernelLimits(const KernelLimits&) = delete;
-  KernelLimits& operator=(const KernelLimits&) = delete;
-
- private:
-  dd::Manager& m_;
-  bool node_ = false, deadline_ = false;
-};
 
 /// A bounded counter (u or b) as two interleaved bit vectors: current and next.
 struct Counter {
@@ -126,8 +100,8 @@ struct Encoding {
   dd::Manager* m = nullptr;
   Value budget = 0;
   Counter u, b;
-  std::vector<Var> xt;  ///< x ∪ t
-  dd::VarSet xt_set, tbn_set;
+  std::vector<Var> x_and_t;  ///< x ∪ t
+  dd::VarSet x_and_t_set, tbn_set;
   std::map<std::int64_t, Bdd> util;       ///< U_c(u, un) per distinct cost
   std::map<std::int64_t, Bdd> util_coop;  ///< U_c as the cooperative layer reads it (§9.4)
   Bdd valid_u;                            ///< u ≤ B
@@ -166,7 +140,7 @@ Bdd image(const Encoding& e, const Bdd& exp, const std::vector<std::pair<Bdd, st
     const Bdd s = with_b ? m.and_exists(exp, rel, e.b.cur_set) : exp & rel;
     if (s.is_false()) continue;
     Bdd succ = m.permute(m.exists(s, g.x_set()), g.swap_xt());
-    succ |= m.permute(m.and_exists(s, g.human(), e.xt_set), g.swap_xy());
+    succ |= m.permute(m.and_exists(s, g.human(), e.x_and_t_set), g.swap_xy());
     auto [it, fresh] = by_cost.emplace(cost, succ);
     if (!fresh) it->second |= succ;
   }
@@ -296,13 +270,14 @@ std::pair<Add, std::uint32_t> iterate(dd::Manager& m, const Step& step, const No
 class SymbolicRegretSolution final : public RegretSolution {
  public:
   SymbolicRegretSolution(RegretReport report, Encoding enc, Add w, std::map<std::int64_t, Add> v,
-                         std::map<std::uint32_t, Add> ba, std::vector<Value> b_values)
+                         std::map<std::uint32_t, Add> alternative,
+                         std::vector<Value> alternative_values)
       : report_(std::move(report)),
         e_(std::move(enc)),
         w_(std::move(w)),
         v_(std::move(v)),
-        ba_(std::move(ba)),
-        b_values_(std::move(b_values)) {
+        best_alternative_(std::move(alternative)),
+        alternative_values_(std::move(alternative_values)) {
     robot_ops_ = e_.g->arena().robot_ops;
     std::sort(robot_ops_.begin(), robot_ops_.end());
     robot_ops_.erase(std::unique(robot_ops_.begin(), robot_ops_.end()), robot_ops_.end());
@@ -348,8 +323,8 @@ class SymbolicRegretSolution final : public RegretSolution {
   Value best_alternative(std::span<const std::uint32_t> state, std::uint32_t dfa_state, Value u,
                          std::uint32_t op) const override {
     if (!e_.g || u < 0 || u > e_.budget) return kInf;
-    const auto it = ba_.find(op);
-    if (it == ba_.end()) return kInf;
+    const auto it = best_alternative_.find(op);
+    if (it == best_alternative_.end()) return kInf;
     game::Assignment a = e_.g->assignment(state, dfa_state);
     e_.u.put(a, e_.u.cur, std::uint64_t(u));
     return e_.m->eval(it->second, a.span());
@@ -357,17 +332,18 @@ class SymbolicRegretSolution final : public RegretSolution {
 
  private:
   std::optional<std::uint64_t> b_index(Value b) const {
-    const auto it = std::lower_bound(b_values_.begin(), b_values_.end(), b);
-    if (it == b_values_.end() || *it != b) return std::nullopt;
-    return std::uint64_t(it - b_values_.begin());
+    const auto it = std::lower_bound(alternative_values_.begin(), alternative_values_.end(), b);
+    if (it == alternative_values_.end() || *it != b) return std::nullopt;
+    return std::uint64_t(it - alternative_values_.begin());
   }
 
   RegretReport report_;
   Encoding e_;
-  Add w_;                            ///< W* of the regret game over (x, z, u, b)
-  std::map<std::int64_t, Add> v_;    ///< per cost: max over responses of W* at (x, t, z, u, bn)
-  std::map<std::uint32_t, Add> ba_;  ///< per robot operator: ba over (x, z, u), ∞ elsewhere
-  std::vector<Value> b_values_;      ///< ba_set ascending, kInf last
+  Add w_;                          ///< W* of the regret game over (x, z, u, b)
+  std::map<std::int64_t, Add> v_;  ///< per cost: max over responses of W* at (x, t, z, u, bn)
+  std::map<std::uint32_t, Add>
+      best_alternative_;                   ///< per robot operator: ba over (x, z, u), ∞ elsewhere
+  std::vector<Value> alternative_values_;  ///< ba_set ascending, kInf last
   std::vector<std::uint32_t> robot_ops_;
 };
 
@@ -408,7 +384,7 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
                                       " is too large for the symbolic regret engine (< 2^30)");
   report.budget = budget;
 
-  KernelLimits limits(m, options);
+  const dd::ScopedLimits limits(m, options.node_limit, options.deadline);
   Encoding e;
   e.m = &m;
   e.budget = budget;
@@ -418,9 +394,9 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
   const game::SymbolicGame& g = *e.g;
   // Utility bits below the game bits: measured 2.5x faster than on top (ARIA LAB).
   e.u.create(m, bits_for(std::uint64_t(budget) + 1));
-  e.xt = g.x_vars();
-  e.xt.insert(e.xt.end(), g.t_vars().begin(), g.t_vars().end());
-  e.xt_set = m.var_set(e.xt);
+  e.x_and_t = g.x_vars();
+  e.x_and_t.insert(e.x_and_t.end(), g.t_vars().begin(), g.t_vars().end());
+  e.x_and_t_set = m.var_set(e.x_and_t);
   e.u_number = e.u.number(m);
   e.valid_u = m.bdd_false();
   for (Value k = 0; k <= budget; ++k) e.valid_u |= Counter::code(m, e.u.cur, std::uint64_t(k));
@@ -456,13 +432,14 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
   std::vector<std::pair<Bdd, std::int64_t>> base_rels;
   for (const auto& r : g.robot_relations()) base_rels.emplace_back(r.rel, r.cost);
   const Bdd init_u = g.initial() & Counter::code(m, e.u.cur, 0);
-  const Layered gu = forward(e, init_u, base_rels, false, options, "the graph of utility");
-  report.graph_of_utility = counts(e, gu, degree, e.u_number, {});
+  const Layered utility_graph =
+      forward(e, init_u, base_rels, false, options, "the graph of utility");
+  report.graph_of_utility = counts(e, utility_graph, degree, e.u_number, {});
 
   // 3. Cooperative values on G^u.
   if (progress) progress->phase("cooperative values");
   auto norm_u = [&](const Add& w) {
-    return m.ite(gu.leaves, e.u_number, m.ite(gu.expanded, w, m.add_inf()));
+    return m.ite(utility_graph.leaves, e.u_number, m.ite(utility_graph.expanded, w, m.add_inf()));
   };
   std::map<std::int64_t, Add> coop_v;  // per cost: V(x, t, z, u) of the last step
   auto coop_step = [&](const Add& w) {
@@ -481,9 +458,9 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
 
   // 4. Best alternatives: the explicit loop of §6.3, cVal looked up in the ADD.
   if (progress) progress->phase("best alternatives");
-  std::vector<Var> zu = g.z_vars();
-  zu.insert(zu.end(), e.u.cur.begin(), e.u.cur.end());
-  const dd::VarSet zu_set = m.var_set(zu);
+  std::vector<Var> z_and_u = g.z_vars();
+  z_and_u.insert(z_and_u.end(), e.u.cur.begin(), e.u.cur.end());
+  const dd::VarSet z_and_u_set = m.var_set(z_and_u);
   const std::size_t nx = g.x_vars().size();
   struct Choice {
     std::uint32_t op;
@@ -496,10 +473,10 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
   std::vector<StateChoices> states;
   {
     std::unordered_map<std::vector<bool>, std::uint32_t> index;
-    const Bdd xs = m.exists(gu.expanded, zu_set);
+    const Bdd xs = m.exists(utility_graph.expanded, z_and_u_set);
     for (std::uint32_t a : robot_ops) {
       options.deadline.check("best alternatives");
-      m.for_each_minterm(g.operator_relation(a) & xs, e.xt, [&](std::span<const bool> bits) {
+      m.for_each_minterm(g.operator_relation(a) & xs, e.x_and_t, [&](std::span<const bool> bits) {
         std::vector<bool> x(bits.begin(), bits.begin() + std::ptrdiff_t(nx));
         auto [it, fresh] = index.emplace(x, std::uint32_t(states.size()));
         if (fresh) states.push_back(StateChoices{std::move(x), {}});
@@ -508,11 +485,11 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
       });
     }
   }
-  std::map<std::uint32_t, std::map<Value, Bdd>> ba_sets;  // op -> ba value -> (x, z, u)
-  std::set<Value> ba_finite;
+  std::map<std::uint32_t, std::map<Value, Bdd>> alternative_sets;  // op -> ba value -> (x, z, u)
+  std::set<Value> finite_alternatives;
   {
     game::Assignment a(m.num_vars());
-    std::vector<bool> zu_bits(zu.size());
+    std::vector<bool> z_and_u_bits(z_and_u.size());
     // Per choice of the current game state: ba value -> its (z, u) set; folded into
     // ba_sets with the state's x cube once per state (far fewer OR-s than per (s, z, u)).
     std::vector<std::map<Value, Bdd>> local;
@@ -523,96 +500,103 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
       for (std::size_t i = 0; i < nx; ++i) a[g.x_vars()[i]] = s.x[i];
       const Bdd xcube = m.cube(g.x_vars(), s.x);
       local.assign(s.choices.size(), {});
-      m.for_each_minterm(m.cofactor(gu.expanded, xcube), zu, [&](std::span<const bool> bits) {
-        for (std::size_t i = 0; i < zu.size(); ++i) a[zu[i]] = zu_bits[i] = bits[i];
-        // ba = min over the other choices of cVal: the smallest or the second smallest.
-        Value best = kInf, second = kInf;
-        std::size_t best_i = 0;
-        for (std::size_t i = 0; i < s.choices.size(); ++i) {
-          const Choice& ch = s.choices[i];
-          for (std::size_t j = 0; j < nx; ++j) a[g.t_vars()[j]] = ch.t[j];
-          const Value cval = m.eval(coop_v.at(input.arena.cost(ch.op)), a.span());
-          if (cval < best) {
-            second = best;
-            best = cval;
-            best_i = i;
-          } else if (cval < second) {
-            second = cval;
-          }
-        }
-        const Bdd here = m.cube(zu, zu_bits);
-        for (std::size_t i = 0; i < s.choices.size(); ++i) {
-          const Value ba = i == best_i ? second : best;
-          if (ba != kInf) ba_finite.insert(ba);
-          Bdd& set = local[i][ba];
-          set = set.valid() ? set | here : here;
-        }
-      });
+      m.for_each_minterm(
+          m.cofactor(utility_graph.expanded, xcube), z_and_u, [&](std::span<const bool> bits) {
+            for (std::size_t i = 0; i < z_and_u.size(); ++i)
+              a[z_and_u[i]] = z_and_u_bits[i] = bits[i];
+            // ba = min over the other choices of cVal: the smallest or the second smallest.
+            Value best = kInf, second = kInf;
+            std::size_t best_i = 0;
+            for (std::size_t i = 0; i < s.choices.size(); ++i) {
+              const Choice& ch = s.choices[i];
+              for (std::size_t j = 0; j < nx; ++j) a[g.t_vars()[j]] = ch.t[j];
+              const Value cval = m.eval(coop_v.at(input.arena.cost(ch.op)), a.span());
+              if (cval < best) {
+                second = best;
+                best = cval;
+                best_i = i;
+              } else if (cval < second) {
+                second = cval;
+              }
+            }
+            const Bdd here = m.cube(z_and_u, z_and_u_bits);
+            for (std::size_t i = 0; i < s.choices.size(); ++i) {
+              const Value alternative = i == best_i ? second : best;
+              if (alternative != kInf) finite_alternatives.insert(alternative);
+              Bdd& set = local[i][alternative];
+              set = set.valid() ? set | here : here;
+            }
+          });
       for (std::size_t i = 0; i < s.choices.size(); ++i) {
-        for (const auto& [ba, zset] : local[i]) {
-          Bdd& set = ba_sets[s.choices[i].op][ba];
+        for (const auto& [alternative, zset] : local[i]) {
+          Bdd& set = alternative_sets[s.choices[i].op][alternative];
           const Bdd here = xcube & zset;
           set = set.valid() ? set | here : here;
         }
       }
     }
   }
-  std::vector<Value> b_values(ba_finite.begin(), ba_finite.end());
-  report.best_alternatives = b_values;
-  b_values.push_back(kInf);
+  std::vector<Value> alternative_values(finite_alternatives.begin(), finite_alternatives.end());
+  report.best_alternatives = alternative_values;
+  alternative_values.push_back(kInf);
   auto b_index = [&](Value v) {
-    return std::uint64_t(std::lower_bound(b_values.begin(), b_values.end(), v) - b_values.begin());
+    return std::uint64_t(std::lower_bound(alternative_values.begin(), alternative_values.end(), v) -
+                         alternative_values.begin());
   };
-  e.b.create(m, bits_for(b_values.size()));
+  e.b.create(m, bits_for(alternative_values.size()));
   e.tbn_set = [&] {
     std::vector<Var> v = g.t_vars();
     v.insert(v.end(), e.b.nxt.begin(), e.b.nxt.end());
     return m.var_set(v);
   }();
   // bn = min(b, v) per best-alternative index v.
-  std::vector<Bdd> b_min(b_values.size());
-  for (std::uint64_t v = 0; v < b_values.size(); ++v) {
+  std::vector<Bdd> b_min(alternative_values.size());
+  for (std::uint64_t v = 0; v < alternative_values.size(); ++v) {
     b_min[v] = m.bdd_false();
-    for (std::uint64_t i = 0; i < b_values.size(); ++i)
+    for (std::uint64_t i = 0; i < alternative_values.size(); ++i)
       b_min[v] |= Counter::code(m, e.b.cur, i) & Counter::code(m, e.b.nxt, std::min(i, v));
   }
-  std::map<std::uint32_t, Bdd> br;  // op -> bn = min(b, ba_op(x, z, u)) on expanded G^u
+  std::map<std::uint32_t, Bdd>
+      response_relations;  // op -> bn = min(b, ba_op(x, z, u)) on expanded G^u
   std::map<std::uint32_t, Add> ba_add;
-  for (const auto& [op, by_value] : ba_sets) {
+  for (const auto& [op, by_value] : alternative_sets) {
     Bdd r = m.bdd_false();
     Add v = m.add_inf();
     for (const auto& [val, set] : by_value) {
       r |= set & b_min[b_index(val)];
       v = m.ite(set, m.add_const(val), v);
     }
-    br[op] = r;
+    response_relations[op] = r;
     ba_add[op] = v;
   }
   const auto t_br = Clock::now();
 
   // 5. Graph of best response.
   if (progress) progress->phase("graph of best response");
-  std::vector<std::pair<Bdd, std::int64_t>> br_rels;
+  std::vector<std::pair<Bdd, std::int64_t>> response_rels;
   for (const auto& r : g.robot_relations()) {
     Bdd t = m.bdd_false();
     for (std::uint32_t op : r.ops)
-      if (auto it = br.find(op); it != br.end()) t |= g.operator_relation(op) & it->second;
-    br_rels.emplace_back(t, r.cost);
+      if (auto it = response_relations.find(op); it != response_relations.end())
+        t |= g.operator_relation(op) & it->second;
+    response_rels.emplace_back(t, r.cost);
   }
-  const Bdd init_br = init_u & Counter::code(m, e.b.cur, b_index(kInf));
-  const Layered gbr = forward(e, init_br, br_rels, true, options, "the graph of best response");
+  const Bdd init_response = init_u & Counter::code(m, e.b.cur, b_index(kInf));
+  const Layered response_graph =
+      forward(e, init_response, response_rels, true, options, "the graph of best response");
   // Leaf regret u − min(u, b) = max(u − b, 0) (0 for b = ∞).
   Add regret_leaf = m.add_const(0);
-  for (std::uint64_t i = 0; i + 1 < b_values.size(); ++i)
-    regret_leaf =
-        m.ite(Counter::code(m, e.b.cur, i),
-              dd::max(e.u_number - m.add_const(b_values[i]), m.add_const(0)), regret_leaf);
-  report.graph_of_best_response = counts(e, gbr, degree, regret_leaf, e.b.cur);
+  for (std::uint64_t i = 0; i + 1 < alternative_values.size(); ++i)
+    regret_leaf = m.ite(Counter::code(m, e.b.cur, i),
+                        dd::max(e.u_number - m.add_const(alternative_values[i]), m.add_const(0)),
+                        regret_leaf);
+  report.graph_of_best_response = counts(e, response_graph, degree, regret_leaf, e.b.cur);
 
   // 6. Min-max on G^br.
   if (progress) progress->phase("regret game");
   auto norm_br = [&](const Add& w) {
-    return m.ite(gbr.leaves, regret_leaf, m.ite(gbr.expanded, w, m.add_inf()));
+    return m.ite(response_graph.leaves, regret_leaf,
+                 m.ite(response_graph.expanded, w, m.add_inf()));
   };
   std::map<std::int64_t, Add> br_v;
   auto br_step = [&](const Add& w) {
@@ -621,7 +605,7 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
     for (const auto& [c, uc] : e.util)
       br_v[c] = responses(e, m.permute(shift(e, w1, uc), e.b.swap), true);
     Add best = m.add_inf();
-    for (const auto& [rel, cost] : br_rels)
+    for (const auto& [rel, cost] : response_rels)
       best = dd::min(best, m.and_abstract(AddOp::min, rel, br_v.at(cost), e.tbn_set));
     return best;
   };
@@ -659,7 +643,7 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
   st.extra["best_response_and_regret_us"] = us_since(t_br);
   return std::make_unique<SymbolicRegretSolution>(std::move(report), std::move(e), w_br,
                                                   std::move(br_v), std::move(ba_add),
-                                                  std::move(b_values));
+                                                  std::move(alternative_values));
 }
 
 }  // namespace quasar::synth

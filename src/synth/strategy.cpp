@@ -23,8 +23,7 @@ namespace {
 class GraphStrategy : public Strategy {
  public:
   GraphStrategy(const game::ExplicitGame& g, const game::DfaView& d)
-      : game_(g), dfa_(d), label_(d.props.size() + 1) {
-    if (!d.step) throw Error(ErrorKind::usage, "play: incomplete DFA view");
+      : game_(g), dfa_(d), stepper_(d, "play") {
     if (g.graph.num_states() == 0) throw Error(ErrorKind::usage, "play: empty game");
   }
   const game::ExplicitGame& game() const override { return game_; }
@@ -61,9 +60,7 @@ class GraphStrategy : public Strategy {
   /// The memory after choice c (of p's game state) and its response r.
   virtual Memory next_memory(const Position& p, std::uint32_t c, std::uint32_t r) const = 0;
 
-  std::span<const std::uint32_t> vals(std::uint32_t s) const {
-    return {game_.state_values.data() + std::size_t(s) * game_.num_vars, game_.num_vars};
-  }
+  std::span<const std::uint32_t> vals(std::uint32_t s) const { return game_.values(s); }
   std::int64_t find_choice(std::uint32_t s, std::uint32_t op) const {
     const auto& gr = game_.graph;
     for (std::uint32_t c = gr.choice_begin[s]; c < gr.choice_begin[s + 1]; ++c)
@@ -71,19 +68,14 @@ class GraphStrategy : public Strategy {
     return -1;
   }
   std::uint32_t step_dfa(std::uint32_t z, std::uint32_t s) const {
-    const auto v = vals(s);
-    for (std::size_t i = 0; i < dfa_.props.size(); ++i)
-      label_[i] = v[dfa_.props[i].var] == dfa_.props[i].value ? 1 : 0;
-    // vector<char> as bool storage: std::span<const bool> needs contiguous bools.
-    return dfa_.step(
-        z, std::span<const bool>(reinterpret_cast<const bool*>(label_.data()), dfa_.props.size()));
+    return stepper_.step(z, vals(s));
   }
 
   const game::ExplicitGame& game_;
   const game::DfaView& dfa_;
 
  private:
-  mutable std::vector<char> label_;
+  game::DfaStepper stepper_;
 };
 
 dd::Value worst_of(std::span<const Successor> succ) {
@@ -167,11 +159,11 @@ class RegretStrategy final : public GraphStrategy {
   Memory next_memory(const Position& p, std::uint32_t c, std::uint32_t) const override {
     // ba belongs to the robot's action: every response shares the new b (§9.10).
     const auto& gr = game_.graph;
-    const dd::Value ba =
+    const dd::Value alternative =
         sol_.best_alternative(vals(p.game_state), p.dfa_state, u(p), gr.choice_op[c]);
     Memory m;
     m.word[0] = u(p) + gr.choice_cost[c];
-    m.word[1] = std::min(b(p), ba);
+    m.word[1] = std::min(b(p), alternative);
     return m;
   }
 
@@ -237,9 +229,10 @@ class AdmissibleStrategy final : public GraphStrategy {
     std::vector<std::pair<dd::Value, std::uint32_t>> ranked;  // (cooperative total, op)
     for (const AllowedMove& m : result_.strategy.moves[std::size_t(i)]) {
       const std::uint32_t c = gr.choice_begin[p.game_state] + (m.edge - turn_.edge_begin[v]);
-      const std::int64_t co = coop_[turn_.edge_dst[m.edge]];
-      const dd::Value total =
-          co == admissible_detail::kNoValue ? dd::kInf : co + turn_.edge_weight[m.edge];
+      const std::int64_t coop_value = coop_[turn_.edge_dst[m.edge]];
+      const dd::Value total = coop_value == admissible_detail::kNoValue
+                                  ? dd::kInf
+                                  : coop_value + turn_.edge_weight[m.edge];
       ranked.emplace_back(total, gr.choice_op[c]);
     }
     std::sort(ranked.begin(), ranked.end());

@@ -13,6 +13,7 @@
 #include "common/checked.hpp"
 #include "common/cpu_time.hpp"
 #include "common/error.hpp"
+#include "dd/scoped_limits.hpp"
 #include "game/symbolic_game.hpp"
 
 namespace quasar::synth {
@@ -34,32 +35,6 @@ const char* to_string(SymbolicAlgorithm a) {
 }
 
 namespace {
-
-/// Sets the kernel limits requested by the options and removes them again on every exit.
-class LimitGuard {
- public:
-  LimitGuard(dd::Manager& m, const SymbolicOptions& o) : m_(m) {
-    if (o.node_limit != 0) {
-      m_.set_node_limit(o.node_limit);
-      node_ = true;
-    }
-    if (o.deadline.is_set()) {
-      m_.set_deadline(o.deadline);
-      deadline_ = true;
-    }
-  }
-  ~LimitGuard() {
-    if (node_) m_.set_node_limit(0);
-    if (deadline_) m_.set_deadline(Deadline{});
-  }
-  LimitGuard(const LimitGuard&) = delete;
-  LimitGuard& operator=(const LimitGuard&) = delete;
-
- private:
-  dd::Manager& m_;
-  bool node_ = false;
-  bool deadline_ = false;
-};
 
 /// Adds the CPU time of its scope to a counter.
 class Tick {
@@ -480,7 +455,7 @@ std::unique_ptr<Solution> solve_symbolic(const game::Arena& arena, const ltlf::D
                 "synth: admissible objectives are solved by synth/admissible.hpp");
   using Clock = std::chrono::steady_clock;
   dd::Manager& m = dfa.manager();
-  LimitGuard guard(m, options);
+  const dd::ScopedLimits guard(m, options.node_limit, options.deadline);
   const auto t0 = Clock::now();
   if (options.progress) options.progress->phase("symbolic game");
   game::SymbolicGameOptions go;

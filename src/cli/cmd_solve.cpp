@@ -135,12 +135,8 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
     os << "game:        " << r.game->graph.num_states() << " states, "
        << game::reference_edges(r.game->graph, r.arena.turns)
        << " edges (DFA: " << r.dfa.num_states() << " states)\n";
-    os << "time:        ";
-    for (const auto& [k, v] : r.times)
-      os << k << " " << std::fixed << std::setprecision(3) << v << "s, ";
-    os << "total " << std::fixed << std::setprecision(3) << r.total_seconds() << "s\n";
-    if (check)
-      os << "verified:    " << (check->ok ? "yes" : "NO") << " (" << check->message << ")\n";
+    os << time_line(r);
+    if (check) os << verified_line(check->ok, check->message);
     for (const auto& f : written.written) os << "strategy:    written to " << f << "\n";
     if (!html_text.empty()) os << "replay page: written to " << a.html << "\n";
     if (q.rollout && !win) os << "rollout:     none (no winning strategy)\n";
@@ -339,10 +335,7 @@ std::string minmax_text(const SolveArgs& a, const io::Scenario& sc, const io::Ru
   if (have_prod) os << ", " << prod_edges << " edges";
   os << " (DFA: " << r->dfa.num_states() << " states)\n";
   os << "bool vars:   " << r->bool_vars << "\n";
-  os << "time:        ";
-  for (const auto& [k, v] : r->times)
-    os << k << " " << std::fixed << std::setprecision(3) << v << "s, ";
-  os << "total " << std::fixed << std::setprecision(3) << r->total_seconds() << "s\n";
+  os << time_line(*r);
   if (a.stats && !stats.empty()) {
     os << "stats:       ";
     bool first = true;
@@ -352,8 +345,7 @@ std::string minmax_text(const SolveArgs& a, const io::Scenario& sc, const io::Ru
     }
     os << "\n";
   }
-  if (r->check)
-    os << "verified:    " << (r->check->ok ? "yes" : "NO") << " (" << r->check->message << ")\n";
+  if (r->check) os << verified_line(r->check->ok, r->check->message);
   for (const auto& p : written.written)
     os << (lost ? "counter-strategy: written to " : "strategy:    written to ") << p << "\n";
   if (!html_text.empty()) os << "replay page: written to " << a.html << "\n";

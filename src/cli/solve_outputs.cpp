@@ -161,4 +161,17 @@ bool report_unfinished(const PlayResults& plays, const PlayRequest& q, synth::Ob
   return true;
 }
 
+std::string time_line(const io::RunResult& r) {
+  std::ostringstream os;
+  os << "time:        ";
+  for (const auto& [k, v] : r.times)
+    os << k << " " << std::fixed << std::setprecision(3) << v << "s, ";
+  os << "total " << std::fixed << std::setprecision(3) << r.total_seconds() << "s\n";
+  return os.str();
+}
+
+std::string verified_line(bool ok, const std::string& message) {
+  return std::string("verified:    ") + (ok ? "yes" : "NO") + " (" + message + ")\n";
+}
+
 }  // namespace quasar::cli

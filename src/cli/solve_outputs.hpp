@@ -79,4 +79,9 @@ std::string plays_text(const PlayResults& plays, const PlayRequest& request,
 bool report_unfinished(const PlayResults& plays, const PlayRequest& request,
                        synth::Objective objective);
 
+/// The text reports' shared lines: "time:" (every phase and the total) and, when the run
+/// was checked, "verified:".
+std::string time_line(const io::RunResult& r);
+std::string verified_line(bool ok, const std::string& message);
+
 }  // namespace quasar::cli

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli/resources.hpp"
+#include "cli/solve_outputs.hpp"
 #include "io/report.hpp"
 #include "play/simulate.hpp"
 
@@ -87,12 +88,8 @@ int report_stochastic_run(const io::RunResult& r, const StochasticReportArgs& a)
        << r.mdp->out_target.size() << " outcomes (DFA: " << r.dfa.num_states() << " states)\n";
     if (r.expected)
       os << "iterations:  " << r.expected->policy_iterations << " exact policy evaluations\n";
-    os << "time:        ";
-    for (const auto& [k, v] : r.times)
-      os << k << " " << std::fixed << std::setprecision(3) << v << "s, ";
-    os << "total " << std::fixed << std::setprecision(3) << r.total_seconds() << "s\n";
-    if (check)
-      os << "verified:    " << (check->ok ? "yes" : "NO") << " (" << check->message << ")\n";
+    os << time_line(r);
+    if (check) os << verified_line(check->ok, check->message);
     if (sim) os << simulation_text(*sim);
     std::cout << os.str();
   }

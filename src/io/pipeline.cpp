@@ -148,10 +148,6 @@ void check_stochastic_settings(const Scenario& sc) {
     throw Error(ErrorKind::usage,
                 "--intervention-probability / \"human_weights\" describe the stochastic human "
                 "(--objective expected or probability)");
-  if (stochastic && sc.engine == synth::Engine::symbolic)
-    throw Error(ErrorKind::usage, "--objective " + objective +
-                                      " runs on the explicit engine only (no symbolic engine "
-                                      "for the stochastic objectives yet)");
   if (stochastic && sc.algorithm && *sc.algorithm != Algorithm::vi)
     throw Error(ErrorKind::usage, "--objective " + objective +
                                       " has one algorithm (exact policy iteration); drop "
@@ -165,35 +161,15 @@ void check_stochastic_settings(const Scenario& sc) {
                 "--objective expected has no budget (use --objective probability --budget B)");
 }
 
-/// Stochastic objectives: the reachable product as an MDP under the human's distribution.
-void solve_stochastic_run(RunResult& r, const game::ExploreOptions& eo, const RunOptions& opt) {
-  const Scenario& sc = r.scenario;
-  r.human.intervention = sc.intervention_probability.value_or(Rational(1, 2));
-  r.human.weights = sc.human_weights;
-  r.human.validate(r.arena, sc.human_weights.empty()
-                                ? "--intervention-probability"
-                                : "the human weights (--human-weight / \"human_weights\")");
-  {
-    synth::PhaseTimer t(r.times, "product", nullptr);
-    r.product = std::make_shared<game::ProductGame>(game::build_product(*r.game, r.dfa_view, eo));
-    r.mdp =
-        std::make_shared<synth::StochasticMdp>(synth::stochastic_mdp(*r.product, r.arena, r.human));
-  }
-  synth::StochasticOptions so;
-  so.deadline = opt.deadline;
-  {
-    synth::PhaseTimer t(r.times, "solve", opt.progress);
-    if (sc.objective == synth::Objective::expected)
-      r.expected = synth::solve_expected(*r.mdp, so);
-    else
-      r.budget_probability = synth::solve_budget_probability(*r.mdp, *sc.budget, so);
-  }
-  if (!opt.verify) return;
-  synth::PhaseTimer t(r.times, "verify", opt.progress);
-  r.stochastic_check =
-      r.expected
-          ? synth::check_expected(*r.product, r.arena, r.human, *r.expected, opt.deadline)
-          : synth::check_budget(*r.product, r.arena, r.human, *r.budget_probability, opt.deadline);
+/// The stochastic human's distribution of a scenario, validated against its world.
+synth::HumanDistribution stochastic_human(const Scenario& sc, const game::Arena& arena) {
+  synth::HumanDistribution h;
+  h.intervention = sc.intervention_probability.value_or(Rational(1, 2));
+  h.weights = sc.human_weights;
+  h.validate(arena, sc.human_weights.empty()
+                        ? "--intervention-probability"
+                        : "the human weights (--human-weight / \"human_weights\")");
+  return h;
 }
 
 }  // namespace
@@ -264,6 +240,16 @@ std::uint64_t product_bits(const RunResult& r) {
 /// The independent checker on the strategy (regret: when a budget exists).
 void verify_run(RunResult& r, const RunOptions& opt) {
   synth::PhaseTimer t(r.times, "verify", opt.progress);
+  if (r.expected) {
+    r.stochastic_check =
+        synth::check_expected(*r.product, r.arena, r.human, *r.expected, opt.deadline);
+    return;
+  }
+  if (r.budget_probability) {
+    r.stochastic_check =
+        synth::check_budget(*r.product, r.arena, r.human, *r.budget_probability, opt.deadline);
+    return;
+  }
   const synth::CheckGame cg{*r.game, r.dfa_view};
   if (r.regret) {
     const synth::RegretReport& rep = r.regret->report();
@@ -302,17 +288,11 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   auto r = std::make_unique<RunResult>();
   r->scenario = sc;
   check_stochastic_settings(sc);
-  // The stochastic objectives are not rows of the solver registry yet: their engine has its
-  // own entry (solve_stochastic_run) after the shared translate / DFA / explore phases.
-  const bool stochastic = settings::is_stochastic(sc.objective);
-  std::optional<CheckedRequest> req;
+  const CheckedRequest req = check_request(sc);
   r->notes = sc.notes;
-  if (!stochastic) {
-    req = check_request(sc);
-    r->solver = req->choice.row;
-    r->scenario.algorithm = r->solver->algorithm;  // reports name the algorithm that ran
-    r->notes.insert(r->notes.end(), req->choice.notes.begin(), req->choice.notes.end());
-  }
+  r->solver = req.choice.row;
+  r->scenario.algorithm = r->solver->algorithm;  // reports name the algorithm that ran
+  r->notes.insert(r->notes.end(), req.choice.notes.begin(), req.choice.notes.end());
   {
     synth::PhaseTimer t(r->times, "translate", opt.progress);
     r->arena = load_world(sc, opt.deadline);
@@ -322,18 +302,9 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     synth::PhaseTimer t(r->times, "dfa", opt.progress);
     translate_task(*r, opt);
   }
-  if (stochastic) {
-    game::ExploreOptions eo;
-    eo.deadline = opt.deadline;
-    eo.progress = opt.progress;
-    {
-      synth::PhaseTimer t(r->times, "explore", nullptr);  // game::explore reports its own phase
-      r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, eo));
-    }
-    solve_stochastic_run(*r, eo, opt);
-    return r;
-  }
-  const synth::SolverRow& row = *req->choice.row;
+  const bool stochastic = settings::is_stochastic(sc.objective);
+  if (stochastic) r->human = stochastic_human(sc, r->arena);
+  const synth::SolverRow& row = *req.choice.row;
   if (row.needs_game || opt.verify || opt.need_explicit_game) {
     synth::PhaseTimer t(r->times, "explore", nullptr);  // game::explore reports its own phase
     game::ExploreOptions eo;
@@ -345,14 +316,15 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   ss.objective = sc.objective;
   ss.tr = sc.tr;
   ss.order = sc.state_order.value_or(settings::StateOrder::automatic);
-  ss.budget = req->budget;
+  ss.budget = req.budget;
+  if (stochastic) ss.human = &r->human;
   ss.count_graphs = opt.count_graphs;
   ss.utility_zero_code = opt.utility_zero_code;
   ss.deadline = opt.deadline;
   ss.node_limit = opt.node_limit;
   ss.progress = opt.progress;
   synth::SolveOutput out =
-      synth::solve(req->choice, synth::SolveInput{r->arena, r->dfa, r->dfa_view, r->game}, ss);
+      synth::solve(req.choice, synth::SolveInput{r->arena, r->dfa, r->dfa_view, r->game}, ss);
   r->times.insert(r->times.end(), out.times.begin(), out.times.end());
   r->product = std::move(out.product);
   r->compact = std::move(out.compact);
@@ -360,6 +332,9 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   r->solution = std::move(out.solution);
   r->regret = std::move(out.regret);
   r->admissible = std::move(out.admissible);
+  r->mdp = std::move(out.mdp);
+  r->expected = std::move(out.expected);
+  r->budget_probability = std::move(out.budget_probability);
   if (r->admissible) return r;
   r->bool_vars = product_bits(*r);
   const bool regret_without_budget = r->regret && r->regret->report().min_budget == dd::kInf;

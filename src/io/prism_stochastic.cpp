@@ -11,17 +11,31 @@
 namespace quasar::io {
 namespace {
 
-/// Accepting states last (so "goal" is one comparison): id[p], and the first goal id.
-std::pair<std::vector<std::uint32_t>, std::uint32_t> numbering(const synth::StochasticMdp& m) {
+/// PRISM's state numbers: accepting states last (so "goal" is one comparison).
+struct Numbering {
+  std::vector<std::uint32_t> id;     ///< product state -> PRISM state
+  std::vector<std::uint32_t> order;  ///< PRISM state -> product state
+  std::uint32_t first_goal = 0;
+};
+
+/// The run's MDP (an error when the run has none) and its numbering.
+std::pair<const synth::StochasticMdp&, Numbering> numbered_mdp(const RunResult& r) {
+  if (!r.mdp || !r.product) throw Error(ErrorKind::usage, "PRISM export: no stochastic model");
+  const synth::StochasticMdp& m = *r.mdp;
   const std::uint32_t n = m.num_states();
-  std::vector<std::uint32_t> id(n);
+  Numbering nb;
+  nb.id.resize(n);
+  nb.order.resize(n);
   std::uint32_t next = 0;
-  for (std::uint32_t p = 0; p < n; ++p)
-    if (!m.goal[p]) id[p] = next++;
-  const std::uint32_t first_goal = next;
-  for (std::uint32_t p = 0; p < n; ++p)
-    if (m.goal[p]) id[p] = next++;
-  return {id, first_goal};
+  for (int goal = 0; goal < 2; ++goal) {
+    if (goal) nb.first_goal = next;
+    for (std::uint32_t p = 0; p < n; ++p)
+      if ((m.goal[p] != 0) == (goal != 0)) {
+        nb.order[next] = p;
+        nb.id[p] = next++;
+      }
+  }
+  return {m, std::move(nb)};
 }
 
 std::string choice_label(const RunResult& r, std::uint32_t c) {
@@ -32,12 +46,9 @@ std::string choice_label(const RunResult& r, std::uint32_t c) {
 }  // namespace
 
 std::string prism_mdp_model(const RunResult& r, std::optional<std::int64_t> budget) {
-  if (!r.mdp || !r.product) throw Error(ErrorKind::usage, "PRISM export: no stochastic model");
-  const synth::StochasticMdp& m = *r.mdp;
-  const auto [id, first_goal] = numbering(m);
+  const auto [m, nb] = numbered_mdp(r);
+  const auto& [id, order, first_goal] = nb;
   const std::uint32_t n = m.num_states();
-  std::vector<std::uint32_t> order(n);
-  for (std::uint32_t p = 0; p < n; ++p) order[id[p]] = p;
   std::map<std::string, std::int64_t> cost;  // label -> cost
   std::ostringstream cmds;
   for (std::uint32_t i = 0; i < first_goal; ++i) {
@@ -80,12 +91,9 @@ std::string prism_mdp_model(const RunResult& r, std::optional<std::int64_t> budg
 }
 
 std::vector<std::pair<std::string, std::string>> prism_explicit_files(const RunResult& r) {
-  if (!r.mdp || !r.product) throw Error(ErrorKind::usage, "PRISM export: no stochastic model");
-  const synth::StochasticMdp& m = *r.mdp;
-  const auto [id, first_goal] = numbering(m);
+  const auto [m, nb] = numbered_mdp(r);
+  const auto& [id, order, first_goal] = nb;
   const std::uint32_t n = m.num_states();
-  std::vector<std::uint32_t> order(n);
-  for (std::uint32_t p = 0; p < n; ++p) order[id[p]] = p;
   std::ostringstream tra, rew, sta, lab;
   std::uint64_t choices = 0, transitions = 0;
   std::ostringstream trabody, rewbody;

@@ -164,7 +164,7 @@ constexpr auto kVi =
 
 // The order is --list-engines'; within one engine and objective the first row that fits a
 // request is chosen when it names neither algorithm nor store, unless another is_default.
-const std::array<SolverRow, 9> kRows{{
+const std::array<SolverRow, 11> kRows{{
     {.name = "explicit-compact",
      .engine = Engine::explicit_state,
      .algorithm = A::vi,
@@ -265,6 +265,30 @@ const std::array<SolverRow, 9> kRows{{
      .summary = "permissive strategies on the reachable product as a turn-based game with a "
                 "budget",
      .solve = solve_admissible_row},
+    // The stochastic human's objectives (synth/stochastic.hpp): one row each, since only
+    // probability takes a budget.
+    {.name = "stochastic-expected",
+     .engine = Engine::explicit_state,
+     .algorithm = A::vi,
+     .store = ExplicitStore::graph,
+     .objectives = {O::expected},
+     .is_default = true,
+     .needs_game = true,
+     .iterations = "exact policy evaluations (strict-improvement policy iteration)",
+     .summary = "almost-sure region, float value iteration proposes, exact policy iteration "
+                "certifies (rationals, precision 0)",
+     .solve = solve_stochastic_expected},
+    {.name = "stochastic-budget",
+     .engine = Engine::explicit_state,
+     .algorithm = A::vi,
+     .store = ExplicitStore::graph,
+     .objectives = {O::probability},
+     .is_default = true,
+     .needs_game = true,
+     .takes_budget = true,
+     .iterations = nullptr,
+     .summary = "exact backward recursion over (state, energy spent) (rationals, precision 0)",
+     .solve = solve_stochastic_budget},
 }};
 
 bool fits(const SolverRow& r, Objective o, Engine e) {

@@ -27,6 +27,7 @@
 #include "synth/admissible.hpp"
 #include "synth/regret.hpp"
 #include "synth/solution.hpp"
+#include "synth/stochastic.hpp"
 
 namespace quasar::synth {
 
@@ -86,12 +87,15 @@ struct SolveSettings {
   /// Regret (fast row): also count G^u / G^br; admissible rows: the unrolled graph.
   bool count_graphs = false;
   bool utility_zero_code = false;  ///< regret, symbolic row: §9.4's cooperative count
+  /// Stochastic rows: the human's distribution (validated against the arena); null elsewhere.
+  const HumanDistribution* human = nullptr;
   Deadline deadline;
   std::uint64_t node_limit = 0;
   Progress* progress = nullptr;
 };
 
-/// What a solver produced (one of solution / regret / admissible) and what it built.
+/// What a solver produced (one of solution / regret / admissible / expected /
+/// budget_probability) and what it built.
 struct SolveOutput {
   std::shared_ptr<game::ProductGame> product;  ///< graph-store rows
   std::shared_ptr<game::CompactGame> compact;  ///< compact-store row
@@ -99,6 +103,9 @@ struct SolveOutput {
   std::unique_ptr<Solution> solution;          ///< minmax / coop / qual
   std::unique_ptr<RegretSolution> regret;
   std::optional<AdmissibleResult> admissible;
+  std::shared_ptr<StochasticMdp> mdp;  ///< stochastic rows: the product under the human
+  std::optional<ExpectedResult> expected;
+  std::optional<BudgetResult> budget_probability;
   PhaseTimes times;
 };
 
@@ -166,7 +173,8 @@ Algorithm default_algorithm(Objective objective, Engine engine);
 
 /// Whether some row solves `objective` with a budget (--budget / --reg-factor apply).
 bool takes_budget(Objective objective);
-/// "regret, admissible, admissible-winning or best-effort": the objectives that take one.
+/// "regret, admissible, admissible-winning, best-effort or probability": the objectives that
+/// take one.
 std::string budget_objectives_text();
 
 /// Checks a budget request before any work: not both a budget and a factor, no negative

@@ -19,6 +19,7 @@
 
 #include "common/error.hpp"
 #include "game/arena.hpp"
+#include "synth/registry.hpp"
 
 namespace quasar::synth {
 
@@ -123,15 +124,15 @@ Predecessors predecessors(const StochasticMdp& m) {
   return p;
 }
 
-/// The states that reach a goal with positive probability using only `allowed` choices,
-/// with a choice per state that moves one layer closer (the attractor strategy).
+/// The states that reach a goal with positive probability using only the choices `use`
+/// accepts, with a choice per state that moves one layer closer (the attractor strategy).
 struct Attractor {
   std::vector<std::uint8_t> in;
   std::vector<std::uint32_t> choice;
 };
 
-Attractor positive_reach(const StochasticMdp& m, const Predecessors& pred,
-                         const std::vector<std::uint8_t>& allowed) {
+template <class Use>
+Attractor backward_reach(const StochasticMdp& m, const Predecessors& pred, Use use) {
   const std::uint32_t n = m.num_states();
   Attractor a;
   a.in.assign(n, 0);
@@ -147,13 +148,18 @@ Attractor positive_reach(const StochasticMdp& m, const Predecessors& pred,
     for (std::uint32_t i = pred.begin[t]; i < pred.begin[t + 1]; ++i) {
       const std::uint32_t c = pred.choice[i];
       const std::uint32_t s = pred.owner[c];
-      if (a.in[s] || !allowed[c]) continue;
+      if (a.in[s] || !use(s, c)) continue;
       a.in[s] = 1;
       a.choice[s] = c;
       queue.push_back(s);
     }
   }
   return a;
+}
+
+Attractor positive_reach(const StochasticMdp& m, const Predecessors& pred,
+                         const std::vector<std::uint8_t>& allowed) {
+  return backward_reach(m, pred, [&](std::uint32_t, std::uint32_t c) { return allowed[c] != 0; });
 }
 
 /// Greatest fixed point: R = states; repeat { allowed = choices with every outcome in R;
@@ -415,28 +421,12 @@ std::vector<std::uint32_t> float_policy(const StochasticMdp& m, const Attractor&
   return sigma;
 }
 
-/// Does σ reach a goal from every `unknown` state (positive probability at each, which on
-/// a finite chain means with probability 1 when σ's outcomes stay among unknown ∪ goal)?
+/// The states from which σ's chain reaches a goal (with positive probability, which on a
+/// finite chain means with probability 1 when σ's outcomes stay among these states).
 std::vector<std::uint8_t> chain_reaches_goal(const StochasticMdp& m, const Predecessors& pred,
                                              const std::vector<std::uint32_t>& sigma) {
-  std::vector<std::uint8_t> reach(m.num_states(), 0);
-  std::vector<std::uint32_t> queue;
-  for (std::uint32_t s = 0; s < m.num_states(); ++s)
-    if (m.goal[s]) {
-      reach[s] = 1;
-      queue.push_back(s);
-    }
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::uint32_t t = queue[head];
-    for (std::uint32_t i = pred.begin[t]; i < pred.begin[t + 1]; ++i) {
-      const std::uint32_t c = pred.choice[i];
-      const std::uint32_t s = pred.owner[c];
-      if (reach[s] || sigma[s] != c) continue;
-      reach[s] = 1;
-      queue.push_back(s);
-    }
-  }
-  return reach;
+  return backward_reach(m, pred, [&](std::uint32_t s, std::uint32_t c) { return sigma[s] == c; })
+      .in;
 }
 
 /// Strict-improvement policy iteration. minimize: expected energy (rewards = costs, goal
@@ -590,6 +580,36 @@ BudgetResult solve_budget_probability(const StochasticMdp& m, std::int64_t budge
     }
   }
   return r;
+}
+
+namespace {
+
+/// The reachable product and its MDP under the row's human (the "product" phase).
+void stochastic_product(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  if (!s.human) throw Error(ErrorKind::internal, "stochastic row: no human distribution");
+  PhaseTimer t(out.times, "product", nullptr);  // build_product reports its own phase
+  game::ExploreOptions eo;
+  eo.deadline = s.deadline;
+  eo.progress = s.progress;
+  out.product = std::make_shared<game::ProductGame>(game::build_product(*in.game, in.dfa_view, eo));
+  out.mdp = std::make_shared<StochasticMdp>(stochastic_mdp(*out.product, in.arena, *s.human));
+}
+
+}  // namespace
+
+void solve_stochastic_expected(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  stochastic_product(in, s, out);
+  PhaseTimer t(out.times, "solve", s.progress);
+  out.expected = solve_expected(*out.mdp, StochasticOptions{s.deadline});
+}
+
+void solve_stochastic_budget(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+  if (!s.budget.budget)
+    throw Error(ErrorKind::usage, "--objective probability needs --budget B (the energy budget)");
+  stochastic_product(in, s, out);
+  PhaseTimer t(out.times, "solve", s.progress);
+  out.budget_probability =
+      solve_budget_probability(*out.mdp, *s.budget.budget, StochasticOptions{s.deadline});
 }
 
 }  // namespace quasar::synth

@@ -108,4 +108,13 @@ struct BudgetResult {
 BudgetResult solve_budget_probability(const StochasticMdp& mdp, std::int64_t budget,
                                       const StochasticOptions& options = {});
 
+// The registry's rows (synth/registry.hpp): the reachable product under settings.human as
+// an MDP (SolveOutput::product, ::mdp), then solve_expected (::expected) or
+// solve_budget_probability with settings.budget (::budget_probability).
+struct SolveInput;
+struct SolveSettings;
+struct SolveOutput;
+void solve_stochastic_expected(const SolveInput& in, const SolveSettings& s, SolveOutput& out);
+void solve_stochastic_budget(const SolveInput& in, const SolveSettings& s, SolveOutput& out);
+
 }  // namespace quasar::synth

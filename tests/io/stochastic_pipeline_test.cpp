@@ -55,6 +55,7 @@ TEST(StochasticWorlds, CheckedAndSandwichedBetweenCoopAndMinBudget) {
     for (const Rational& p : ps) {
       SCOPED_TRACE(p.to_string());
       auto r = run(w, synth::Objective::expected, p);
+      EXPECT_STREQ(r->solver->name, "stochastic-expected");  // through the registry
       ASSERT_TRUE(r->stochastic_check.has_value());
       EXPECT_TRUE(r->stochastic_check->ok) << r->stochastic_check->message;
       const synth::ExpectedResult& e = *r->expected;
@@ -75,6 +76,7 @@ TEST(StochasticWorlds, CheckedAndSandwichedBetweenCoopAndMinBudget) {
       // Within the min budget the min-max strategy always finishes; below it, the human's
       // worst play has positive probability.
       auto at = run(w, synth::Objective::probability, p, *minmax);
+      EXPECT_STREQ(at->solver->name, "stochastic-budget");
       EXPECT_TRUE(at->stochastic_check->ok) << at->stochastic_check->message;
       EXPECT_EQ(at->budget_probability->value(), Rational(1));
       auto below = run(w, synth::Objective::probability, p, *minmax - 1);

@@ -93,6 +93,23 @@ TEST(Registry, DefaultsAreTodays) {
   EXPECT_NE(choose_solver(q).notes[0].find("--product full is ignored"), std::string::npos);
 }
 
+TEST(Registry, StochasticObjectivesAreRows) {
+  // One row per objective: only probability takes a budget.
+  const SolverRow* e = choose_solver(request(O::expected, Engine::explicit_state)).row;
+  const SolverRow* p = choose_solver(request(O::probability, Engine::explicit_state)).row;
+  EXPECT_STREQ(e->name, "stochastic-expected");
+  EXPECT_STREQ(p->name, "stochastic-budget");
+  EXPECT_TRUE(e->needs_game && p->needs_game);
+  EXPECT_FALSE(takes_budget(O::expected));
+  EXPECT_TRUE(takes_budget(O::probability));
+  EXPECT_NE(budget_objectives_text().find("probability"), std::string::npos);
+  EXPECT_EQ(budget_objectives_text().find("expected"), std::string::npos);
+  // The compact store has no stochastic solver.
+  EXPECT_THROW(choose_solver(request(O::expected, Engine::explicit_state, std::nullopt,
+                                     ExplicitStore::compact)),
+               quasar::Error);
+}
+
 TEST(Registry, DijkstraHasNoIterations) {
   EXPECT_EQ(choose_solver(request(O::minmax, Engine::explicit_state, A::dijkstra)).row->iterations,
             nullptr);
@@ -138,7 +155,8 @@ TEST(Registry, SettleKeepsTheFastestAcrossObjectives) {
 }
 
 TEST(Registry, BudgetChecks) {
-  EXPECT_EQ(budget_objectives_text(), "regret, admissible, admissible-winning or best-effort");
+  EXPECT_EQ(budget_objectives_text(),
+            "regret, admissible, admissible-winning, best-effort or probability");
   EXPECT_THROW(check_budget(O::minmax, 3, "--budget", ""), Error);
   EXPECT_THROW(check_budget(O::regret, 3, "--budget", "1.5"), Error);
   EXPECT_THROW(check_budget(O::regret, -1, "--budget", ""), Error);
@@ -152,7 +170,7 @@ TEST(Registry, BudgetChecks) {
   } catch (const Error& e) {
     EXPECT_EQ(e.message(),
               "--budget / --reg-factor need --objective regret, admissible, "
-              "admissible-winning or best-effort");
+              "admissible-winning, best-effort or probability");
   }
 }
 

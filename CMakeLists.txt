@@ -122,7 +122,7 @@ if(QUASAR_BUILD_TESTS)
   set(QUASAR_SLOW_TESTS_dd "DdBuddyDiff.*")
   set(QUASAR_SLOW_TESTS_ltlf "LtlfTranslate.*AgreeWithMona:LtlfTranslate.*AgreesWithMona")
   set(QUASAR_SLOW_TESTS_synth "SymbolicRandom.*:SymbolicEngine.*Arch*:SymbolicEngine.BoundedQualitative:RegretSymbolic.RandomGames*:RegretRandom.*:CheckerMutation.*")
-  set(QUASAR_SLOW_TESTS_io "ReferenceVectors.Iros23LargerInstances:ReferenceVectors.BoundedQualitativeGames")
+  set(QUASAR_SLOW_TESTS_io "ReferenceVectors.Iros23LargerInstances:ReferenceVectors.BoundedQualitativeGames:StochasticWorlds.SymbolicEngineEqualsExplicit")
   set(QUASAR_SLOW_TESTS_e2e "SolveCli.EveryExampleMatchesItsReferenceValue:SolveCli.MemoryLimit*:Readme.*:ViewBrowser.*:SolveRegret.IrosInstancesCounts")
   file(WRITE "${CMAKE_BINARY_DIR}/slow_labels.cmake" "")
   # One test binary per module: tests/<module>/*.cpp -> test_<module>.

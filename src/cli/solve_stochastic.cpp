@@ -67,8 +67,10 @@ int report_stochastic_run(const io::RunResult& r, const StochasticReportArgs& a)
     std::ostringstream os;
     const io::Scenario& sc = r.scenario;
     if (!sc.name.empty()) os << "scenario:    " << sc.name << "\n";
+    const bool symbolic = sc.engine == synth::Engine::symbolic;
     os << "objective:   " << io::to_string(sc.objective)
-       << " (stochastic human: P = " << r.human.intervention.to_string() << "), engine explicit, "
+       << " (stochastic human: P = " << r.human.intervention.to_string() << "), engine "
+       << io::to_string(sc.engine) << ", " << (symbolic ? "decision diagrams propose, " : "")
        << (r.expected ? "exact policy iteration" : "exact backward recursion over the energy spent")
        << "\n";
     if (r.expected && r.expected->initial_almost_sure) {
@@ -88,6 +90,15 @@ int report_stochastic_run(const io::RunResult& r, const StochasticReportArgs& a)
        << r.mdp->out_target.size() << " outcomes (DFA: " << r.dfa.num_states() << " states)\n";
     if (r.expected)
       os << "iterations:  " << r.expected->policy_iterations << " exact policy evaluations\n";
+    const auto& sym = r.expected ? r.expected->symbolic : r.budget_probability->symbolic;
+    if (sym)
+      os << "symbolic:    " << sym->value_rounds << " ADD rounds; lower bound "
+         << (sym->lower_bound ? approx(*sym->lower_bound) : std::string("inf"))
+         << (sym->exact_model ? "" : " (of the uniform ADD model, not a bound here)")
+         << (r.expected ? (sym->proposal_optimal ? "; its policy was optimal"
+                                                 : "; policy iteration improved its policy")
+                        : "")
+         << "\n";
     os << time_line(r);
     if (check) os << verified_line(check->ok, check->message);
     if (sim) os << simulation_text(*sim);

@@ -48,6 +48,10 @@ Value apply_values(AddOp op, Value a, Value b) {
       return std::min(a, b);
     case AddOp::max:
       return std::max(a, b);
+    case AddOp::div:
+      if (b <= 0 || b == kInf) arith_error("x / y needs a finite y > 0");
+      if (a == kInf) return kInf;
+      return a / b - ((a % b != 0 && a < 0) ? 1 : 0);  // floor
   }
   return 0;
 }
@@ -101,8 +105,11 @@ std::uint32_t Manager::Impl::add_apply_rec(AddOp op, std::uint32_t f, std::uint3
       if (tf && aval(f) == kInf) return f;
       if (tg && aval(g) == kInf) return g;
       break;
+    case AddOp::div:
+      if (tg && aval(g) == 1) return f;
+      break;
   }
-  if (op != AddOp::minus && f > g) std::swap(f, g);
+  if (op != AddOp::minus && op != AddOp::div && f > g) std::swap(f, g);
   const std::uint32_t tag = op_add_apply + std::uint32_t(op);
   std::uint32_t r;
   if (cache_get(tag, f, g, 0, r)) return r;

@@ -126,8 +126,9 @@ class Add {
 Add min(const Add& f, const Add& g);
 Add max(const Add& f, const Add& g);
 
-/// Binary ADD operators, passed as a tag.
-enum class AddOp { plus, minus, times, min, max };
+/// Binary ADD operators, passed as a tag. div: floor(a / b) for b > 0 (inf / finite = inf;
+/// b <= 0 or b = inf is a usage error), for fixed-point arithmetic on integer leaves.
+enum class AddOp { plus, minus, times, min, max, div };
 /// Comparisons that threshold an ADD into a BDD: {x : f(x) OP k}.
 enum class Cmp { lt, le, eq, ne, ge, gt };
 

@@ -93,7 +93,7 @@ enum Op : std::uint32_t {
   op_vcompose,                         // a = f, b = substitution id (raw)
   op_permute,                          // a = f, b = permutation id (raw)
   op_add_apply,                        // + AddOp
-  op_add_ite = op_add_apply + 5,       // a = BDD cond, b/c = ADD
+  op_add_ite = op_add_apply + 6,       // a = BDD cond, b/c = ADD
   op_add_abstract,                     // + AddOp; a = ADD, b = cube
   op_threshold = op_add_abstract + 5,  // + Cmp; a = ADD, b = ADD terminal of k
   op_add_restrict = op_threshold + 6,  // a = ADD, b = var (raw), c = value (raw)

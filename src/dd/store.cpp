@@ -21,7 +21,7 @@ std::uint64_t pow2_at_least(std::uint64_t x) {
 
 // Which fields of a cache entry name nodes (for the GC sweep).
 FieldKinds field_kinds(std::uint32_t op) {
-  if (op >= op_add_apply && op < op_add_apply + 5) return {{2, 2, 0, 2}};
+  if (op >= op_add_apply && op < op_add_ite) return {{2, 2, 0, 2}};  // every AddOp
   if (op == op_add_ite) return {{1, 2, 2, 2}};
   if (op >= op_add_abstract && op < op_add_abstract + 5) return {{2, 1, 0, 2}};
   if (op >= op_threshold && op < op_threshold + 6) return {{2, 2, 0, 1}};

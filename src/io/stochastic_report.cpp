@@ -23,7 +23,10 @@ json stochastic_result_json(const RunResult& r) {
   j["scenario"] = sc.name.empty() ? json(nullptr) : json(sc.name);
   j["objective"] = to_string(sc.objective);
   j["engine"] = to_string(sc.engine);
-  j["algorithm"] = "policy-iteration";
+  const bool symbolic = sc.engine == synth::Engine::symbolic;
+  j["algorithm"] = r.expected
+                       ? (symbolic ? "add-value-iteration+policy-iteration" : "policy-iteration")
+                       : (symbolic ? "add-recursion+backward-recursion" : "backward-recursion");
   json weights = json::object();
   for (const auto& [k, w] : r.human.weights) weights[k] = w.to_string();
   j["human_model"] = {{"model", "stochastic"},
@@ -48,6 +51,24 @@ json stochastic_result_json(const RunResult& r) {
     const synth::BudgetResult& b = *r.budget_probability;
     put_exact(j, "value", b.value());
     j["budget"] = b.budget;
+  }
+  const auto& sym = r.expected ? r.expected->symbolic : r.budget_probability->symbolic;
+  if (sym) {
+    json js = {{"region_rounds", sym->region_rounds},
+               {"value_rounds", sym->value_rounds},
+               {"scale", 1 << 20},
+               {"exact_model", sym->exact_model}};
+    if (r.expected) {
+      js["almost_sure_states"] = sym->almost_sure_states;
+      js["proposal_optimal"] = sym->proposal_optimal;
+    } else {
+      js.erase("region_rounds");
+    }
+    if (sym->lower_bound)
+      put_exact(js, "lower_bound", *sym->lower_bound);
+    else
+      js["lower_bound"] = nullptr;
+    j["symbolic"] = js;
   }
   j["winning"] = r.winning();
   j["dfa_states"] = r.dfa.num_states();

@@ -164,7 +164,7 @@ constexpr auto kVi =
 
 // The order is --list-engines'; within one engine and objective the first row that fits a
 // request is chosen when it names neither algorithm nor store, unless another is_default.
-const std::array<SolverRow, 11> kRows{{
+const std::array<SolverRow, 13> kRows{{
     {.name = "explicit-compact",
      .engine = Engine::explicit_state,
      .algorithm = A::vi,
@@ -289,6 +289,27 @@ const std::array<SolverRow, 11> kRows{{
      .iterations = nullptr,
      .summary = "exact backward recursion over (state, energy spent) (rationals, precision 0)",
      .solve = solve_stochastic_budget},
+    {.name = "stochastic-symbolic-expected",
+     .engine = Engine::symbolic,
+     .algorithm = A::vi,
+     .objectives = {O::expected},
+     .is_default = true,
+     .needs_game = true,
+     .iterations = "exact policy evaluations after the ADD policy (1: it was optimal)",
+     .summary = "almost-sure region on BDDs, fixed-point value iteration on ADDs proposes the "
+                "policy, exact policy iteration certifies (precision 0)",
+     .solve = solve_stochastic_symbolic_expected},
+    {.name = "stochastic-symbolic-budget",
+     .engine = Engine::symbolic,
+     .algorithm = A::vi,
+     .objectives = {O::probability},
+     .is_default = true,
+     .needs_game = true,
+     .takes_budget = true,
+     .iterations = nullptr,
+     .summary = "ADD recursion over the energy spent (a lower bound), exact backward recursion "
+                "certifies (precision 0)",
+     .solve = solve_stochastic_symbolic_budget},
 }};
 
 bool fits(const SolverRow& r, Objective o, Engine e) {

@@ -492,7 +492,12 @@ ExpectedResult solve_expected(const StochasticMdp& m, const StochasticOptions& o
   r.initial_almost_sure = as.in[m.initial] != 0;
   // Expected energy on the almost-sure region, from the float policy if it finishes
   // almost surely, else from the attractor strategy (which does).
-  std::vector<std::uint32_t> sigma = float_policy(m, as, allowed, opt.deadline);
+  std::vector<std::uint32_t> sigma =
+      opt.proposal ? *opt.proposal : float_policy(m, as, allowed, opt.deadline);
+  if (sigma.size() != n) throw Error(ErrorKind::internal, "solve_expected: proposal size");
+  for (std::uint32_t s = 0; s < n; ++s)
+    if (as.in[s] && !m.goal[s] && (sigma[s] == kNoChoice || !allowed[sigma[s]]))
+      sigma[s] = as.choice[s];
   {
     const std::vector<std::uint8_t> reach = chain_reaches_goal(m, pred, sigma);
     for (std::uint32_t s = 0; s < n; ++s)
@@ -582,10 +587,7 @@ BudgetResult solve_budget_probability(const StochasticMdp& m, std::int64_t budge
   return r;
 }
 
-namespace {
-
-/// The reachable product and its MDP under the row's human (the "product" phase).
-void stochastic_product(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
+void stochastic_product_row(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
   if (!s.human) throw Error(ErrorKind::internal, "stochastic row: no human distribution");
   PhaseTimer t(out.times, "product", nullptr);  // build_product reports its own phase
   game::ExploreOptions eo;
@@ -595,10 +597,8 @@ void stochastic_product(const SolveInput& in, const SolveSettings& s, SolveOutpu
   out.mdp = std::make_shared<StochasticMdp>(stochastic_mdp(*out.product, in.arena, *s.human));
 }
 
-}  // namespace
-
 void solve_stochastic_expected(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
-  stochastic_product(in, s, out);
+  stochastic_product_row(in, s, out);
   PhaseTimer t(out.times, "solve", s.progress);
   out.expected = solve_expected(*out.mdp, StochasticOptions{s.deadline});
 }
@@ -606,7 +606,7 @@ void solve_stochastic_expected(const SolveInput& in, const SolveSettings& s, Sol
 void solve_stochastic_budget(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
   if (!s.budget.budget)
     throw Error(ErrorKind::usage, "--objective probability needs --budget B (the energy budget)");
-  stochastic_product(in, s, out);
+  stochastic_product_row(in, s, out);
   PhaseTimer t(out.times, "solve", s.progress);
   out.budget_probability =
       solve_budget_probability(*out.mdp, *s.budget.budget, StochasticOptions{s.deadline});

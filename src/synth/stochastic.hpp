@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,24 @@ StochasticMdp stochastic_mdp(const game::ProductGame& product, const game::Arena
 
 struct StochasticOptions {
   Deadline deadline;
+  /// expected: the first policy of the exact policy iteration (a product choice per state,
+  /// e.g. the symbolic engine's); choices it gives that are not almost sure are replaced by
+  /// the attractor's. Null: a floating-point value iteration proposes it.
+  const std::vector<std::uint32_t>* proposal = nullptr;
+};
+
+/// What the symbolic engine (stochastic_symbolic.cpp) computed on decision diagrams, next
+/// to the exact result it proposed to.
+struct SymbolicStochasticReport {
+  std::uint32_t region_rounds = 0;  ///< outer rounds of the BDD almost-sure fixed point
+  std::uint32_t value_rounds = 0;   ///< ADD value-iteration rounds (probability: B + 1 levels)
+  double almost_sure_states = 0;    ///< product states of the BDD almost-sure region
+  /// The ADD fixed point at the start (scaled by 2^20, rounded down); nullopt: infinite.
+  std::optional<Rational> lower_bound;
+  /// The ADD model is the explicit MDP (P exact, uniform weights, distinct responses), so
+  /// lower_bound <= value holds.
+  bool exact_model = false;
+  bool proposal_optimal = false;  ///< expected: the policy iteration kept the ADD's policy
 };
 
 /// --objective expected.
@@ -78,8 +97,9 @@ struct ExpectedResult {
   std::vector<Rational> probability;
   /// Per state: the chosen product choice (kNoChoice at goals and where no choice helps).
   std::vector<std::uint32_t> strategy;
-  std::uint32_t policy_iterations = 0;  ///< exact evaluations done
-  std::uint32_t as_rounds = 0;          ///< rounds of the almost-sure fixed point
+  std::uint32_t policy_iterations = 0;               ///< exact evaluations done
+  std::uint32_t as_rounds = 0;                       ///< rounds of the almost-sure fixed point
+  std::optional<SymbolicStochasticReport> symbolic;  ///< symbolic rows
 
   const Rational& value() const { return expected.at(initial); }
   const Rational& max_probability() const { return probability.at(initial); }
@@ -95,6 +115,7 @@ struct BudgetResult {
   std::vector<Rational> probability;    ///< greatest probability to finish within B
   std::vector<std::uint32_t> strategy;  ///< product choice, or kNoChoice
   std::uint32_t initial = 0;
+  std::optional<SymbolicStochasticReport> symbolic;  ///< symbolic rows
 
   std::size_t index(std::uint32_t state, std::int64_t spent) const {
     return std::size_t(state) * std::size_t(budget + 1) + std::size_t(spent);
@@ -116,5 +137,13 @@ struct SolveSettings;
 struct SolveOutput;
 void solve_stochastic_expected(const SolveInput& in, const SolveSettings& s, SolveOutput& out);
 void solve_stochastic_budget(const SolveInput& in, const SolveSettings& s, SolveOutput& out);
+/// The product and MDP phase of the rows above (SolveOutput::product, ::mdp).
+void stochastic_product_row(const SolveInput& in, const SolveSettings& s, SolveOutput& out);
+// The symbolic rows (stochastic_symbolic.cpp): decision diagrams propose, the exact
+// computations above certify; SolveOutput::expected / ::budget_probability carry `symbolic`.
+void solve_stochastic_symbolic_expected(const SolveInput& in, const SolveSettings& s,
+                                        SolveOutput& out);
+void solve_stochastic_symbolic_budget(const SolveInput& in, const SolveSettings& s,
+                                      SolveOutput& out);
 
 }  // namespace quasar::synth

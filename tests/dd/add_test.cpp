@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "dd/dd.hpp"
@@ -86,12 +87,19 @@ Value ref_apply(AddOp op, Value a, Value b, bool& bad) {
       return std::min(a, b);
     case AddOp::max:
       return std::max(a, b);
+    case AddOp::div:
+      if (b <= 0 || b == kInf) {
+        bad = true;
+        return 0;
+      }
+      if (a == kInf) return kInf;
+      return Value(std::floor(double(a) / double(b)));  // the leaves here are small
   }
   return 0;
 }
 
 TEST_F(AddTables, ApplyMatchesTruthTables) {
-  const AddOp ops[] = {AddOp::plus, AddOp::minus, AddOp::times, AddOp::min, AddOp::max};
+  const AddOp ops[] = {AddOp::plus, AddOp::minus, AddOp::times, AddOp::min, AddOp::max, AddOp::div};
   int throws = 0;
   for (int round = 0; round < 300; ++round) {
     for (AddOp op : ops) {
@@ -334,6 +342,28 @@ TEST(AddInfinity, ArithmeticRules) {
   EXPECT_THROW(m.add_const(1).top_var(), Error);
   m.new_var();
   EXPECT_THROW(m.add_from_bdd(m.var(0)).value(), Error);
+}
+
+TEST(AddDivision, FloorAndItsCacheSurviveCollection) {
+  Manager m;
+  auto c = [&](Value v) { return m.add_const(v); };
+  auto div = [&](const Add& f, const Add& g) { return m.apply(AddOp::div, f, g); };
+  EXPECT_EQ(div(c(7), c(2)).value(), 3);
+  EXPECT_EQ(div(c(-7), c(2)).value(), -4);  // floor, not truncation
+  EXPECT_EQ(div(c(6), c(3)).value(), 2);
+  EXPECT_EQ(div(m.add_inf(), c(3)).value(), kInf);
+  EXPECT_THROW(div(c(1), c(0)), Error);
+  EXPECT_THROW(div(c(1), m.add_inf()), Error);
+  // Not commutative: the operands are not swapped for the cache.
+  const Var x = m.new_var();
+  const Add f = m.ite(m.var(x), c(10), c(20));
+  const Add g = m.ite(m.var(x), c(3), c(7));
+  const Add q = div(f, g);  // x: 10/3 = 3, !x: 20/7 = 2
+  EXPECT_EQ(m.leaves(q), (std::vector<Value>{2, 3}));
+  EXPECT_EQ(m.leaves(div(g, f)), std::vector<Value>{0});
+  // A collection keeps the cached result consistent (the cache entry's fields are ADDs).
+  m.gc();
+  EXPECT_EQ(div(f, g), q);
 }
 
 }  // namespace

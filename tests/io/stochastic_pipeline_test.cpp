@@ -145,6 +145,45 @@ TEST(StochasticWorlds, SampledPlaysAgreeWithTheComputedValues) {
   }
 }
 
+TEST(StochasticWorlds, SymbolicEngineEqualsExplicit) {
+  // (labelled slow: about 5 s.) Both objectives; the ADD fixed point is a lower bound within 10^-4
+  // and its policy is optimal on these worlds (no exact improvement needed).
+  const Rational ps[] = {Rational(1, 10), Rational(1, 2), Rational(9, 10)};
+  // arch2 is left out: its ADD iteration takes about 20 s (docs/benchmarks.md).
+  for (const char* w : {"1", "2", "3", "4", "arch1"}) {
+    for (const Rational& p : ps) {
+      SCOPED_TRACE(std::string(w) + " P = " + p.to_string());
+      auto e = run(w, synth::Objective::expected, p);
+      Scenario sc = load_scenario(world(w));
+      sc.objective = synth::Objective::expected;
+      sc.algorithm.reset();
+      sc.intervention_probability = p;
+      sc.engine = synth::Engine::symbolic;
+      auto s = run_pipeline(sc);
+      EXPECT_STREQ(s->solver->name, "stochastic-symbolic-expected");
+      ASSERT_TRUE(s->stochastic_check && s->stochastic_check->ok);
+      ASSERT_TRUE(e->expected->initial_almost_sure);
+      EXPECT_EQ(s->expected->value(), e->expected->value());
+      const auto& sym = *s->expected->symbolic;
+      EXPECT_TRUE(sym.proposal_optimal);
+      EXPECT_TRUE(sym.exact_model);
+      EXPECT_LE(*sym.lower_bound, s->expected->value());
+      EXPECT_LT((s->expected->value() - *sym.lower_bound).to_double(), 1e-4);
+      sc.objective = synth::Objective::probability;
+      // A budget near the expected energy: a probability strictly between 0 and 1 mostly.
+      const auto budget = std::int64_t(e->expected->value().to_double());
+      sc.budget = budget;
+      auto sb = run_pipeline(sc);
+      auto eb = run(w, synth::Objective::probability, p, budget);
+      EXPECT_EQ(sb->budget_probability->value(), eb->budget_probability->value());
+      EXPECT_LE(*sb->budget_probability->symbolic->lower_bound, sb->budget_probability->value());
+      EXPECT_LT((sb->budget_probability->value() - *sb->budget_probability->symbolic->lower_bound)
+                    .to_double(),
+                1e-4);
+    }
+  }
+}
+
 TEST(StochasticWorlds, SettingsErrors) {
   Scenario sc = load_scenario(world("2"));
   sc.objective = synth::Objective::expected;
@@ -166,7 +205,7 @@ TEST(StochasticWorlds, SettingsErrors) {
   EXPECT_THROW(run_pipeline(sc), Error);  // P without the stochastic human
   sc.intervention_probability.reset();
   sc.objective = synth::Objective::expected;
-  sc.engine = synth::Engine::symbolic;
+  sc.algorithm = Algorithm::dijkstra;  // one algorithm
   EXPECT_THROW(run_pipeline(sc), Error);
 }
 

@@ -49,6 +49,7 @@ struct SolveArgs {
   std::uint32_t max_steps = 1000;
   std::int64_t budget = 0;
   std::string reg_factor;
+  std::string ranking = "plain";
   bool count_graphs = false;
   bool utility_zero_code = false;
   bool stats = false;  ///< the engine's counters on a "stats:" line (always in --json)
@@ -425,11 +426,19 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
       std::cout << io::solver_table_text();
     return 0;
   }
+  const bool refined = a.ranking == "refined";
+  if (!refined && a.ranking != "plain")
+    throw Error(ErrorKind::usage, "--ranking: expected plain or refined, got '" + a.ranking + "'");
+  if (refined && (given("--budget") || given("--reg-factor")))
+    throw Error(ErrorKind::usage, "--ranking refined has no budget: drop --budget / --reg-factor");
   if (!a.world.scenario_file.empty() && io::is_game_file(a.world.scenario_file)) {
     if (given("--budget") && given("--reg-factor"))
       throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
+    if (refined && a.solver.objective != "admissible")
+      throw Error(ErrorKind::usage, "--ranking refined needs --objective admissible");
     GameSolveArgs g{a.solver.objective,          std::nullopt, a.reg_factor, a.json, a.verify,
                     apply_limits(a.limits, *app)};
+    g.refined = refined;
     if (given("--budget")) g.budget = a.budget;
     return solve_game_file(a.world.scenario_file, g, *app);
   }
@@ -437,6 +446,8 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   std::vector<std::string> notes;  // option warnings: printed now, listed under --json
   const io::Scenario sc = solve_scenario(a, app, policy, notes);
   const PlayRequest q{policy, a.seed, a.max_steps, a.epsilon, a.simulate};
+  if (refined && sc.objective != synth::Objective::admissible)
+    throw Error(ErrorKind::usage, "--ranking refined needs --objective admissible");
 
   io::RunOptions ro;
   ro.deadline = apply_limits(a.limits, *app);
@@ -446,6 +457,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   ro.need_explicit_game = policy.has_value() || a.simulate > 0 || !a.out.strategy_out.empty() ||
                           a.explain || !a.html.empty();
   ro.count_graphs = a.count_graphs;
+  if (refined) ro.admissible_ranking = synth::AdmissibleRanking::refined;
   ro.utility_zero_code = a.utility_zero_code;
   StderrProgress progress;
   ro.progress = &progress;
@@ -516,6 +528,10 @@ Command register_solve(CLI::App& root) {
   app->add_option("--reg-factor", args->reg_factor,
                   "Regret and admissible objectives: B = ceil(F x min budget), F a decimal >= 1 "
                   "computed exactly (default 1.25; not with --budget)");
+  app->add_option("--ranking", args->ranking,
+                  "--objective admissible: plain (default: every admissible strategy within the "
+                  "budget) | refined (arXiv 2410.04573's ordering, no budget: winning-cooperative, "
+                  "else safe-admissible, else hopeful-admissible)");
   app->add_flag("--count-graphs", args->count_graphs,
                 "Regret, --algorithm fast: also count G^u / G^br as the reference does "
                 "(the vi algorithm always counts: a warning there; without --objective "

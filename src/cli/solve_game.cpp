@@ -18,24 +18,35 @@ namespace {
 
 using nlohmann::json;
 
-std::string opt_text(const json& v) {
-  return v.is_null() ? "none within the budget" : v.dump();
+std::string opt_text(const json& v, bool budgeted) {
+  if (!v.is_null()) return v.dump();
+  return budgeted ? "none within the budget" : "none (the task cannot be forced)";
 }
 
 /// Human-readable lines of an admissible result JSON (admissible_json).
 std::string admissible_text(const json& j, bool by_state) {
   std::ostringstream os;
-  os << "objective:   " << j["objective"].get<std::string>() << " (budget "
-     << j["budget"].get<std::int64_t>() << ")\n";
-  os << "value:       " << opt_text(j["value"]) << " (adversarial)\n";
-  os << "coop value:  " << opt_text(j["coop_value"]) << "\n";
+  if (j["budget"].is_null())
+    os << "objective:   " << j["objective"].get<std::string>()
+       << " (ranking refined: winning-cooperative, safe-admissible, hopeful-admissible; no "
+          "budget)\n";
+  else
+    os << "objective:   " << j["objective"].get<std::string>() << " (budget "
+       << j["budget"].get<std::int64_t>() << ")\n";
+  const bool budgeted = !j["budget"].is_null();
+  os << "value:       " << opt_text(j["value"], budgeted) << " (adversarial)\n";
+  os << "coop value:  " << opt_text(j["coop_value"], budgeted) << "\n";
   if (!j["exists"].get<bool>()) {
     os << "strategy:    none: no strategy finishes within the budget against every human\n";
     return os.str();
   }
   os << "positions:   " << j["admissible"]["positions"] << ", allowed moves "
      << j["admissible"]["allowed"] << "\n";
-  if (j["graph_of_utility"]["states"].is_null())
+  if (j.contains("regions"))
+    os << "regions:     " << j["regions"]["winning"] << " winning, " << j["regions"]["safe"]
+       << " safe, " << j["regions"]["hopeful"] << " hopeful, " << j["regions"]["losing"]
+       << " losing (reachable states)\n";
+  else if (j["graph_of_utility"]["states"].is_null())
     os << "unrolled:    not counted (--count-graphs)\n";
   else
     os << "unrolled:    " << j["graph_of_utility"]["states"] << " states, "
@@ -68,6 +79,7 @@ int solve_game_file(const std::string& path, const GameSolveArgs& args, const CL
   o.budget = args.budget;
   o.reg_factor = args.reg_factor;
   o.deadline = args.deadline;
+  if (args.refined) o.ranking = synth::AdmissibleRanking::refined;
   json j = io::solve_game_json(game, o);
   const bool admissible = settings::is_admissible(o.objective);
   std::optional<synth::AdmissibleCheck> check;
@@ -78,10 +90,13 @@ int solve_game_file(const std::string& path, const GameSolveArgs& args, const CL
     // engine's structure, not its printout).
     synth::AdmissibleOptions ao;
     ao.objective = io::admissible_objective(o.objective);
-    ao.budget = j["budget"].get<std::int64_t>();
+    ao.ranking = o.ranking;
+    if (!j["budget"].is_null()) ao.budget = j["budget"].get<std::int64_t>();
     ao.deadline = o.deadline;
     const auto r = synth::solve_admissible(game, ao);
-    check = synth::check_admissible(game, ao.objective, ao.budget, false, r.strategy, o.deadline);
+    check = args.refined ? synth::check_refined(game, r.strategy, o.deadline)
+                         : synth::check_admissible(game, ao.objective, ao.budget, false, r.strategy,
+                                                   o.deadline);
     j["verified"] = check->ok;
     j["verify_message"] = check->message;
   }
@@ -134,7 +149,9 @@ int report_admissible_run(const io::RunResult& run, const AdmissibleRunArgs& arg
   j["time_s"] = run.total_seconds();
   std::optional<synth::AdmissibleCheck> check;
   if (verify) {
-    check = synth::check_admissible(*run.turn_game, r.objective, r.budget, false, r.strategy);
+    check = r.ranking == synth::AdmissibleRanking::refined
+                ? synth::check_refined(*run.turn_game, r.strategy)
+                : synth::check_admissible(*run.turn_game, r.objective, r.budget, false, r.strategy);
     j["verified"] = check->ok;
     j["verify_message"] = check->message;
   }

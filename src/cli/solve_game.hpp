@@ -17,7 +17,8 @@ struct GameSolveArgs {
   std::optional<std::int64_t> budget;
   std::string reg_factor;
   bool json = false, verify = false;
-  Deadline deadline;  ///< --timeout (cli/resources: apply_limits)
+  Deadline deadline;     ///< --timeout (cli/resources: apply_limits)
+  bool refined = false;  ///< --ranking refined
 };
 
 /// Solves the game file at `path`; options of `app` that only apply to PDDL worlds are

@@ -35,6 +35,8 @@ struct GameSolveOptions {
   std::optional<std::int64_t> budget;
   std::string reg_factor;  ///< B = ceil(F × min budget) when no budget is given
   synth::AdmissibleBackend backend = synth::AdmissibleBackend::fast;
+  /// refined: --objective admissible only, no budget (a budget option is an error).
+  synth::AdmissibleRanking ranking = synth::AdmissibleRanking::plain;
   bool best_effort_qualitative = false;
   bool list_positions = true;  ///< "admissible": the positions, or only their count
   Deadline deadline;

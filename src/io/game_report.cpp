@@ -58,7 +58,9 @@ json admissible_json(const game::TurnGame& game, const synth::AdmissibleResult& 
   json j;
   j["format"] = kAdmissibleResultFormat;
   j["objective"] = names[int(r.objective)];
-  j["budget"] = r.budget;
+  const bool refined = r.ranking == synth::AdmissibleRanking::refined;
+  j["ranking"] = refined ? "refined" : "plain";
+  j["budget"] = refined ? json(nullptr) : json(r.budget);
   j["value"] = optional_json(r.value);
   j["coop_value"] = optional_json(r.coop_value);
   j["exists"] = r.exists;
@@ -77,6 +79,10 @@ json admissible_json(const game::TurnGame& game, const synth::AdmissibleResult& 
       pj["cost"] = p.cost;
       pj["lock"] = p.lock;
       pj["promise"] = (p.lock || p.promise > r.budget + 1) ? json(nullptr) : json(p.promise);
+      if (refined) {
+        const char* region_names[] = {"winning", "safe", "hopeful", "losing"};
+        pj["region"] = region_names[int(r.regions[p.state])];
+      }
       json moves = json::array();
       for (const auto& m : ps.moves[i])
         moves.push_back({{"to", game.names[game.edge_dst[m.edge]]},
@@ -102,6 +108,15 @@ json admissible_json(const game::TurnGame& game, const synth::AdmissibleResult& 
                            {"edges", count(r.unrolled_edges)}};
   j["iterations"] = {{"adversarial", r.iterations_adversarial},
                      {"cooperative", r.iterations_cooperative}};
+  if (refined) {
+    // Reachable states per region of the ranking.
+    std::uint64_t per_region[4] = {0, 0, 0, 0};
+    for (const auto& p : ps.positions) ++per_region[int(r.regions[p.state])];
+    j["regions"] = {{"winning", per_region[0]},
+                    {"safe", per_region[1]},
+                    {"hopeful", per_region[2]},
+                    {"losing", per_region[3]}};
+  }
   return j;
 }
 
@@ -123,7 +138,14 @@ json solve_game_json(const game::TurnGame& game, const GameSolveOptions& options
   synth::AdmissibleOptions ao;
   ao.objective = admissible_objective(o);
   ao.backend = options.backend;
-  ao.budget = game_budget(game, options);
+  ao.ranking = options.ranking;
+  if (options.ranking == synth::AdmissibleRanking::refined) {
+    if (options.budget || !options.reg_factor.empty())
+      throw Error(ErrorKind::usage,
+                  "--ranking refined has no budget: drop --budget / --reg-factor");
+  } else {
+    ao.budget = game_budget(game, options);
+  }
   ao.qualitative = options.best_effort_qualitative;
   ao.deadline = options.deadline;
   return admissible_json(game, synth::solve_admissible(game, ao), options.list_positions);

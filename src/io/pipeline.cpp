@@ -347,6 +347,7 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   ss.order = sc.state_order.value_or(settings::StateOrder::automatic);
   ss.budget = req->budget;
   ss.count_graphs = opt.count_graphs;
+  ss.admissible_ranking = opt.admissible_ranking;
   ss.utility_zero_code = opt.utility_zero_code;
   ss.deadline = opt.deadline;
   ss.node_limit = opt.node_limit;

@@ -40,6 +40,8 @@ struct RunOptions {
   Progress* progress = nullptr;
   /// Regret, fast algorithm: also count G^u / G^br as the reference does (a separate BFS).
   bool count_graphs = false;
+  /// --objective admissible: the refined ranking (no budget).
+  synth::AdmissibleRanking admissible_ranking = synth::AdmissibleRanking::plain;
   /// Regret, symbolic engine: reproduce the reference's §9.4 cooperative iteration count.
   bool utility_zero_code = false;
 };

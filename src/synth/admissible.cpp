@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "common/error.hpp"
+#include "synth/admissible_refined.hpp"
 #include "synth/admissible_values.hpp"
 
 namespace quasar::synth {
@@ -268,7 +269,32 @@ std::optional<std::int64_t> cooperative_value(const game::TurnGame& game) {
   return c[game.initial];
 }
 
+namespace {
+
+/// The refined ranking: budget-free, one position per reachable state.
+AdmissibleResult solve_refined(const game::TurnGame& game, const AdmissibleOptions& options) {
+  if (options.objective != AdmissibleObjective::admissible)
+    throw Error(ErrorKind::usage,
+                "the refined ranking orders admissible strategies: it needs "
+                "--objective admissible");
+  const auto ranking = admissible_detail::refined_ranking(game, options.deadline);
+  AdmissibleResult r;
+  r.objective = options.objective;
+  r.ranking = AdmissibleRanking::refined;
+  r.budget = kRefinedBudget;
+  if (ranking.aval[game.initial] != admissible_detail::kNoValue)
+    r.value = ranking.aval[game.initial];
+  if (ranking.cval[game.initial] != admissible_detail::kNoValue)
+    r.coop_value = ranking.cval[game.initial];
+  r.strategy = admissible_detail::refined_strategy(game, ranking);
+  r.regions = ranking.region;
+  return r;
+}
+
+}  // namespace
+
 AdmissibleResult solve_admissible(const game::TurnGame& game, const AdmissibleOptions& options) {
+  if (options.ranking == AdmissibleRanking::refined) return solve_refined(game, options);
   if (options.budget < 0) throw Error(ErrorKind::usage, "the budget must be >= 0");
   if (options.budget > (std::int64_t(1) << 40))
     throw Error(ErrorKind::usage, "the budget must be <= 2^40");

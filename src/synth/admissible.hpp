@@ -34,11 +34,19 @@ enum class AdmissibleObjective { admissible, admissible_winning, best_effort };
 /// the exactness test by one backward search; admissible-winning still unrolls its
 /// budget-restricted cooperative value.
 enum class AdmissibleBackend { unrolled, fast };
+/// plain: the admissible objectives as defined with the budget. refined (objective
+/// admissible only): the ordering of admissible strategies of arXiv 2410.04573, without a
+/// budget — winning-cooperative where the task can be forced, else safe-admissible where
+/// the robot can keep the task possible, else hopeful-admissible (docs/semantics.md §8).
+enum class AdmissibleRanking { plain, refined };
+/// The regions of the refined ranking (per state).
+enum class RefinedRegion : std::uint8_t { winning, safe, hopeful, losing };
 
 struct AdmissibleOptions {
   AdmissibleObjective objective = AdmissibleObjective::admissible;
   AdmissibleBackend backend = AdmissibleBackend::fast;
-  std::int64_t budget = 0;  ///< B >= 0
+  AdmissibleRanking ranking = AdmissibleRanking::plain;
+  std::int64_t budget = 0;  ///< B >= 0 (ignored by the refined ranking)
   /// best_effort: true = qualitative (any move keeping the region's promise), false =
   /// quantitative (the least-cost such moves).
   bool qualitative = false;
@@ -82,6 +90,8 @@ struct PermissiveStrategy {
 
 struct AdmissibleResult {
   AdmissibleObjective objective{};
+  AdmissibleRanking ranking = AdmissibleRanking::plain;
+  /// The refined ranking has no budget: kRefinedBudget here (no value is capped by it).
   std::int64_t budget = 0;
   std::optional<std::int64_t> value;       ///< adversarial value at the start, if <= B
   std::optional<std::int64_t> coop_value;  ///< cooperative value at the start, if <= B
@@ -94,7 +104,12 @@ struct AdmissibleResult {
   /// Value sweeps (unrolled) or settled states (fast) of the adversarial and cooperative
   /// computations.
   std::uint64_t iterations_adversarial = 0, iterations_cooperative = 0;
+  /// Refined ranking: the region of every state (empty otherwise).
+  std::vector<RefinedRegion> regions;
 };
+
+/// The budget a refined result carries: larger than any total cost quasar accepts.
+inline constexpr std::int64_t kRefinedBudget = std::int64_t(1) << 50;
 
 /// Min-max value of the initial state without a budget (the least budget within which
 /// the robot can always finish), or nullopt if it cannot.
@@ -102,7 +117,8 @@ std::optional<std::int64_t> min_budget(const game::TurnGame& game);
 /// Cooperative value of the initial state (no budget), or nullopt.
 std::optional<std::int64_t> cooperative_value(const game::TurnGame& game);
 
-/// Error(usage) for a negative budget; Error(time_limit) on the deadline; Error(internal)
+/// Error(usage) for a negative budget, or the refined ranking with another objective than
+/// admissible; Error(time_limit) on the deadline; Error(internal)
 /// if a value would overflow.
 AdmissibleResult solve_admissible(const game::TurnGame& game, const AdmissibleOptions& options);
 

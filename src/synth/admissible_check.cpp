@@ -211,7 +211,145 @@ class Checker {
   std::map<std::int64_t, LayeredTable> restricted_;
 };
 
+/// The refined ranking re-derived by plain Gauss-Seidel value iteration on the game
+/// (no Dijkstra, no queue), and the strategy compared with it state by state.
+class RefinedChecker {
+ public:
+  RefinedChecker(const TurnGame& g, const Deadline& d) : g_(g), d_(d) {}
+
+  std::string check(const PermissiveStrategy& s) {
+    const std::uint32_t n = g_.num_states();
+    const std::vector<std::uint8_t> all(g_.num_edges(), 1);
+    const auto a = iterate(true, all), c = iterate(false, all);
+    std::vector<std::uint8_t> opt(g_.num_edges(), 0), hope(g_.num_edges(), 0);
+    for (std::uint32_t v = 0; v < n; ++v)
+      for (std::uint32_t e = g_.edge_begin[v]; e < g_.edge_begin[v + 1]; ++e) {
+        const auto d = g_.edge_dst[e];
+        opt[e] = a[v] < kInf && (!g_.eve[v] || (a[d] < kInf && g_.edge_weight[e] + a[d] == a[v]));
+        hope[e] = c[v] == kInf || c[d] < kInf;
+      }
+    const auto wc = iterate(false, opt), ha = iterate(true, hope);
+    std::vector<std::uint8_t> safe(n);
+    for (std::uint32_t v = 0; v < n; ++v) safe[v] = c[v] < kInf;
+    std::vector<std::int64_t> sc;
+    for (bool changed = true; changed;) {
+      d_.check("admissible checker (refined)");
+      changed = false;
+      for (std::uint32_t v = 0; v < n; ++v) {
+        if (!safe[v] || g_.target(v)) continue;
+        bool some = false, every = true;
+        for (std::uint32_t e = g_.edge_begin[v]; e < g_.edge_begin[v + 1]; ++e) {
+          if (safe[g_.edge_dst[e]])
+            some = true;
+          else
+            every = false;
+        }
+        if (!some || (!g_.eve[v] && !every)) safe[v] = 0, changed = true;
+      }
+      if (changed) continue;
+      std::vector<std::uint8_t> inside(g_.num_edges());
+      for (std::uint32_t e = 0; e < g_.num_edges(); ++e) inside[e] = safe[g_.edge_dst[e]];
+      sc = iterate(false, inside);
+      for (std::uint32_t v = 0; v < n; ++v)
+        if (safe[v] && sc[v] == kInf) safe[v] = 0, changed = true;
+    }
+    auto allowed = [&](std::uint32_t e) {
+      const std::uint32_t v = src_[e], d = g_.edge_dst[e];
+      const std::int64_t w = g_.edge_weight[e];
+      if (!g_.eve[v]) return true;
+      if (a[v] < kInf) return opt[e] && wc[d] < kInf && w + wc[d] == wc[v];
+      if (safe[v]) return safe[d] && sc[d] < kInf && w + sc[d] == sc[v];
+      if (c[v] < kInf) return hope[e] && (ha[v] == kInf || (ha[d] < kInf && w + ha[d] == ha[v]));
+      return true;
+    };
+    return compare(s, allowed);
+  }
+
+ private:
+  static constexpr std::int64_t kInf = INT64_MAX;
+
+  std::vector<std::int64_t> iterate(bool adversarial, const std::vector<std::uint8_t>& keep) {
+    const std::uint32_t n = g_.num_states();
+    std::vector<std::int64_t> x(n, kInf);
+    for (std::uint32_t v = 0; v < n; ++v)
+      if (g_.target(v)) x[v] = 0;
+    for (bool changed = true; changed;) {
+      d_.check("admissible checker (refined)");
+      changed = false;
+      for (std::uint32_t v = 0; v < n; ++v) {
+        if (g_.target(v)) continue;
+        const bool max = adversarial && !g_.eve[v];
+        std::int64_t best = max ? -1 : kInf;
+        for (std::uint32_t e = g_.edge_begin[v]; e < g_.edge_begin[v + 1]; ++e) {
+          if (!keep[e]) continue;
+          const std::int64_t xd = x[g_.edge_dst[e]];
+          const std::int64_t y = xd == kInf ? kInf : xd + g_.edge_weight[e];
+          best = max ? std::max(best, y) : std::min(best, y);
+        }
+        if (best < 0) best = kInf;  // a human state without kept edges: a dead end
+        if (best < x[v]) x[v] = best, changed = true;
+      }
+    }
+    return x;
+  }
+
+  std::string compare(const PermissiveStrategy& s, const std::function<bool(std::uint32_t)>& ok) {
+    src_.assign(g_.num_edges(), 0);
+    for (std::uint32_t v = 0; v < g_.num_states(); ++v)
+      for (std::uint32_t e = g_.edge_begin[v]; e < g_.edge_begin[v + 1]; ++e) src_[e] = v;
+    if (s.positions.empty() || s.moves.size() != s.positions.size()) return "no positions";
+    std::vector<std::int64_t> at(g_.num_states(), -1);
+    for (std::uint32_t i = 0; i < s.positions.size(); ++i) {
+      const auto& p = s.positions[i];
+      if (p.state >= g_.num_states() || p.cost != 0 || p.lock || p.promise != kRefinedBudget + 2 ||
+          at[p.state] >= 0)
+        return "position " + std::to_string(i) + " is not one state's refined position";
+      at[p.state] = i;
+    }
+    if (s.positions[0].state != g_.initial) return "position 0 is not the initial state";
+    std::vector<std::uint8_t> reached(s.positions.size(), 0);
+    reached[0] = 1;
+    for (std::uint32_t i = 0; i < s.positions.size(); ++i) {
+      const std::uint32_t v = s.positions[i].state;
+      std::set<std::uint32_t> given;
+      if (g_.target(v) && !s.moves[i].empty()) return "target " + g_.names[v] + " has moves";
+      for (const auto& m : s.moves[i]) {
+        if (m.edge < g_.edge_begin[v] || m.edge >= g_.edge_begin[v + 1])
+          return "state " + g_.names[v] + ": a move that is not an edge of the state";
+        const std::uint32_t d = g_.edge_dst[m.edge];
+        if (m.successors.size() != 1 || at[d] < 0 || m.successors[0] != std::uint32_t(at[d]))
+          return "state " + g_.names[v] + ": wrong successor position for the move to " +
+                 g_.names[d];
+        if (!ok(m.edge))
+          return "state " + g_.names[v] + ": allows the move to " + g_.names[d] +
+                 ", which the refined ranking does not";
+        given.insert(m.edge);
+        reached[m.successors[0]] = 1;
+      }
+      if (g_.target(v)) continue;
+      for (std::uint32_t e = g_.edge_begin[v]; e < g_.edge_begin[v + 1]; ++e)
+        if (ok(e) && !given.count(e))
+          return "state " + g_.names[v] + ": misses the move to " + g_.names[g_.edge_dst[e]];
+    }
+    for (std::uint32_t i = 0; i < s.positions.size(); ++i)
+      if (!reached[i]) return "position " + std::to_string(i) + " is not reachable";
+    return "";
+  }
+
+  const TurnGame& g_;
+  Deadline d_;
+  std::vector<std::uint32_t> src_;
+};
+
 }  // namespace
+
+AdmissibleCheck check_refined(const game::TurnGame& game, const PermissiveStrategy& strategy,
+                              const Deadline& deadline) {
+  const std::string problem = RefinedChecker(game, deadline).check(strategy);
+  if (!problem.empty()) return {false, problem};
+  return {true, "certified (refined ranking): " + std::to_string(strategy.positions.size()) +
+                    " positions, " + std::to_string(strategy.num_allowed()) + " allowed moves"};
+}
 
 AdmissibleCheck check_admissible(const TurnGame& game, AdmissibleObjective objective,
                                  std::int64_t budget, bool best_effort_qualitative,

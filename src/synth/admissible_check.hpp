@@ -21,4 +21,9 @@ AdmissibleCheck check_admissible(const game::TurnGame& game, AdmissibleObjective
                                  std::int64_t budget, bool best_effort_qualitative,
                                  const PermissiveStrategy& strategy, const Deadline& deadline = {});
 
+/// The refined ranking (AdmissibleRanking::refined): one position per reachable state, and
+/// at each robot state exactly the moves of docs/semantics.md §8 "Refined ranking".
+AdmissibleCheck check_refined(const game::TurnGame& game, const PermissiveStrategy& strategy,
+                              const Deadline& deadline = {});
+
 }  // namespace quasar::synth

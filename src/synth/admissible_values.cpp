@@ -85,14 +85,23 @@ class HeapQueue {
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap_;
 };
 
+/// `keep` (empty: every edge): the edges of the game to solve; a human state counts only
+/// its kept edges.
 template <class Queue>
 std::vector<std::int64_t> dijkstra_with(const TurnGame& g, const Reverse& r, bool adversarial,
+                                        const std::vector<std::uint8_t>& keep,
                                         std::uint64_t* settled, Queue& queue) {
   const std::uint32_t n = g.num_states();
   std::vector<std::int64_t> value(n, kNoValue), worst(n, 0);
   std::vector<std::uint32_t> pending(n);
   std::vector<std::uint8_t> done(n, 0);
-  for (std::uint32_t s = 0; s < n; ++s) pending[s] = g.edge_begin[s + 1] - g.edge_begin[s];
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (keep.empty()) {
+      pending[s] = g.edge_begin[s + 1] - g.edge_begin[s];
+      continue;
+    }
+    for (std::uint32_t e = g.edge_begin[s]; e < g.edge_begin[s + 1]; ++e) pending[s] += keep[e];
+  }
   for (std::uint32_t s = 0; s < n; ++s)
     if (g.target(s)) queue.push(0, s);
   std::uint64_t count = 0;
@@ -104,7 +113,7 @@ std::vector<std::int64_t> dijkstra_with(const TurnGame& g, const Reverse& r, boo
     ++count;
     for (std::uint32_t i = r.begin[v]; i < r.begin[v + 1]; ++i) {
       const std::uint32_t e = r.edge[i], u = r.src[e];
-      if (done[u] || g.target(u)) continue;
+      if (done[u] || g.target(u) || (!keep.empty() && !keep[e])) continue;
       const std::int64_t through = add_checked(d, g.edge_weight[e]);
       if (g.eve[u] || !adversarial) {
         queue.push(through, u);
@@ -121,15 +130,16 @@ std::vector<std::int64_t> dijkstra_with(const TurnGame& g, const Reverse& r, boo
 /// Dijkstra from the targets; `adversarial`: a human state is settled when all its
 /// successors are, at the largest of their values (plus the edge cost).
 std::vector<std::int64_t> dijkstra(const TurnGame& g, const Reverse& r, bool adversarial,
-                                   std::uint64_t* settled) {
+                                   std::uint64_t* settled,
+                                   const std::vector<std::uint8_t>& keep = {}) {
   std::int64_t max_weight = 0;
   for (const std::int64_t w : g.edge_weight) max_weight = std::max(max_weight, w);
   if (max_weight <= (std::int64_t{1} << 16)) {
     BucketQueue queue(max_weight);
-    return dijkstra_with(g, r, adversarial, settled, queue);
+    return dijkstra_with(g, r, adversarial, keep, settled, queue);
   }
   HeapQueue queue;
-  return dijkstra_with(g, r, adversarial, settled, queue);
+  return dijkstra_with(g, r, adversarial, keep, settled, queue);
 }
 
 class FastValues : public BudgetValues {
@@ -329,6 +339,11 @@ std::vector<std::int64_t> minmax_values(const TurnGame& game, std::uint64_t* set
 }
 std::vector<std::int64_t> coop_values(const TurnGame& game, std::uint64_t* settled) {
   return dijkstra(game, reverse_of(game), false, settled);
+}
+
+std::vector<std::int64_t> restricted_values(const TurnGame& game, bool adversarial,
+                                            const std::vector<std::uint8_t>& keep) {
+  return dijkstra(game, reverse_of(game), adversarial, nullptr, keep);
 }
 
 std::unique_ptr<BudgetValues> fast_values(const TurnGame& game, std::int64_t budget,

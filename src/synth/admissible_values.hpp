@@ -35,5 +35,9 @@ std::unique_ptr<BudgetValues> unrolled_values(const game::TurnGame& game, std::i
 inline constexpr std::int64_t kNoValue = INT64_MAX;
 std::vector<std::int64_t> minmax_values(const game::TurnGame& game, std::uint64_t* settled);
 std::vector<std::int64_t> coop_values(const game::TurnGame& game, std::uint64_t* settled);
+/// The same on the game restricted to the edges e with keep[e] (a human state's value is
+/// over its kept edges only; none kept: kNoValue).
+std::vector<std::int64_t> restricted_values(const game::TurnGame& game, bool adversarial,
+                                            const std::vector<std::uint8_t>& keep);
 
 }  // namespace quasar::synth::admissible_detail

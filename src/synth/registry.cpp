@@ -150,7 +150,9 @@ void solve_admissible_row(const SolveInput& in, const SolveSettings& s, SolveOut
   PhaseTimer t(out.times, "solve", s.progress);
   AdmissibleOptions ao;
   ao.objective = admissible_objective(s.objective);
-  ao.budget = admissible_budget(*out.turn_game, s.budget);
+  ao.ranking = s.admissible_ranking;
+  if (ao.ranking == AdmissibleRanking::plain)
+    ao.budget = admissible_budget(*out.turn_game, s.budget);
   ao.count_unrolled = s.count_graphs;
   ao.deadline = s.deadline;
   out.admissible = solve_admissible(*out.turn_game, ao);

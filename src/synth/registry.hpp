@@ -85,6 +85,7 @@ struct SolveSettings {
   BudgetChoice budget;  ///< regret and admissible rows
   /// Regret (fast row): also count G^u / G^br; admissible rows: the unrolled graph.
   bool count_graphs = false;
+  AdmissibleRanking admissible_ranking = AdmissibleRanking::plain;  ///< admissible rows
   bool utility_zero_code = false;  ///< regret, symbolic row: §9.4's cooperative count
   Deadline deadline;
   std::uint64_t node_limit = 0;

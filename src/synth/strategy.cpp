@@ -258,7 +258,10 @@ class AdmissibleStrategy final : public GraphStrategy {
   std::string tie_break() const override {
     return "least cooperative cost, then lowest operator index";
   }
-  std::optional<dd::Value> budget() const override { return result_.budget; }
+  std::optional<dd::Value> budget() const override {
+    if (result_.ranking == AdmissibleRanking::refined) return std::nullopt;  // budget-free
+    return result_.budget;
+  }
 
  protected:
   Memory next_memory(const Position& p, std::uint32_t c, std::uint32_t r) const override {

@@ -87,6 +87,45 @@ TEST(AdmissibleCli, PddlWorld) {
   EXPECT_NE(s.err.find("explicit engine only"), std::string::npos) << s.err;
 }
 
+// --ranking refined: budget-free, regions per reachable state, certified; the wrong
+// objective or a budget is a usage error.
+TEST(AdmissibleCli, RefinedRanking) {
+  const Result r = run({"solve", kToys + "example-2.json", "--objective", "admissible", "--ranking",
+                        "refined", "--json", "--verify"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["ranking"], "refined");
+  EXPECT_TRUE(j["budget"].is_null());
+  EXPECT_TRUE(j["value"].is_null());  // the human can loop v0 - v2 forever
+  EXPECT_EQ(j["coop_value"], 2);
+  EXPECT_EQ(j["regions"],
+            nlohmann::json({{"winning", 10}, {"safe", 5}, {"hopeful", 0}, {"losing", 0}}));
+  EXPECT_EQ(j["admissible_by_state"]["v0"], nlohmann::json({"v1", "v2"}));
+  EXPECT_EQ(j["admissible_by_state"]["v3"], nlohmann::json({"v5"}));
+  EXPECT_EQ(j["admissible"]["list"][0]["region"], "safe");
+  EXPECT_EQ(j["verified"], true);
+  const Result h = run({"solve", kToys + "best-effort-eight-state.json", "--objective",
+                        "admissible", "--ranking", "refined", "--json"});
+  ASSERT_EQ(h.code, 0) << h.err;
+  EXPECT_EQ(json_of(h)["admissible_by_state"]["s0"], nlohmann::json({"s2"}));
+  EXPECT_EQ(json_of(h)["regions"]["hopeful"], 2);
+  const Result w = run({"solve", src("examples/iros23/simple_problem.json"), "--objective",
+                        "admissible", "--ranking", "refined", "--json", "--verify"});
+  ASSERT_EQ(w.code, 0) << w.err;
+  EXPECT_EQ(json_of(w)["value"], 12);
+  EXPECT_EQ(json_of(w)["verified"], true);
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--objective", "best-effort", "--ranking", "refined"},
+        {"--objective", "admissible", "--ranking", "refined", "--budget", "4"},
+        {"--objective", "admissible", "--ranking", "sorted"}}) {
+    std::vector<std::string> args{"solve", kToys + "example-2.json"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const Result e = run(args);
+    EXPECT_EQ(e.code, 1) << bad[1];
+    EXPECT_NE(e.err.find("--ranking"), std::string::npos) << e.err;
+  }
+}
+
 std::string write_game(const std::string& name, const std::string& text) {
   const auto path = fs::temp_directory_path() / ("quasar-game-" + name + ".json");
   std::ofstream(path) << text;

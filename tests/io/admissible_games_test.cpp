@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "../synth/admissible_brute.hpp"
+#include "../synth/refined_brute.hpp"
 #include "common/error.hpp"
 #include "io/game_file.hpp"
 #include "io/json_text.hpp"
@@ -96,6 +97,49 @@ TEST(AdmissibleGames, ToyGamesMatchBruteForce) {
   }
   EXPECT_GT(brute_forced, kMinBruteForced);
   EXPECT_GT(total, 80);
+}
+
+// The refined ranking on every toy game: regions and moves per state equal brute force
+// over the memoryless strategies, and the checker certifies the strategy.
+TEST(AdmissibleGames, ToyGamesRefinedMatchBruteForce) {
+  int brute_forced = 0;
+  const char* region_names[] = {"winning", "safe", "hopeful", "losing"};
+  for (const auto& entry : fs::directory_iterator(kDir)) {
+    if (entry.path().extension() != ".json") continue;
+    const game::TurnGame g = read_game_file(entry.path().string());
+    synth::AdmissibleOptions o;
+    o.ranking = synth::AdmissibleRanking::refined;
+    const auto r = synth::solve_admissible(g, o);
+    const auto check = synth::check_refined(g, r.strategy);
+    EXPECT_TRUE(check.ok) << entry.path() << ": " << check.message;
+    std::string regions;
+    for (std::uint32_t v = 0; v < g.num_states(); ++v)
+      if (g.eve[v] && !g.target(v))
+        regions += " " + g.names[v] + ":" + region_names[int(r.regions[v])];
+    std::string status = "engine and checker (a zero-cost robot cycle: no brute force)";
+    if (synth::testing::robot_cycles_positive(g)) {
+      const auto brute = synth::testing::refined_brute(g, 100000);
+      ASSERT_TRUE(brute) << entry.path();
+      std::vector<std::set<std::uint32_t>> engine(g.num_states());
+      std::vector<std::uint8_t> reached(g.num_states(), 0);
+      for (std::size_t i = 0; i < r.strategy.positions.size(); ++i) {
+        const auto v = r.strategy.positions[i].state;
+        reached[v] = 1;
+        if (!g.eve[v]) continue;
+        for (const auto& m : r.strategy.moves[i]) engine[v].insert(m.edge);
+      }
+      for (std::uint32_t v = 0; v < g.num_states(); ++v) {
+        EXPECT_EQ(int(r.regions[v]), brute->region[v]) << entry.path() << " " << g.names[v];
+        if (!reached[v] || !g.eve[v] || g.target(v)) continue;
+        EXPECT_EQ(engine[v], brute->moves[v]) << entry.path() << " " << g.names[v];
+      }
+      status = "brute force agrees";
+      ++brute_forced;
+    }
+    std::cout << "[toy refined] " << entry.path().stem().string() << ": "
+              << by_state_text(g, r.strategy) << " | regions" << regions << " | " << status << "\n";
+  }
+  EXPECT_GE(brute_forced, 5);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Turn-based graph games (see turn_game.hpp).
 #include "game/turn_game.hpp"
 
+#include <algorithm>
+
 #include "common/error.hpp"
 
 namespace quasar::game {
@@ -92,34 +94,58 @@ ProductGame to_product_game(const TurnGame& game) {
 }
 
 TurnGame product_turn_game(const ProductGame& product) {
+  // Written straight into the CSR arrays (no edge list to sort: on a 4 M-edge product the
+  // list and its copy cost more than the admissible engine's sweeps).
   const GameGraph& g = product.graph;
   const std::uint32_t n = g.num_states();
-  std::vector<std::string> names;
-  names.reserve(std::size_t(n) + g.num_choices());
-  std::vector<std::uint8_t> eve(n, 1), acc(n, 0);
+  auto multi = [&](std::uint32_t c) { return g.resp_begin[c + 1] - g.resp_begin[c] != 1; };
+  std::size_t humans = 0, edges = 0;
   for (std::uint32_t p = 0; p < n; ++p) {
-    names.push_back("p" + std::to_string(p));
-    acc[p] = product.accepting[p];
-  }
-  std::vector<TurnEdge> edges;
-  edges.reserve(g.num_choices() + g.num_edges());
-  for (std::uint32_t p = 0; p < n; ++p) {
-    if (acc[p]) continue;
+    if (product.accepting[p]) continue;
     for (std::uint32_t c = g.choice_begin[p]; c < g.choice_begin[p + 1]; ++c) {
-      const std::uint32_t r0 = g.resp_begin[c], r1 = g.resp_begin[c + 1];
-      if (r1 - r0 == 1) {
-        edges.push_back({p, g.resp_target[r0], g.choice_cost[c]});
-        continue;
-      }
-      const auto h = std::uint32_t(names.size());
-      names.push_back(names[p] + "c" + std::to_string(c));
-      eve.push_back(0);
-      acc.push_back(0);
-      edges.push_back({p, h, g.choice_cost[c]});
-      for (std::uint32_t r = r0; r < r1; ++r) edges.push_back({h, g.resp_target[r], 0});
+      ++edges;
+      if (multi(c)) ++humans, edges += g.resp_begin[c + 1] - g.resp_begin[c];
     }
   }
-  return make_turn_game(std::move(names), std::move(eve), std::move(acc), g.initial, edges);
+  if (n + humans >= std::size_t(UINT32_MAX) || edges >= std::size_t(UINT32_MAX))
+    throw Error(ErrorKind::memory_limit, "the product is too large for a turn game");
+  TurnGame t;
+  const std::uint32_t total = std::uint32_t(n + humans);
+  t.names.reserve(total);
+  for (std::uint32_t p = 0; p < n; ++p) t.names.push_back("p" + std::to_string(p));
+  t.eve.assign(total, 0);
+  std::fill(t.eve.begin(), t.eve.begin() + n, std::uint8_t{1});
+  t.accepting.assign(total, 0);
+  for (std::uint32_t p = 0; p < n; ++p) t.accepting[p] = product.accepting[p];
+  t.initial = g.initial;
+  t.edge_begin.reserve(std::size_t(total) + 1);
+  t.edge_dst.resize(edges);
+  t.edge_weight.resize(edges);
+  t.edge_begin.push_back(0);
+  // Robot states first (their edges in choice order), then the human states in the order
+  // of their choices, each with its responses.
+  std::uint32_t next_human = n, e = 0;
+  for (std::uint32_t p = 0; p < n; ++p) {
+    if (!product.accepting[p])
+      for (std::uint32_t c = g.choice_begin[p]; c < g.choice_begin[p + 1]; ++c, ++e) {
+        t.edge_dst[e] = multi(c) ? next_human++ : g.resp_target[g.resp_begin[c]];
+        t.edge_weight[e] = g.choice_cost[c];
+      }
+    t.edge_begin.push_back(e);
+  }
+  for (std::uint32_t p = 0; p < n; ++p) {
+    if (product.accepting[p]) continue;
+    for (std::uint32_t c = g.choice_begin[p]; c < g.choice_begin[p + 1]; ++c) {
+      if (!multi(c)) continue;
+      t.names.push_back(t.names[p] + "c" + std::to_string(c));
+      for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r, ++e) {
+        t.edge_dst[e] = g.resp_target[r];
+        t.edge_weight[e] = 0;
+      }
+      t.edge_begin.push_back(e);
+    }
+  }
+  return t;
 }
 
 }  // namespace quasar::game

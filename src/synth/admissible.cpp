@@ -295,33 +295,37 @@ AdmissibleResult solve_refined(const game::TurnGame& game, const AdmissibleOptio
 
 AdmissibleResult solve_admissible(const game::TurnGame& game, const AdmissibleOptions& options) {
   if (options.ranking == AdmissibleRanking::refined) return solve_refined(game, options);
-  if (options.budget < 0) throw Error(ErrorKind::usage, "the budget must be >= 0");
-  if (options.budget > (std::int64_t(1) << 40))
-    throw Error(ErrorKind::usage, "the budget must be <= 2^40");
+  const auto checked = [&](std::optional<std::int64_t> min) {
+    const std::int64_t b = options.budget_of ? options.budget_of(min) : options.budget;
+    if (b < 0) throw Error(ErrorKind::usage, "the budget must be >= 0");
+    if (b > (std::int64_t(1) << 40)) throw Error(ErrorKind::usage, "the budget must be <= 2^40");
+    return b;
+  };
   const bool winning = options.objective == AdmissibleObjective::admissible_winning;
-  const auto values =
-      options.backend == AdmissibleBackend::fast
-          ? admissible_detail::fast_values(game, options.budget, winning, options.deadline)
-          : admissible_detail::unrolled_values(game, options.budget, winning, options.deadline);
+  std::unique_ptr<admissible_detail::BudgetValues> values;
+  if (options.backend == AdmissibleBackend::fast) {
+    values = admissible_detail::fast_values(game, checked, winning, options.deadline);
+  } else {
+    const std::int64_t b = checked(options.budget_of ? min_budget(game) : std::nullopt);
+    values = admissible_detail::unrolled_values(game, b, winning, options.deadline);
+  }
+  AdmissibleOptions resolved = options;
+  resolved.budget = values->resolved_budget;
+  const std::int64_t b = values->resolved_budget;
   AdmissibleResult r;
   r.objective = options.objective;
-  r.budget = options.budget;
+  r.budget = b;
   r.iterations_adversarial = values->iterations_adversarial;
   r.iterations_cooperative = values->iterations_cooperative;
-  const std::int64_t b = options.budget;
   if (const auto a = values->aval(game.initial, 0); a <= b) r.value = a;
   // The reported cooperative value is the unrestricted one (for admissible-winning too).
-  if (!winning) {
-    if (const auto c = values->cval(game.initial, 0); c <= b) r.coop_value = c;
-  } else if (const auto c = cooperative_value(game); c && *c <= b) {
-    r.coop_value = *c;
-  }
+  if (const auto c = values->plain_coop_start(game); c <= b) r.coop_value = c;
   if (options.count_unrolled) count_unrolled(game, b, r);
   if (winning && !r.value) {
     r.exists = false;
     return r;
   }
-  r.strategy = Builder(game, *values, options).run();
+  r.strategy = Builder(game, *values, resolved).run();
   return r;
 }
 

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <vector>
@@ -47,6 +48,10 @@ struct AdmissibleOptions {
   AdmissibleBackend backend = AdmissibleBackend::fast;
   AdmissibleRanking ranking = AdmissibleRanking::plain;
   std::int64_t budget = 0;  ///< B >= 0 (ignored by the refined ranking)
+  /// When set, B = budget_of(min budget) instead of `budget`, the min budget (the
+  /// unbounded min-max value of the start, nullopt if the robot cannot always finish)
+  /// taken from the engine's own values — no separate sweep over the game.
+  std::function<std::int64_t(std::optional<std::int64_t>)> budget_of;
   /// best_effort: true = qualitative (any move keeping the region's promise), false =
   /// quantitative (the least-cost such moves).
   bool qualitative = false;

@@ -11,7 +11,9 @@ namespace {
 
 using game::TurnGame;
 
-bool finite(std::int64_t x) { return x != kNoValue; }
+bool finite(std::int64_t x) {
+  return x != kNoValue;
+}
 
 /// w + x == y with x, y finite (the edge keeps the value y).
 bool keeps(std::int64_t w, std::int64_t x, std::int64_t y) {
@@ -117,8 +119,8 @@ RefinedRanking refined_ranking(const TurnGame& g, const Deadline& deadline) {
   r.region.resize(n);
   r.allowed.assign(g.num_edges(), 0);
   for (std::uint32_t v = 0; v < n; ++v) {
-    const RefinedRegion region = finite(r.aval[v])  ? RefinedRegion::winning
-                                 : safe[v]          ? RefinedRegion::safe
+    const RefinedRegion region = finite(r.aval[v])   ? RefinedRegion::winning
+                                 : safe[v]           ? RefinedRegion::safe
                                  : finite(r.cval[v]) ? RefinedRegion::hopeful
                                                      : RefinedRegion::losing;
     r.region[v] = region;

@@ -142,11 +142,27 @@ std::vector<std::int64_t> dijkstra(const TurnGame& g, const Reverse& r, bool adv
   return dijkstra_with(g, r, adversarial, keep, settled, queue);
 }
 
+}  // namespace
+
+std::int64_t BudgetValues::plain_coop_start(const TurnGame& game) const {
+  const auto c = coop_values(game, nullptr)[game.initial];
+  return c != kNoValue && c <= resolved_budget ? c : resolved_budget + 1;
+}
+
+namespace {
+
 class FastValues : public BudgetValues {
  public:
-  FastValues(const TurnGame& g, std::int64_t budget, bool winning_coop, const Deadline& deadline)
-      : g_(g), b_(budget), winning_coop_(winning_coop), reverse_(reverse_of(g)) {
+  FastValues(const TurnGame& g,
+             const std::function<std::int64_t(std::optional<std::int64_t>)>& budget_of,
+             bool winning_coop, const Deadline& deadline)
+      : g_(g), winning_coop_(winning_coop), reverse_(reverse_of(g)) {
     a_ = dijkstra(g, reverse_, true, &iterations_adversarial);
+    const std::int64_t a0 = a_[g.initial];
+    b_ = budget_of(a0 == kNoValue ? std::nullopt : std::optional<std::int64_t>(a0));
+    if (b_ < 0) throw Error(ErrorKind::usage, "the budget must be >= 0");
+    resolved_budget = b_;
+    deadline.check("admissible values");
     c_ = dijkstra(g, reverse_, false, &iterations_cooperative);
     not_exact_ = not_exact_set();
     if (winning_coop) winning_coop_table(deadline);
@@ -160,6 +176,9 @@ class FastValues : public BudgetValues {
   bool exact(std::uint32_t v, std::int64_t k) const override {
     if (aval(v, k) > b_) return cval(v, k) > b_;
     return !not_exact_[v];
+  }
+  std::int64_t plain_coop_start(const TurnGame&) const override {
+    return capped(c_[g_.initial], 0);
   }
 
  private:
@@ -233,7 +252,7 @@ class FastValues : public BudgetValues {
   }
 
   const TurnGame& g_;
-  std::int64_t b_;
+  std::int64_t b_ = 0;
   bool winning_coop_;
   Reverse reverse_;
   std::vector<std::int64_t> a_, c_, cw_;
@@ -248,6 +267,7 @@ class UnrolledValues : public BudgetValues {
   UnrolledValues(const TurnGame& g, std::int64_t budget, bool winning_coop,
                  const Deadline& deadline)
       : g_(g), b_(budget), width_(std::size_t(budget + 1)), deadline_(deadline) {
+    resolved_budget = budget;
     const std::uint32_t n = g.num_states();
     if (n && width_ > (std::size_t(1) << 26) / n)
       throw Error(ErrorKind::memory_limit, "admissible (unrolled): budget too large to unroll");
@@ -346,9 +366,10 @@ std::vector<std::int64_t> restricted_values(const TurnGame& game, bool adversari
   return dijkstra(game, reverse_of(game), adversarial, nullptr, keep);
 }
 
-std::unique_ptr<BudgetValues> fast_values(const TurnGame& game, std::int64_t budget,
-                                          bool winning_coop, const Deadline& deadline) {
-  return std::make_unique<FastValues>(game, budget, winning_coop, deadline);
+std::unique_ptr<BudgetValues> fast_values(
+    const TurnGame& game, const std::function<std::int64_t(std::optional<std::int64_t>)>& budget_of,
+    bool winning_coop, const Deadline& deadline) {
+  return std::make_unique<FastValues>(game, budget_of, winning_coop, deadline);
 }
 std::unique_ptr<BudgetValues> unrolled_values(const TurnGame& game, std::int64_t budget,
                                               bool winning_coop, const Deadline& deadline) {

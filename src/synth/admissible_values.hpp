@@ -21,12 +21,19 @@ class BudgetValues {
   /// acVal = aVal: every worst-case optimal strategy from here gets exactly aVal against
   /// every human (for a loss: the cooperative value is a loss too).
   virtual bool exact(std::uint32_t v, std::int64_t k) const = 0;
+  /// The cooperative value of (initial, 0) over every strategy (for admissible-winning too);
+  /// B + 1 if above B.
+  virtual std::int64_t plain_coop_start(const game::TurnGame& game) const;
   std::uint64_t iterations_adversarial = 0, iterations_cooperative = 0;
+  std::int64_t resolved_budget = 0;  ///< B
 };
 
-/// Values with cval restricted to winning strategies when `winning_coop`.
-std::unique_ptr<BudgetValues> fast_values(const game::TurnGame& game, std::int64_t budget,
-                                          bool winning_coop, const Deadline& deadline);
+/// Values with cval restricted to winning strategies when `winning_coop`; the budget is
+/// budget_of(the unbounded min-max value of the start, nullopt if infinite).
+std::unique_ptr<BudgetValues> fast_values(
+    const game::TurnGame& game,
+    const std::function<std::int64_t(std::optional<std::int64_t>)>& budget_of, bool winning_coop,
+    const Deadline& deadline);
 std::unique_ptr<BudgetValues> unrolled_values(const game::TurnGame& game, std::int64_t budget,
                                               bool winning_coop, const Deadline& deadline);
 

@@ -151,8 +151,12 @@ void solve_admissible_row(const SolveInput& in, const SolveSettings& s, SolveOut
   AdmissibleOptions ao;
   ao.objective = admissible_objective(s.objective);
   ao.ranking = s.admissible_ranking;
+  // B from the engine's own min-max sweep (no separate sweep for the min budget).
+  const BudgetChoice choice = s.budget;
   if (ao.ranking == AdmissibleRanking::plain)
-    ao.budget = admissible_budget(*out.turn_game, s.budget);
+    ao.budget_of = [choice](std::optional<std::int64_t> min) {
+      return admissible_budget(min, choice);
+    };
   ao.count_unrolled = s.count_graphs;
   ao.deadline = s.deadline;
   out.admissible = solve_admissible(*out.turn_game, ao);
@@ -433,12 +437,16 @@ BudgetChoice check_budget(Objective objective, const std::optional<std::int64_t>
 }
 
 std::int64_t admissible_budget(const game::TurnGame& game, const BudgetChoice& choice) {
+  if (choice.budget) return admissible_budget(std::nullopt, choice);
+  return admissible_budget(min_budget(game), choice);
+}
+
+std::int64_t admissible_budget(std::optional<std::int64_t> min, const BudgetChoice& choice) {
   if (choice.budget) {
     if (*choice.budget < 0)
       throw Error(ErrorKind::usage, "--budget " + std::to_string(*choice.budget) + " is negative");
     return *choice.budget;
   }
-  const auto min = min_budget(game);
   if (!min)
     throw Error(ErrorKind::usage,
                 "the robot cannot always finish (no min budget), so --reg-factor has nothing to "

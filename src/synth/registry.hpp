@@ -179,6 +179,8 @@ BudgetChoice check_budget(Objective objective, const std::optional<std::int64_t>
 /// The admissible objectives' budget B on `game`: the given one, or ceil(F x min budget).
 /// Throws Error(usage) for a negative budget or a game with no min budget and no budget.
 std::int64_t admissible_budget(const game::TurnGame& game, const BudgetChoice& choice);
+/// The same from the min budget itself (nullopt: the robot cannot always finish).
+std::int64_t admissible_budget(std::optional<std::int64_t> min_budget, const BudgetChoice& choice);
 
 /// synth::AdmissibleObjective of an admissible settings::Objective.
 AdmissibleObjective admissible_objective(Objective objective);

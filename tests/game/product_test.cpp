@@ -10,6 +10,7 @@
 #include "franka_fixture.hpp"
 #include "game/explicit_game.hpp"
 #include "game/load.hpp"
+#include "game/turn_game.hpp"
 #include "ltlf/dfa.hpp"
 #include "ltlf/translate.hpp"
 
@@ -137,6 +138,53 @@ TEST(Product, LtlfFormulasOnReferenceProblems) {
     EXPECT_EQ(prod2.graph.resp_target, prod.graph.resp_target);
     EXPECT_EQ(prod2.game_state, prod.game_state);
     EXPECT_EQ(prod2.dfa_state, prod.dfa_state);
+  }
+}
+
+// product_turn_game writes the CSR arrays directly; it must equal the game built from the
+// edge list (a human state per choice with several responses, after the product states).
+TEST(Product, TurnGameEqualsTheEdgeListConstruction) {
+  for (const char* problem :
+       {"tests/test_quantitative_games/problem.pddl", "iros23/varying_locs/p00.pddl"}) {
+    Arena a = load_arena(kDomain, kPddl + problem);
+    ExplicitGame g = explore(a);
+    dd::Manager mgr;
+    ltlf::Dfa dfa = ltlf::translate("F(p01 & XF(p17))", mgr);
+    const ProductGame prod = build_product(g, dfa_view(dfa, a.task, reference_aliases(a.task)));
+    const GameGraph& pg = prod.graph;
+    std::vector<std::string> names;
+    std::vector<std::uint8_t> eve(pg.num_states(), 1), acc(pg.num_states(), 0);
+    for (std::uint32_t p = 0; p < pg.num_states(); ++p) {
+      names.push_back("p" + std::to_string(p));
+      acc[p] = prod.accepting[p];
+    }
+    std::vector<TurnEdge> edges;
+    for (std::uint32_t p = 0; p < pg.num_states(); ++p) {
+      if (acc[p]) continue;
+      for (std::uint32_t c = pg.choice_begin[p]; c < pg.choice_begin[p + 1]; ++c) {
+        if (pg.resp_begin[c + 1] - pg.resp_begin[c] == 1) {
+          edges.push_back({p, pg.resp_target[pg.resp_begin[c]], pg.choice_cost[c]});
+          continue;
+        }
+        const auto h = std::uint32_t(names.size());
+        names.push_back(names[p] + "c" + std::to_string(c));
+        eve.push_back(0);
+        acc.push_back(0);
+        edges.push_back({p, h, pg.choice_cost[c]});
+        for (std::uint32_t r = pg.resp_begin[c]; r < pg.resp_begin[c + 1]; ++r)
+          edges.push_back({h, pg.resp_target[r], 0});
+      }
+    }
+    const TurnGame want = make_turn_game(names, eve, acc, pg.initial, edges);
+    const TurnGame got = product_turn_game(prod);
+    EXPECT_GT(got.num_states(), pg.num_states());
+    EXPECT_EQ(got.names, want.names);
+    EXPECT_EQ(got.eve, want.eve);
+    EXPECT_EQ(got.accepting, want.accepting);
+    EXPECT_EQ(got.initial, want.initial);
+    EXPECT_EQ(got.edge_begin, want.edge_begin);
+    EXPECT_EQ(got.edge_dst, want.edge_dst);
+    EXPECT_EQ(got.edge_weight, want.edge_weight);
   }
 }
 

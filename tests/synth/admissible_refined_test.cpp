@@ -98,7 +98,8 @@ TEST(AdmissibleRefined, RandomGamesMatchBruteForce) {
   EXPECT_EQ(games, kGames);
   // Every region's rule is exercised many times.
   for (int k = 0; k < 4; ++k) EXPECT_GT(per_region[k], kGames / 100) << "region " << k;
-  std::cout << "[refined] robot states per region: " << per_region[0] << " " << per_region[1] << " " << per_region[2] << " " << per_region[3] << "\n";
+  std::cout << "[refined] robot states per region: " << per_region[0] << " " << per_region[1] << " "
+            << per_region[2] << " " << per_region[3] << "\n";
 }
 
 // With zero-cost robot cycles there is no brute force (memoryless strategies can loop);

@@ -39,8 +39,8 @@ inline bool robot_cycles_positive(const game::TurnGame& g) {
 }
 
 struct RefinedBrute {
-  std::vector<int> region;                    ///< 0 winning, 1 safe, 2 hopeful, 3 losing
-  std::vector<std::set<std::uint32_t>> moves; ///< per robot state: the top-ranked σ(v)
+  std::vector<int> region;                     ///< 0 winning, 1 safe, 2 hopeful, 3 losing
+  std::vector<std::set<std::uint32_t>> moves;  ///< per robot state: the top-ranked σ(v)
 };
 
 namespace detail {
@@ -78,8 +78,10 @@ struct Induced {
           const std::int64_t y = x[g.edge_dst[e]];
           if (!usable(e) && g.eve[u]) all = false;
           if (!usable(e)) return;
-          if (y == kBruteInf) all = false;
-          else m = std::max(m, y + g.edge_weight[e]);
+          if (y == kBruteInf)
+            all = false;
+          else
+            m = std::max(m, y + g.edge_weight[e]);
         });
         if (all && m >= 0) x[u] = m, changed = true;
       }

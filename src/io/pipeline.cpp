@@ -321,6 +321,7 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   ss.budget = req.budget;
   if (stochastic) ss.human = &r->human;
   ss.count_graphs = opt.count_graphs;
+  ss.admissible_ranking = opt.admissible_ranking;
   ss.utility_zero_code = opt.utility_zero_code;
   ss.deadline = opt.deadline;
   ss.node_limit = opt.node_limit;

@@ -85,14 +85,23 @@ class HeapQueue {
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap_;
 };
 
+/// `keep` (empty: every edge): the edges of the game to solve; a human state counts only
+/// its kept edges.
 template <class Queue>
 std::vector<std::int64_t> dijkstra_with(const TurnGame& g, const Reverse& r, bool adversarial,
+                                        const std::vector<std::uint8_t>& keep,
                                         std::uint64_t* settled, Queue& queue) {
   const std::uint32_t n = g.num_states();
   std::vector<std::int64_t> value(n, kNoValue), worst(n, 0);
   std::vector<std::uint32_t> pending(n);
   std::vector<std::uint8_t> done(n, 0);
-  for (std::uint32_t s = 0; s < n; ++s) pending[s] = g.edge_begin[s + 1] - g.edge_begin[s];
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (keep.empty()) {
+      pending[s] = g.edge_begin[s + 1] - g.edge_begin[s];
+      continue;
+    }
+    for (std::uint32_t e = g.edge_begin[s]; e < g.edge_begin[s + 1]; ++e) pending[s] += keep[e];
+  }
   for (std::uint32_t s = 0; s < n; ++s)
     if (g.target(s)) queue.push(0, s);
   std::uint64_t count = 0;
@@ -104,7 +113,7 @@ std::vector<std::int64_t> dijkstra_with(const TurnGame& g, const Reverse& r, boo
     ++count;
     for (std::uint32_t i = r.begin[v]; i < r.begin[v + 1]; ++i) {
       const std::uint32_t e = r.edge[i], u = r.src[e];
-      if (done[u] || g.target(u)) continue;
+      if (done[u] || g.target(u) || (!keep.empty() && !keep[e])) continue;
       const std::int64_t through = add_checked(d, g.edge_weight[e]);
       if (g.eve[u] || !adversarial) {
         queue.push(through, u);
@@ -121,22 +130,39 @@ std::vector<std::int64_t> dijkstra_with(const TurnGame& g, const Reverse& r, boo
 /// Dijkstra from the targets; `adversarial`: a human state is settled when all its
 /// successors are, at the largest of their values (plus the edge cost).
 std::vector<std::int64_t> dijkstra(const TurnGame& g, const Reverse& r, bool adversarial,
-                                   std::uint64_t* settled) {
+                                   std::uint64_t* settled,
+                                   const std::vector<std::uint8_t>& keep = {}) {
   std::int64_t max_weight = 0;
   for (const std::int64_t w : g.edge_weight) max_weight = std::max(max_weight, w);
   if (max_weight <= (std::int64_t{1} << 16)) {
     BucketQueue queue(max_weight);
-    return dijkstra_with(g, r, adversarial, settled, queue);
+    return dijkstra_with(g, r, adversarial, keep, settled, queue);
   }
   HeapQueue queue;
-  return dijkstra_with(g, r, adversarial, settled, queue);
+  return dijkstra_with(g, r, adversarial, keep, settled, queue);
 }
+
+}  // namespace
+
+std::int64_t BudgetValues::plain_coop_start(const TurnGame& game) const {
+  const auto c = coop_values(game, nullptr)[game.initial];
+  return c != kNoValue && c <= resolved_budget ? c : resolved_budget + 1;
+}
+
+namespace {
 
 class FastValues : public BudgetValues {
  public:
-  FastValues(const TurnGame& g, std::int64_t budget, bool winning_coop, const Deadline& deadline)
-      : g_(g), b_(budget), winning_coop_(winning_coop), reverse_(reverse_of(g)) {
+  FastValues(const TurnGame& g,
+             const std::function<std::int64_t(std::optional<std::int64_t>)>& budget_of,
+             bool winning_coop, const Deadline& deadline)
+      : g_(g), winning_coop_(winning_coop), reverse_(reverse_of(g)) {
     a_ = dijkstra(g, reverse_, true, &iterations_adversarial);
+    const std::int64_t a0 = a_[g.initial];
+    b_ = budget_of(a0 == kNoValue ? std::nullopt : std::optional<std::int64_t>(a0));
+    if (b_ < 0) throw Error(ErrorKind::usage, "the budget must be >= 0");
+    resolved_budget = b_;
+    deadline.check("admissible values");
     c_ = dijkstra(g, reverse_, false, &iterations_cooperative);
     not_exact_ = not_exact_set();
     if (winning_coop) winning_coop_table(deadline);
@@ -150,6 +176,9 @@ class FastValues : public BudgetValues {
   bool exact(std::uint32_t v, std::int64_t k) const override {
     if (aval(v, k) > b_) return cval(v, k) > b_;
     return !not_exact_[v];
+  }
+  std::int64_t plain_coop_start(const TurnGame&) const override {
+    return capped(c_[g_.initial], 0);
   }
 
  private:
@@ -223,7 +252,7 @@ class FastValues : public BudgetValues {
   }
 
   const TurnGame& g_;
-  std::int64_t b_;
+  std::int64_t b_ = 0;
   bool winning_coop_;
   Reverse reverse_;
   std::vector<std::int64_t> a_, c_, cw_;
@@ -238,6 +267,7 @@ class UnrolledValues : public BudgetValues {
   UnrolledValues(const TurnGame& g, std::int64_t budget, bool winning_coop,
                  const Deadline& deadline)
       : g_(g), b_(budget), width_(std::size_t(budget + 1)), deadline_(deadline) {
+    resolved_budget = budget;
     const std::uint32_t n = g.num_states();
     if (n && width_ > (std::size_t(1) << 26) / n)
       throw Error(ErrorKind::memory_limit, "admissible (unrolled): budget too large to unroll");
@@ -331,9 +361,15 @@ std::vector<std::int64_t> coop_values(const TurnGame& game, std::uint64_t* settl
   return dijkstra(game, reverse_of(game), false, settled);
 }
 
-std::unique_ptr<BudgetValues> fast_values(const TurnGame& game, std::int64_t budget,
-                                          bool winning_coop, const Deadline& deadline) {
-  return std::make_unique<FastValues>(game, budget, winning_coop, deadline);
+std::vector<std::int64_t> restricted_values(const TurnGame& game, bool adversarial,
+                                            const std::vector<std::uint8_t>& keep) {
+  return dijkstra(game, reverse_of(game), adversarial, nullptr, keep);
+}
+
+std::unique_ptr<BudgetValues> fast_values(
+    const TurnGame& game, const std::function<std::int64_t(std::optional<std::int64_t>)>& budget_of,
+    bool winning_coop, const Deadline& deadline) {
+  return std::make_unique<FastValues>(game, budget_of, winning_coop, deadline);
 }
 std::unique_ptr<BudgetValues> unrolled_values(const TurnGame& game, std::int64_t budget,
                                               bool winning_coop, const Deadline& deadline) {

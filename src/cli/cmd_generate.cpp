@@ -32,6 +32,10 @@ Command register_generate(CLI::App& root) {
   app->add_option("--human-bound", o->human_bound,
                   "Human interventions per play (default 2; an unbounded human can keep every "
                   "box in its region away from the robot)");
+  app->add_option("--task-boxes", o->task_boxes,
+                  "Boxes the task names: b0..b{K-1} (default: every box); the others only "
+                  "take up places")
+      ->check(CLI::Range(1u, 4096u));
   app->add_option("--objective", o->objective,
                   "Scenario objective: minmax (default) | coop | qual");
   return Command{app, [o, out] {

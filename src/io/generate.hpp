@@ -9,6 +9,8 @@
 //          region): F(g0 & g1 & …) with gi = on(bi, goal_i)
 //   word   two alternative layouts, as ARIA LAB's two words: F((a0 & a1 & …) | (c0 & …)),
 //          the second layout a different draw of goal locations
+// With task_boxes = K < N only b0..b{K-1} appear in the task (and the :goal); the
+// placement and goal draws are those of the full world, so K = N is the default output.
 // The scenario names its atoms by aliases (no pij naming, which is ambiguous beyond ten
 // locations), uses the default franka-hri domain, weight 3, the given objective and
 // human bound.
@@ -31,6 +33,9 @@ struct GenerateOptions {
   /// region out of the robot's reach (it moves the box the robot heads for), so a world
   /// with boxes there is won only against a bounded human.
   std::uint32_t human_bound = 2;
+  /// Boxes the task names: b0..b{K-1} (0 = every box, the default). The other boxes only
+  /// occupy places (and, being interchangeable, are what symmetry reduction folds).
+  std::uint32_t task_boxes = 0;
 };
 
 struct GeneratedWorld {
@@ -40,7 +45,7 @@ struct GeneratedWorld {
 
 /// Throws Error(usage) naming the option for impossible sizes (no box; not at least one
 /// location more than boxes, so that a box can move; more than 4096 locations or boxes),
-/// an unknown task kind or objective.
+/// an unknown task kind or objective, or task_boxes above boxes.
 GeneratedWorld generate_world(const GenerateOptions& options);
 
 /// Writes dir/problem.pddl and dir/scenario.json, creating dir if needed. Each file is

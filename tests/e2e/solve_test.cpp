@@ -283,6 +283,51 @@ TEST(GenerateCli, SameSeedSameBytesAndTheWorldSolves) {
   for (const auto& d : {a, b, c}) fs::remove_all(d);
 }
 
+// --task-boxes K: the same placement and goals as the full world, the task (and :goal)
+// on b0..b{K-1} only; K = N is the default output byte for byte.
+TEST(GenerateCli, TaskBoxesNamesOnlyTheFirstKBoxes) {
+  const fs::path all = fresh_dir("gen-tb-all"), k3 = fresh_dir("gen-tb-3"),
+                 k1 = fresh_dir("gen-tb-1");
+  const std::vector<std::string> base = {"generate", "--boxes",           "3", "--robot-locations",
+                                         "4",        "--human-locations", "2", "--seed",
+                                         "5"};
+  auto gen = [&](std::vector<std::string> args, const fs::path& d) {
+    args.insert(args.end(), {"--out", d.string()});
+    return run(args);
+  };
+  ASSERT_EQ(gen(base, all).code, 0);
+  std::vector<std::string> a3 = base, a1 = base;
+  a3.insert(a3.end(), {"--task-boxes", "3"});
+  a1.insert(a1.end(), {"--task-boxes", "1"});
+  ASSERT_EQ(gen(a3, k3).code, 0);
+  ASSERT_EQ(gen(a1, k1).code, 0);
+  for (const char* f : {"problem.pddl", "scenario.json"})
+    EXPECT_EQ(read_all(all / f), read_all(k3 / f)) << f;
+  const std::string full = read_all(all / "problem.pddl"), one = read_all(k1 / "problem.pddl");
+  // Same objects and starts (the :init block), the goal on b0 only.
+  auto between = [](const std::string& s, const std::string& a, const std::string& b) {
+    const auto i = s.find(a);
+    return s.substr(i, s.find(b, i) - i);
+  };
+  EXPECT_EQ(between(full, "(:objects", "(:goal"), between(one, "(:objects", "(:goal"));
+  const std::string goal = between(one, "(:goal", "\n");
+  EXPECT_NE(goal.find("(on b0 "), std::string::npos) << goal;
+  EXPECT_EQ(goal.find("(on b1 "), std::string::npos) << goal;
+  EXPECT_NE(between(full, "(:goal", "\n").find(goal.substr(0, goal.size() - 2)), std::string::npos)
+      << goal;
+  const auto sc = nlohmann::json::parse(read_all(k1 / "scenario.json"));
+  EXPECT_EQ(sc["task"], "F(g0)");
+  EXPECT_EQ(sc["aliases"].size(), 1u);
+  EXPECT_NE(one.find("--task-boxes 1"), std::string::npos);
+  // Fewer goals: never more expensive than the full task.
+  const Result rf = run({"solve", (all / "scenario.json").string(), "--json"});
+  const Result r1 = run({"solve", (k1 / "scenario.json").string(), "--json"});
+  ASSERT_EQ(rf.code, 0) << rf.err;
+  ASSERT_EQ(r1.code, 0) << r1.err;
+  EXPECT_LE(json_of(r1)["value"].get<double>(), json_of(rf)["value"].get<double>());
+  for (const auto& d : {all, k3, k1}) fs::remove_all(d);
+}
+
 TEST(GenerateCli, BadOptionsNameTheOption) {
   const fs::path d = fresh_dir("gen-bad");
   struct Case {
@@ -298,6 +343,10 @@ TEST(GenerateCli, BadOptionsNameTheOption) {
        "objective"},
       {{"--boxes", "1", "--robot-locations", "x", "--human-locations", "2"}, "--robot-locations"},
       {{"--boxes", "1", "--human-locations", "2"}, "--robot-locations"},
+      {{"--boxes", "2", "--robot-locations", "2", "--human-locations", "2", "--task-boxes", "3"},
+       "--task-boxes"},
+      {{"--boxes", "2", "--robot-locations", "2", "--human-locations", "2", "--task-boxes", "0"},
+       "--task-boxes"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"generate", "--seed", "1", "--out", d.string()};

@@ -52,6 +52,7 @@ struct SolveArgs {
   bool count_graphs = false;
   bool utility_zero_code = false;
   bool stats = false;  ///< the engine's counters on a "stats:" line (always in --json)
+  std::string symmetry = "off";
 };
 
 std::string value_text(dd::Value v) {
@@ -295,6 +296,21 @@ nlohmann::json minmax_json(const io::RunResult& run, const std::vector<std::stri
   return j;
 }
 
+/// "symmetry:   ..." (the game and product lines above are the quotient's).
+std::string symmetry_text(const io::SymmetryInfo& s) {
+  std::ostringstream os;
+  os << "symmetry:    ";
+  if (!s.symmetry) return os.str() + "no interchangeable objects\n";
+  for (std::size_t i = 0; i < s.orbits.size(); ++i) {
+    os << (i ? ", " : "") << "{";
+    for (std::size_t k = 0; k < s.orbits[i].size(); ++k) os << (k ? " " : "") << s.orbits[i][k];
+    os << "}";
+  }
+  os << "; " << s.states_after << " game states solved";
+  if (s.states_before) os << " for " << *s.states_before << " real ones";
+  return os.str() + "\n";
+}
+
 /// The text report of a min-max / coop / qual run.
 std::string minmax_text(const SolveArgs& a, const io::Scenario& sc, const io::RunResult& run,
                         const std::optional<play::HumanPolicy>& policy, const MinmaxOutputs& o) {
@@ -338,6 +354,7 @@ std::string minmax_text(const SolveArgs& a, const io::Scenario& sc, const io::Ru
   os << "\nproduct:     " << prod_states << " states";
   if (have_prod) os << ", " << prod_edges << " edges";
   os << " (DFA: " << r->dfa.num_states() << " states)\n";
+  if (r->symmetry) os << symmetry_text(*r->symmetry);
   os << "bool vars:   " << r->bool_vars << "\n";
   os << "time:        ";
   for (const auto& [k, v] : r->times)
@@ -447,6 +464,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
                           a.explain || !a.html.empty();
   ro.count_graphs = a.count_graphs;
   ro.utility_zero_code = a.utility_zero_code;
+  ro.symmetry = game::parse_symmetry_mode(a.symmetry);
   StderrProgress progress;
   ro.progress = &progress;
   std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
@@ -503,6 +521,11 @@ Command register_solve(CLI::App& root) {
                 "winnable human bound); --explain also re-solves it without each top-level "
                 "conjunct of the task");
   app->add_flag("--verify", args->verify, "Check the strategy with the independent checker");
+  app->add_option("--symmetry", args->symmetry,
+                  "off (default) | on | auto: solve the quotient under interchangeable objects "
+                  "(same types, costs and role, not named by the task) on the explicit engine's "
+                  "minmax / coop / qual; the game and product sizes are then the quotient's. on "
+                  "warns where it does not apply");
   app->add_flag("--stats", args->stats,
                 "Print the engine's internal counters (a \"stats:\" line; --json always has them)");
   app->add_flag("--all-optimal", args->all_optimal,

@@ -2,10 +2,12 @@
 #include "game/compact_game.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "common/error.hpp"
 #include "game/compiled_ops.hpp"
+#include "game/symmetry.hpp"
 
 namespace quasar::game {
 
@@ -73,6 +75,13 @@ struct Explorer {
   std::vector<std::uint64_t> s, t, u;
   std::vector<std::uint32_t> robot_app, base_ops, s_ops;
   std::vector<std::uint8_t> in_s;  // marks the human ops of s
+  // The quotient (options.symmetry): states interned as their representatives. A robot
+  // choice's t is replaced by its representative π(t); its human responses are then those
+  // of π(t) whose operator holds in π(s), marked in in_ps.
+  std::optional<PackedCanonizer> canon;
+  std::vector<std::uint64_t> rep, ps;
+  std::vector<std::uint32_t> swaps, ps_ops;
+  std::vector<std::uint8_t> in_ps;
 
   Explorer(const Arena& arena, const std::vector<std::uint32_t>& domain, CompactGame& game,
            const detail::Layout& lay, detail::StateStore& st, const ExploreOptions& o)
@@ -92,9 +101,16 @@ struct Explorer {
         s(words),
         t(words),
         u(words),
-        in_s(arena.task.operators.size(), 0) {}
+        in_s(arena.task.operators.size(), 0),
+        rep(words),
+        ps(words),
+        in_ps(arena.task.operators.size(), 0) {
+    if (o.symmetry) canon.emplace(*o.symmetry, lay);
+  }
 
-  std::uint32_t intern(const std::uint64_t* key) {
+  /// `key` as its representative (canonical: already one).
+  std::uint32_t intern(const std::uint64_t* key, bool canonical = false) {
+    if (canon && !canonical) key = (canon->canonicalize(key, rep.data()), rep.data());
     bool inserted = false;
     const std::uint32_t id = store.intern(key, inserted);
     if (inserted) {
@@ -136,13 +152,13 @@ struct Explorer {
     g.human_end[b] = static_cast<std::uint32_t>(g.human_target.size());
   }
   /// The human responses after robot choice a (target tid) that are reached.
-  void respond(std::uint32_t tid) {
+  void respond(std::uint32_t tid, const std::vector<std::uint8_t>& marks) {
     ensure_human(tid, t.data());
     if (g.turns == TurnModel::reactive) {
       // explore(): human operators applicable in s that still hold in t, applied to t.
       const std::uint32_t hb = g.human_begin[tid], he = g.human_end[tid];
       for (std::uint32_t i = hb; i < he; ++i) {
-        if (in_s[g.human_op[i]])
+        if (marks[g.human_op[i]])
           reach(g.human_target[i]);
         else
           g.excl_pos.push_back(i - hb);
@@ -168,13 +184,26 @@ struct Explorer {
     }
     for (std::uint32_t a : robot_app) {
       robot.apply_packed(a, s.data(), t.data());
-      const std::uint32_t tid = intern(t.data());
+      const std::vector<std::uint8_t>* marks = &in_s;
+      if (canon) {
+        swaps.clear();
+        canon->canonicalize(t.data(), t.data(), &swaps);
+        if (!swaps.empty() && g.turns == TurnModel::reactive) {
+          canon->apply(swaps, s.data(), ps.data());
+          human_ops_at(ps.data(), ps_ops);
+          for (std::uint32_t h : ps_ops) in_ps[h] = 1;
+          marks = &in_ps;
+        }
+      }
+      const std::uint32_t tid = intern(t.data(), true);
       reach(tid);
       g.choice_op.push_back(a);
       g.choice_cost.push_back(task.operators[a].cost);
       g.choice_state.push_back(sid);
       g.target.push_back(tid);
-      if (g.turns != TurnModel::alternating) respond(tid);
+      if (g.turns != TurnModel::alternating) respond(tid, *marks);
+      if (marks == &in_ps)
+        for (std::uint32_t h : ps_ops) in_ps[h] = 0;
       g.excl_begin.push_back(static_cast<std::uint32_t>(g.excl_pos.size()));
     }
     for (std::uint32_t h : s_ops) in_s[h] = 0;

@@ -26,6 +26,8 @@ class Dfa;
 
 namespace quasar::game {
 
+class Symmetry;
+
 inline constexpr std::uint32_t kNoMove = std::numeric_limits<std::uint32_t>::max();
 
 struct GameGraph {
@@ -80,6 +82,9 @@ struct ExploreOptions {
   /// build_product indexes (game state, DFA state) pairs in a dense table while
   /// |S|·|Z| <= this many (4 bytes each), in a hash index beyond.
   std::uint64_t dense_product_limit = std::uint64_t(1) << 24;
+  /// explore / build_compact_game: intern every state as its orbit's representative (the
+  /// quotient game; game/symmetry.hpp). Null: the real game.
+  const Symmetry* symmetry = nullptr;
 };
 
 /// Forward BFS of the arena's game from its initial state (state 0). States are numbered

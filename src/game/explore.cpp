@@ -1,9 +1,11 @@
 // Forward exploration of an arena's game into CSR arrays (explicit_game.hpp).
 #include <algorithm>
+#include <optional>
 
 #include "common/error.hpp"
 #include "game/compiled_ops.hpp"
 #include "game/explicit_game.hpp"
+#include "game/symmetry.hpp"
 
 namespace quasar::game {
 
@@ -34,7 +36,11 @@ ExplicitGame explore(const Arena& arena, const ExploreOptions& options) {
   for (std::uint32_t v = 0; v < nv; ++v)
     if (init[v] >= domain[v]) throw Error(ErrorKind::internal, "task: initial value out of range");
   bool inserted = false;
+  std::optional<PackedCanonizer> canon;  // the quotient: every state as its representative
+  if (options.symmetry) canon.emplace(*options.symmetry, layout);
+  std::vector<std::uint64_t> rep(W);
   auto intern = [&](const std::uint64_t* key) {
+    if (canon) key = (canon->canonicalize(key, rep.data()), rep.data());
     std::uint32_t id = store.intern(key, inserted);
     if (inserted) {
       game.state_values.resize(game.state_values.size() + nv);

@@ -334,12 +334,25 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     return r;
   }
   const synth::SolverRow& row = *req->choice.row;
-  if (row.needs_game || opt.verify || opt.need_explicit_game) {
+  // Symmetry reduction: the row solves the quotient; r->game stays the real game.
+  const std::shared_ptr<const game::Symmetry> sym = prepare_symmetry(*r, opt);
+  std::shared_ptr<game::ExplicitGame> solve_game;
+  if ((row.needs_game && !sym) || opt.verify || opt.need_explicit_game) {
     synth::PhaseTimer t(r->times, "explore", nullptr);  // game::explore reports its own phase
     game::ExploreOptions eo;
     eo.deadline = opt.deadline;
     eo.progress = opt.progress;
     r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, eo));
+    solve_game = r->game;
+  }
+  if (sym && row.needs_game) {
+    synth::PhaseTimer t(r->times, "explore (quotient)", nullptr);
+    game::ExploreOptions eo;
+    eo.deadline = opt.deadline;
+    eo.progress = opt.progress;
+    eo.symmetry = sym.get();
+    solve_game = r->symmetry->quotient =
+        std::make_shared<game::ExplicitGame>(game::explore(r->arena, eo));
   }
   synth::SolveSettings ss;
   ss.objective = sc.objective;
@@ -351,8 +364,9 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   ss.deadline = opt.deadline;
   ss.node_limit = opt.node_limit;
   ss.progress = opt.progress;
+  ss.symmetry = sym.get();
   synth::SolveOutput out =
-      synth::solve(req->choice, synth::SolveInput{r->arena, r->dfa, r->dfa_view, r->game}, ss);
+      synth::solve(req->choice, synth::SolveInput{r->arena, r->dfa, r->dfa_view, solve_game}, ss);
   r->times.insert(r->times.end(), out.times.begin(), out.times.end());
   r->product = std::move(out.product);
   r->compact = std::move(out.compact);
@@ -361,6 +375,17 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   r->regret = std::move(out.regret);
   r->admissible = std::move(out.admissible);
   if (r->admissible) return r;
+  if (sym && !finish_symmetry(*r)) {
+    // A representative the quotient does not hold: the reduction cannot be read on the
+    // real game here, so the run is solved without it (and says so).
+    RunOptions plain = opt;
+    plain.symmetry = game::SymmetryMode::off;
+    auto again = run_pipeline(sc, plain);
+    again->notes.push_back(
+        "symmetry reduction: a reachable state's representative is not in the quotient; "
+        "solved without the reduction");
+    return again;
+  }
   r->bool_vars = product_bits(*r);
   const bool regret_without_budget = r->regret && r->regret->report().min_budget == dd::kInf;
   if (opt.verify && !regret_without_budget) verify_run(*r, opt);

@@ -17,6 +17,7 @@
 #include "game/explicit_game.hpp"
 #include "game/turn_game.hpp"
 #include "io/scenario.hpp"
+#include "io/symmetry_run.hpp"
 #include "ltlf/dfa.hpp"
 #include "synth/admissible.hpp"
 #include "synth/checker.hpp"
@@ -42,6 +43,8 @@ struct RunOptions {
   bool count_graphs = false;
   /// Regret, symbolic engine: reproduce the reference's §9.4 cooperative iteration count.
   bool utility_zero_code = false;
+  /// Symmetry reduction of the explicit min-max / coop / qual engines (io/symmetry_run.hpp).
+  game::SymmetryMode symmetry = game::SymmetryMode::off;
 };
 
 /// Everything a run produced. Not movable (the DFA view refers to the DFA); members are
@@ -76,6 +79,8 @@ struct RunResult {
   std::vector<std::pair<std::string, bool>> constant_props;
   /// The registry row that solved the run (synth/registry.hpp).
   const synth::SolverRow* solver = nullptr;
+  /// Symmetry reduction (set unless RunOptions::symmetry is off).
+  std::optional<SymmetryInfo> symmetry;
   /// What resolving the scenario's settings changed or ignored (warnings for the user).
   std::vector<std::string> notes;
 

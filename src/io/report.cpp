@@ -42,9 +42,13 @@ RunSizes run_sizes(const RunResult& r) {
     return it == stats.end() ? 0 : it->second;
   };
   RunSizes z;
-  if (r.game) {
-    z.game_states = r.game->graph.num_states();
-    z.game_edges = game::reference_edges(r.game->graph, r.arena.turns);
+  // With symmetry reduction the sizes are the quotient's (what was solved); the real
+  // game's states are the "symmetry" object's states_before.
+  const bool reduced = r.symmetry && r.symmetry->symmetry;
+  const game::ExplicitGame* solved = reduced ? r.symmetry->quotient.get() : r.game.get();
+  if (solved) {
+    z.game_states = solved->graph.num_states();
+    z.game_edges = game::reference_edges(solved->graph, r.arena.turns);
   } else {
     z.game_states = stat("reachable_states");
   }
@@ -151,6 +155,7 @@ json minmax_result_json(const RunResult& r) {
   j["time_s"] = times_json(r);
   j["verified"] = r.check ? json(r.check->ok) : json(nullptr);
   if (r.check) j["verify_message"] = r.check->message;
+  if (r.symmetry) j["symmetry"] = symmetry_json(*r.symmetry);
   json ks = json::object();
   for (const auto& [k, v] : stats) ks[k] = v;
   j["stats"] = ks;

@@ -30,6 +30,7 @@ game::ExploreOptions explore_options(const SolveSettings& s) {
   game::ExploreOptions eo;
   eo.deadline = s.deadline;
   eo.progress = s.progress;
+  eo.symmetry = s.symmetry;
   return eo;
 }
 

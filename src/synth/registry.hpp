@@ -89,6 +89,8 @@ struct SolveSettings {
   Deadline deadline;
   std::uint64_t node_limit = 0;
   Progress* progress = nullptr;
+  /// Explicit rows: explore the quotient (the compact row; graph rows get it as the game).
+  const game::Symmetry* symmetry = nullptr;
 };
 
 /// What a solver produced (one of solution / regret / admissible) and what it built.

@@ -307,12 +307,23 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   const bool stochastic = settings::is_stochastic(sc.objective);
   if (stochastic) r->human = stochastic_human(sc, r->arena);
   const synth::SolverRow& row = *req.choice.row;
-  if (row.needs_game || opt.verify || opt.need_explicit_game) {
+  // Symmetry reduction: the row solves the quotient; r->game stays the real game.
+  const std::shared_ptr<const game::Symmetry> sym = prepare_symmetry(*r, opt);
+  std::shared_ptr<game::ExplicitGame> solve_game;
+  game::ExploreOptions explore_options;
+  explore_options.deadline = opt.deadline;
+  explore_options.progress = opt.progress;
+  if ((row.needs_game && !sym) || opt.verify || opt.need_explicit_game) {
     synth::PhaseTimer t(r->times, "explore", nullptr);  // game::explore reports its own phase
-    game::ExploreOptions explore_options;
-    explore_options.deadline = opt.deadline;
-    explore_options.progress = opt.progress;
     r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, explore_options));
+    solve_game = r->game;
+  }
+  if (sym && row.needs_game) {
+    synth::PhaseTimer t(r->times, "explore (quotient)", nullptr);
+    game::ExploreOptions quotient_options = explore_options;
+    quotient_options.symmetry = sym.get();
+    solve_game = r->symmetry->quotient =
+        std::make_shared<game::ExplicitGame>(game::explore(r->arena, quotient_options));
   }
   synth::SolveSettings ss;
   ss.objective = sc.objective;
@@ -326,8 +337,9 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   ss.deadline = opt.deadline;
   ss.node_limit = opt.node_limit;
   ss.progress = opt.progress;
+  ss.symmetry = sym.get();
   synth::SolveOutput out =
-      synth::solve(req.choice, synth::SolveInput{r->arena, r->dfa, r->dfa_view, r->game}, ss);
+      synth::solve(req.choice, synth::SolveInput{r->arena, r->dfa, r->dfa_view, solve_game}, ss);
   r->times.insert(r->times.end(), out.times.begin(), out.times.end());
   r->product = std::move(out.product);
   r->compact = std::move(out.compact);
@@ -339,6 +351,17 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   r->expected = std::move(out.expected);
   r->budget_probability = std::move(out.budget_probability);
   if (r->admissible) return r;
+  if (sym && !finish_symmetry(*r)) {
+    // A representative the quotient does not hold: the reduction cannot be read on the
+    // real game here, so the run is solved without it (and says so).
+    RunOptions plain = opt;
+    plain.symmetry = game::SymmetryMode::off;
+    auto again = run_pipeline(sc, plain);
+    again->notes.push_back(
+        "symmetry reduction: a reachable state's representative is not in the quotient; "
+        "solved without the reduction");
+    return again;
+  }
   r->bool_vars = product_bits(*r);
   const bool regret_without_budget = r->regret && r->regret->report().min_budget == dd::kInf;
   if (opt.verify && !regret_without_budget) verify_run(*r, opt);

@@ -191,6 +191,7 @@ int run_play(const PlayArgs& a, CLI::App* app) {
   std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
   print_warnings(io::world_warnings(r->arena));
   print_warnings(r->notes);  // what resolving the settings changed
+  print_engine_choice(*r);
   std::cout << (sc.name.empty() ? std::string("quasar play") : sc.name) << "\n"
             << "task " << sc.task << "; objective " << io::to_string(sc.objective);
   if (r->regret) {

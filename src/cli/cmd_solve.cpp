@@ -113,8 +113,8 @@ int report_regret(const SolveArgs& a, const io::Scenario& sc, io::RunResult& r,
   } else {
     std::ostringstream os;
     if (!sc.name.empty()) os << "scenario:    " << sc.name << "\n";
-    os << "objective:   regret, engine " << io::to_string(sc.engine);
-    if (sc.engine == synth::Engine::symbolic) os << " (" << io::to_string(sc.tr) << ")";
+    os << "objective:   regret, engine " << io::to_string(r.scenario.engine);
+    if (r.scenario.engine == synth::Engine::symbolic) os << " (" << io::to_string(sc.tr) << ")";
     os << ", algorithm " << io::to_string(r.solver->algorithm) << "\n";
     if (!win) {
       os << "value:       no winning min-max strategy: the human can always prevent the task, "
@@ -310,8 +310,9 @@ std::string minmax_text(const SolveArgs& a, const io::Scenario& sc, const io::Ru
   const std::uint64_t prod_edges = sizes.product_edges.value_or(0);
   std::ostringstream os;
   if (!sc.name.empty()) os << "scenario:    " << sc.name << "\n";
-  os << "objective:   " << io::to_string(sc.objective) << ", engine " << io::to_string(sc.engine);
-  if (sc.engine == synth::Engine::symbolic) os << " (" << io::to_string(sc.tr) << ")";
+  os << "objective:   " << io::to_string(sc.objective) << ", engine "
+     << io::to_string(r->scenario.engine);
+  if (r->scenario.engine == synth::Engine::symbolic) os << " (" << io::to_string(sc.tr) << ")";
   os << ", algorithm " << io::to_string(r->solver->algorithm) << "\n";
   if (win) {
     const char* what = sc.objective == synth::Objective::minmax ? " (min budget)"
@@ -452,6 +453,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   std::unique_ptr<io::RunResult> r = io::run_pipeline(sc, ro);
   print_warnings(io::world_warnings(r->arena));
   print_warnings(r->notes);  // what resolving the settings changed
+  print_engine_choice(*r);
   if (r->regret) return report_regret(a, sc, *r, q, ro.deadline, notes);
   if (r->admissible)
     return report_admissible_run(*r, {a.json, a.verify, a.out, q, a.html}, ro.deadline);

@@ -92,7 +92,9 @@ void add_solver_options(CLI::App* app, SolverArgs& a) {
                   "SCHEMA=W: weight of a human action schema for the stochastic human "
                   "(default 1; W a decimal >= 0, repeatable)");
   app->add_option("--engine", a.engine,
-                  settings::choices<settings::Engine>() + " (default explicit)");
+                  settings::choices<settings::Engine>() +
+                      " (default auto: a solver picked from the world's size, named on "
+                      "stderr and in --json's engine_choice; docs/design.md)");
   app->add_option("--tr", a.tr,
                   "Symbolic transition relation: " + settings::choices<settings::TrMode>() +
                       " (default partitioned)");
@@ -164,6 +166,12 @@ io::Scenario world_scenario(const WorldArgs& a, const CLI::App& app, TaskUse tas
 
 void print_warnings(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "quasar: warning: " << w << '\n';
+}
+
+void print_engine_choice(const io::RunResult& run) {
+  if (run.engine_choice)
+    std::cerr << "quasar: engine auto: " << run.engine_choice->choice.row->name << " ("
+              << run.engine_choice->reason << ")\n";
 }
 
 void apply_human_model_options(const std::string& model, const std::string& probability,

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/pipeline.hpp"
 #include "io/scenario.hpp"
 
 namespace CLI {
@@ -51,6 +52,8 @@ io::Scenario world_scenario(const WorldArgs& args, const CLI::App& app, TaskUse 
 /// Prints each warning on stderr as "quasar: warning: ...". Every subcommand that builds a
 /// world prints io::world_warnings of it this way (and lists them under --json).
 void print_warnings(const std::vector<std::string>& warnings);
+/// One stderr line when `--engine auto` picked the solver: which and why.
+void print_engine_choice(const io::RunResult& run);
 
 /// The stochastic human's flags (--human-model, --intervention-probability, --human-weight
 /// SCHEMA=W, each read exactly) applied to `sc`: one reader for solve, play and export.

@@ -39,7 +39,9 @@ inline bool is_stochastic(Objective o) {
 }
 /// How the human acts: as an adversary (or helper, for coop), or with known probabilities.
 enum class HumanModel { adversarial, stochastic };
-enum class Engine { explicit_state, symbolic };
+/// automatic: `--engine auto`, a row picked per world (synth/engine_choice.hpp); runs
+/// report the engine that ran.
+enum class Engine { explicit_state, symbolic, automatic };
 /// The symbolic engine's robot transition relation: one relation per ground robot operator
 /// (partitioned) or one per distinct cost (monolithic). A performance choice only.
 enum class TrMode { monolithic, partitioned };
@@ -94,8 +96,9 @@ struct Table<HumanModel> {
 template <>
 struct Table<Engine> {
   static constexpr const char* what = "engine";
-  static constexpr std::array<Entry<Engine>, 2> entries{
-      {{Engine::explicit_state, "explicit"}, {Engine::symbolic, "symbolic"}}};
+  static constexpr std::array<Entry<Engine>, 3> entries{{{Engine::automatic, "auto"},
+                                                         {Engine::explicit_state, "explicit"},
+                                                         {Engine::symbolic, "symbolic"}}};
 };
 template <>
 struct Table<TrMode> {

@@ -115,7 +115,10 @@ game::Arena load_world(const Scenario& sc, const Deadline& deadline) {
 namespace {
 
 /// The solver the scenario asks for, checked (with its budget) before any work is done.
+/// `--engine auto`: every engine's row for the request, picked from once the world and the
+/// DFA are known (pick_solver).
 struct CheckedRequest {
+  std::vector<synth::SolverChoice> candidates;
   synth::SolverChoice choice;
   synth::BudgetChoice budget;
 };
@@ -127,9 +130,26 @@ CheckedRequest check_request(const Scenario& sc) {
   q.algorithm = sc.algorithm;
   q.store = sc.explicit_store;
   q.domain = sc.product;
-  CheckedRequest c{synth::choose_solver(q), {}};
+  CheckedRequest c;
+  if (sc.engine == synth::Engine::automatic)
+    c.candidates = synth::auto_candidates(q);
+  else
+    c.choice = synth::choose_solver(q);
   c.budget = synth::check_budget(sc.objective, sc.budget, sc.budget_name, sc.reg_factor);
   return c;
+}
+
+/// The row that runs: the named engine's, or auto's pick on the loaded world.
+void pick_solver(RunResult& r, CheckedRequest& req) {
+  if (!req.candidates.empty()) {
+    r.engine_choice = synth::choose_engine(req.candidates, r.scenario.objective,
+                                           synth::estimate_world(r.arena, r.dfa));
+    req.choice = r.engine_choice->choice;
+  }
+  r.solver = req.choice.row;
+  r.scenario.engine = r.solver->engine;        // reports name the engine that ran
+  r.scenario.algorithm = r.solver->algorithm;  // and the algorithm
+  r.notes.insert(r.notes.end(), req.choice.notes.begin(), req.choice.notes.end());
 }
 
 /// The stochastic human's settings: only with the stochastic objectives, which need it.
@@ -284,16 +304,31 @@ void verify_run(RunResult& r, const RunOptions& opt) {
 // The scenario functions that read the solver registry live here, so that the scenario
 // parser alone (scenario.cpp, as the fuzz target links it) needs no engine.
 Algorithm resolved_algorithm(const Scenario& sc) {
-  return sc.algorithm ? *sc.algorithm : synth::default_algorithm(sc.objective, sc.engine);
+  // auto: the explicit engine's default (what auto runs for the objectives that ask this:
+  // regret and the admissible ones).
+  const synth::Engine e =
+      sc.engine == synth::Engine::automatic ? synth::Engine::explicit_state : sc.engine;
+  return sc.algorithm ? *sc.algorithm : synth::default_algorithm(sc.objective, e);
 }
 
 void settle_algorithm(Scenario& sc) {
   if (!sc.algorithm) return;
-  const auto settled = synth::settle_algorithm(sc.objective, sc.engine, *sc.algorithm);
+  std::optional<Algorithm> settled;
+  if (sc.engine != synth::Engine::automatic) {
+    settled = synth::settle_algorithm(sc.objective, sc.engine, *sc.algorithm);
+  } else {
+    // auto keeps an algorithm that some engine has for the objective.
+    settled = synth::settle_algorithm(sc.objective, synth::Engine::explicit_state, *sc.algorithm);
+    if (settled && !synth::settle_algorithm(sc.objective, synth::Engine::symbolic, *sc.algorithm))
+      settled.reset();
+  }
   if (!settled) return;
+  // auto settled on the explicit engine's table (above).
+  const synth::Engine engine =
+      sc.engine == synth::Engine::automatic ? synth::Engine::explicit_state : sc.engine;
   sc.notes.push_back("the scenario's algorithm " + std::string(to_string(*sc.algorithm)) +
                      " has no solver for --objective " + to_string(sc.objective) + " on the " +
-                     to_string(sc.engine) + " engine: using " + to_string(*settled) +
+                     to_string(engine) + " engine: using " + to_string(*settled) +
                      " (see quasar solve --list-engines)");
   sc.algorithm = settled;
 }
@@ -307,12 +342,7 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   const bool stochastic = settings::is_stochastic(sc.objective);
   std::optional<CheckedRequest> req;
   r->notes = sc.notes;
-  if (!stochastic) {
-    req = check_request(sc);
-    r->solver = req->choice.row;
-    r->scenario.algorithm = r->solver->algorithm;  // reports name the algorithm that ran
-    r->notes.insert(r->notes.end(), req->choice.notes.begin(), req->choice.notes.end());
-  }
+  if (!stochastic) req = check_request(sc);
   {
     synth::PhaseTimer t(r->times, "translate", opt.progress);
     r->arena = load_world(sc, opt.deadline);
@@ -323,6 +353,8 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     translate_task(*r, opt);
   }
   if (stochastic) {
+    // One engine solves the stochastic objectives (check_stochastic_settings).
+    if (sc.engine == synth::Engine::automatic) r->scenario.engine = synth::Engine::explicit_state;
     game::ExploreOptions eo;
     eo.deadline = opt.deadline;
     eo.progress = opt.progress;
@@ -333,6 +365,7 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     solve_stochastic_run(*r, eo, opt);
     return r;
   }
+  pick_solver(*r, *req);
   const synth::SolverRow& row = *req->choice.row;
   if (row.needs_game || opt.verify || opt.need_explicit_game) {
     synth::PhaseTimer t(r->times, "explore", nullptr);  // game::explore reports its own phase

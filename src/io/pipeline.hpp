@@ -20,6 +20,7 @@
 #include "ltlf/dfa.hpp"
 #include "synth/admissible.hpp"
 #include "synth/checker.hpp"
+#include "synth/engine_choice.hpp"
 #include "synth/registry.hpp"
 #include "synth/regret.hpp"
 #include "synth/regret_checker.hpp"
@@ -76,6 +77,8 @@ struct RunResult {
   std::vector<std::pair<std::string, bool>> constant_props;
   /// The registry row that solved the run (synth/registry.hpp).
   const synth::SolverRow* solver = nullptr;
+  /// `--engine auto` (the default): the row it picked and why; empty when the engine was named.
+  std::optional<synth::EngineChoice> engine_choice;
   /// What resolving the scenario's settings changed or ignored (warnings for the user).
   std::vector<std::string> notes;
 

@@ -159,6 +159,26 @@ json minmax_result_json(const RunResult& r) {
 
 }  // namespace
 
+json engine_choice_json(const RunResult& r) {
+  if (!r.engine_choice) return nullptr;
+  const synth::EngineChoice& c = *r.engine_choice;
+  const synth::SolverRow& row = *c.choice.row;
+  const synth::WorldEstimate& e = c.estimate;
+  return {{"solver", row.name},
+          {"engine", to_string(row.engine)},
+          {"algorithm", to_string(row.algorithm)},
+          {"store", row.store ? json(settings::name(*row.store)) : json(nullptr)},
+          {"reason", c.reason},
+          {"estimates",
+           {{"state_variables", e.state_variables},
+            {"multi_valued_variables", e.multi_valued},
+            {"game_states", e.game_states},
+            {"dfa_states", e.dfa_states},
+            {"robot_operators", e.robot_operators},
+            {"human_operators", e.human_operators},
+            {"explicit_work", e.explicit_work}}}};
+}
+
 json result_json(const RunResult& r) {
   json j;
   if (r.admissible) {
@@ -175,6 +195,7 @@ json result_json(const RunResult& r) {
         : (r.expected || r.budget_probability) ? stochastic_result_json(r)
                                                : minmax_result_json(r);
   }
+  j["engine_choice"] = engine_choice_json(r);
   j["warnings"] = world_warnings(r.arena);
   for (const auto& n : r.notes) j["warnings"].push_back(n);
   return j;

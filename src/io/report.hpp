@@ -37,6 +37,10 @@ RunSizes run_sizes(const RunResult& run);
 /// optimality_certified? (docs/formats.md).
 nlohmann::json result_json(const RunResult& run);
 
+/// "engine_choice" of a result: what `--engine auto` picked (solver, engine, algorithm,
+/// store), why, and the estimates it read; null when the engine was named.
+nlohmann::json engine_choice_json(const RunResult& run);
+
 /// The `solve --json` object of a stochastic run (--objective expected / probability;
 /// "quasar-stochastic-result/1", docs/formats.md); result_json returns it for such runs.
 nlohmann::json stochastic_result_json(const RunResult& run);

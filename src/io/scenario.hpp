@@ -24,7 +24,7 @@
 //                                             intervention by weight (expected / probability)
 //   "intervention_probability": 0.5           P (a decimal or "1/3", read exactly)
 //   "human_weights": {"human-move": 2}        weight per human action schema (default 1)
-//   "engine": "explicit" | "symbolic", "tr": "monolithic" | "partitioned"
+//   "engine": "auto" | "explicit" | "symbolic", "tr": "monolithic" | "partitioned"
 //   "algorithm": explicit "vi" | "dijkstra"; symbolic "vi" | "cost-layered";
 //                regret: "vi" (the reference pipeline) | "fast" (explicit only; the
 //                explicit default: synth/registry.hpp)
@@ -88,7 +88,7 @@ struct Scenario {
   std::map<std::string, double> set;
   bool unit_costs = false;
   synth::Objective objective = synth::Objective::minmax;
-  synth::Engine engine = synth::Engine::explicit_state;
+  synth::Engine engine = synth::Engine::automatic;  ///< auto: synth/engine_choice.hpp
   synth::TrMode tr = synth::TrMode::partitioned;
   /// nullopt: the registry's default for the objective and engine (synth/registry.hpp).
   std::optional<Algorithm> algorithm;

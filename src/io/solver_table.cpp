@@ -69,6 +69,7 @@ std::string algorithm_help() {
       if (!objectives.empty())
         algorithms.push_back(std::string(a.name) + " (" + joined(objectives, ", ") + ")");
     }
+    if (algorithms.empty()) continue;  // auto: no rows of its own
     out += (out.empty() ? "" : "; ") + std::string(e.name) + ": " + joined(algorithms, " | ");
   }
   // The defaults that are not vi (quasar solve --list-engines marks every default row).

@@ -563,3 +563,40 @@ TEST(SolveRegret, IrosInstancesCounts) {
 }
 
 }  // namespace
+
+namespace {
+
+// `--engine auto`, the default: one stderr line and "engine_choice" say what ran and why;
+// a named engine makes no choice (no line, null).
+TEST(SolveCli, AutoEngineSaysWhatItPicked) {
+  const quasar::test::Result r = quasar::test::run(
+      {"solve", quasar::test::src("examples/tests/games/minmax-2.json"), "--json"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  const auto j = quasar::test::json_of(r);
+  EXPECT_EQ(j["engine"], "explicit");
+  EXPECT_EQ(j["engine_choice"]["solver"], "explicit-compact");
+  EXPECT_EQ(j["engine_choice"]["engine"], "explicit");
+  EXPECT_EQ(j["engine_choice"]["algorithm"], "vi");
+  EXPECT_NE(r.err.find("quasar: engine auto: explicit-compact (estimated explicit work"),
+            std::string::npos)
+      << r.err;
+  const quasar::test::Result named =
+      quasar::test::run({"solve", quasar::test::src("examples/tests/games/minmax-2.json"), "--json",
+                         "--engine", "explicit"});
+  EXPECT_TRUE(quasar::test::json_of(named)["engine_choice"].is_null());
+  EXPECT_EQ(named.err.find("engine auto"), std::string::npos) << named.err;
+  // A request only one engine has: auto takes it and says so.
+  const quasar::test::Result layered =
+      quasar::test::run({"solve", quasar::test::src("examples/tests/games/minmax-2.json"),
+                         "--algorithm", "cost-layered"});
+  EXPECT_EQ(layered.code, 0) << layered.err;
+  EXPECT_NE(layered.out.find("engine symbolic"), std::string::npos) << layered.out;
+  EXPECT_NE(layered.err.find("symbolic-cost-layered (only the symbolic engine has a solver"),
+            std::string::npos)
+      << layered.err;
+  const quasar::test::Result warp = quasar::test::run(
+      {"solve", quasar::test::src("examples/tests/games/minmax-2.json"), "--engine", "warp"});
+  EXPECT_EQ(warp.code, 1);
+}
+
+}  // namespace

@@ -21,6 +21,7 @@
 #include "ltlf/dfa.hpp"
 #include "synth/admissible.hpp"
 #include "synth/checker.hpp"
+#include "synth/engine_choice.hpp"
 #include "synth/registry.hpp"
 #include "synth/regret.hpp"
 #include "synth/regret_checker.hpp"
@@ -83,6 +84,8 @@ struct RunResult {
   const synth::SolverRow* solver = nullptr;
   /// Symmetry reduction (set unless RunOptions::symmetry is off).
   std::optional<SymmetryInfo> symmetry;
+  /// `--engine auto` (the default): the row it picked and why; empty when the engine was named.
+  std::optional<synth::EngineChoice> engine_choice;
   /// What resolving the scenario's settings changed or ignored (warnings for the user).
   std::vector<std::string> notes;
 

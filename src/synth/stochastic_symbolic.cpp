@@ -25,6 +25,7 @@
 #include <map>
 
 #include "common/error.hpp"
+#include "dd/scoped_limits.hpp"
 #include "game/symbolic_game.hpp"
 #include "synth/registry.hpp"
 #include "synth/stochastic.hpp"
@@ -38,24 +39,6 @@ using dd::Bdd;
 using dd::Value;
 
 constexpr Value kScale = Value(1) << 20;
-
-/// Kernel limits for the scope of one solve.
-class KernelLimits {
- public:
-  KernelLimits(dd::Manager& m, const SolveSettings& s) : m_(m) {
-    if (s.node_limit) m_.set_node_limit(s.node_limit);
-    if (s.deadline.is_set()) m_.set_deadline(s.deadline);
-  }
-  ~KernelLimits() {
-    m_.set_node_limit(0);
-    m_.set_deadline(Deadline{});
-  }
-  KernelLimits(const KernelLimits&) = delete;
-  KernelLimits& operator=(const KernelLimits&) = delete;
-
- private:
-  dd::Manager& m_;
-};
 
 /// P as pn / pd for the ADDs: exact when P's denominator is at most 10^4, else P rounded
 /// to a multiple of 2^-16 (`exact` false; the ADD model then is not the explicit one).
@@ -215,11 +198,8 @@ std::unique_ptr<game::SymbolicGame> stochastic_symbolic_game(const SolveInput& i
 
 /// The product state's assignment (its game state's values and DFA state).
 game::Assignment product_assignment(const game::SymbolicGame& g, const game::ExplicitGame& game,
-                              const game::ProductGame& product, std::uint32_t p) {
-  const std::uint32_t gs = product.game_state[p];
-  const std::span<const std::uint32_t> values(game.state_values.data() + gs * game.num_vars,
-                                              game.num_vars);
-  return g.assignment(values, product.dfa_state[p]);
+                                    const game::ProductGame& product, std::uint32_t p) {
+  return g.assignment(game.values(product.game_state[p]), product.dfa_state[p]);
 }
 
 /// Whether the ADD model is the explicit MDP: P exact, uniform weights, and no two
@@ -251,7 +231,7 @@ void solve_stochastic_symbolic_expected(const SolveInput& in, const SolveSetting
   stochastic_product_row(in, s, out);
   {
     PhaseTimer t(out.times, "symbolic", s.progress);
-    KernelLimits limits(in.dfa.manager(), s);
+    dd::ScopedLimits limits(in.dfa.manager(), s.node_limit, s.deadline);
     const auto g = stochastic_symbolic_game(in, s);
     const ScaledP sp = scaled_probability(s.human->intervention);
     const StochasticAdds adds(*g, sp);
@@ -263,14 +243,14 @@ void solve_stochastic_symbolic_expected(const SolveInput& in, const SolveSetting
     const Value v0 = m.eval(v, g->assignment(in.arena.initial_state(), in.dfa.initial()).span());
     if (v0 != dd::kInf) rep.lower_bound = Rational(v0, kScale);
     rep.exact_model = adds_are_the_model(*out.product, *s.human, sp);
-    const game::GameGraph& pg = out.product->graph;
-    proposal.assign(pg.num_states(), kNoChoice);
-    for (std::uint32_t p = 0; p < pg.num_states(); ++p) {
-      if (out.product->accepting[p] || pg.choice_begin[p] == pg.choice_begin[p + 1]) continue;
+    const game::GameGraph& graph = out.product->graph;
+    proposal.assign(graph.num_states(), kNoChoice);
+    for (std::uint32_t p = 0; p < graph.num_states(); ++p) {
+      if (out.product->accepting[p] || graph.choice_begin[p] == graph.choice_begin[p + 1]) continue;
       const game::Assignment a = product_assignment(*g, *in.game, *out.product, p);
       Value best = dd::kInf;
-      for (std::uint32_t c = pg.choice_begin[p]; c < pg.choice_begin[p + 1]; ++c) {
-        const Value qc = m.eval(q[adds.relation_of(pg.choice_op[c])], a.span());
+      for (std::uint32_t c = graph.choice_begin[p]; c < graph.choice_begin[p + 1]; ++c) {
+        const Value qc = m.eval(q[adds.relation_of(graph.choice_op[c])], a.span());
         if (qc < best) {
           best = qc;
           proposal[p] = c;
@@ -294,7 +274,7 @@ void solve_stochastic_symbolic_budget(const SolveInput& in, const SolveSettings&
   stochastic_product_row(in, s, out);
   {
     PhaseTimer t(out.times, "symbolic", s.progress);
-    KernelLimits limits(in.dfa.manager(), s);
+    dd::ScopedLimits limits(in.dfa.manager(), s.node_limit, s.deadline);
     const auto g = stochastic_symbolic_game(in, s);
     const ScaledP sp = scaled_probability(s.human->intervention);
     const StochasticAdds adds(*g, sp);

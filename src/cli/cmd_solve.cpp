@@ -200,7 +200,14 @@ io::Scenario solve_scenario(const SolveArgs& a, CLI::App* app,
     sc.reg_factor = a.reg_factor;
     sc.budget.reset();
   }
-  if (!a.rollout.empty()) policy = play::parse_policy(a.rollout);
+  const bool stochastic = settings::is_stochastic(sc.objective);
+  // The stochastic objectives' rollout samples the human from the model (solve_stochastic).
+  if (!a.rollout.empty() && a.rollout == "sampled" && !stochastic)
+    throw Error(ErrorKind::usage,
+                "--rollout sampled draws the stochastic human (--objective expected or "
+                "probability)");
+  if (!a.rollout.empty() && !(stochastic && a.rollout == "sampled"))
+    policy = play::parse_policy(a.rollout);
   // Options that cannot apply are errors when the user expects them to change the result,
   // warnings when they only shape output that this run does not print.
   if (given("--node-limit") && sc.engine != synth::Engine::symbolic)
@@ -208,22 +215,27 @@ io::Scenario solve_scenario(const SolveArgs& a, CLI::App* app,
                 "--node-limit bounds decision diagrams: it applies to --engine symbolic only");
   if (given("--all-optimal") && !a.verify)
     throw Error(ErrorKind::usage, "--all-optimal is a --verify setting (add --verify)");
-  const bool stochastic = settings::is_stochastic(sc.objective);
-  if (stochastic && (policy || !a.out.strategy_out.empty() || !a.html.empty() || a.explain))
+  if (stochastic && (policy || !a.html.empty() || a.explain))
     throw Error(ErrorKind::usage,
-                "--rollout, --strategy-out, --html and --explain are not available for "
-                "--objective " +
+                "--rollout " + (a.rollout.empty() ? std::string("POLICY") : a.rollout) +
+                    ", --html and --explain are not available for --objective " +
                     std::string(io::to_string(sc.objective)) +
-                    " yet (use --simulate N for sampled plays)");
-  const bool sampled = a.simulate > 0 || (policy && (*policy == play::HumanPolicy::random ||
-                                                     *policy == play::HumanPolicy::epsilon_greedy));
+                    " yet (--rollout sampled: one play against the stochastic human; "
+                    "--simulate N)");
+  if (stochastic && std::any_of(a.out.strategy_out.begin(), a.out.strategy_out.end(),
+                                [](const std::string& p) { return p.ends_with(".dot"); }))
+    throw Error(ErrorKind::usage,
+                "--strategy-out: the stochastic objectives write JSON strategy files only");
+  const bool sampled = a.simulate > 0 || (stochastic && a.rollout == "sampled") ||
+                       (policy && (*policy == play::HumanPolicy::random ||
+                                   *policy == play::HumanPolicy::epsilon_greedy));
   if (given("--seed") && !sampled)
     notes.push_back(
         "--seed is ignored (it seeds --rollout random / epsilon-greedy and --simulate)");
   if (given("--epsilon") && a.simulate == 0 &&
       !(policy && *policy == play::HumanPolicy::epsilon_greedy))
     notes.push_back("--epsilon is ignored without --rollout epsilon-greedy or --simulate");
-  if (given("--max-steps") && !policy && a.simulate == 0)
+  if (given("--max-steps") && !policy && a.simulate == 0 && a.rollout != "sampled")
     notes.push_back("--max-steps is ignored without --rollout or --simulate");
   if (given("--dot-max-states") &&
       std::none_of(a.out.strategy_out.begin(), a.out.strategy_out.end(),
@@ -445,7 +457,8 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   if (r->admissible)
     return report_admissible_run(*r, {a.json, a.verify, a.out, q, a.html}, ro.deadline);
   if (r->expected || r->budget_probability)
-    return report_stochastic_run(*r, {a.json, a.simulate, a.seed, notes});
+    return report_stochastic_run(*r, {a.json, a.simulate, a.seed, notes, a.out.strategy_out,
+                                      a.rollout == "sampled", a.max_steps, a.verify});
   return report_minmax(a, sc, *r, q, ro.deadline, notes);
 }
 
@@ -461,7 +474,9 @@ Command register_solve(CLI::App& root) {
   app->add_option("--rollout", args->rollout,
                   "Print a play: adversarial | cooperative | pass | random | epsilon-greedy "
                   "(regret: per step the utility so far, the best alternative and the regret "
-                  "value). A play that does not finish within --max-steps exits 3 (every "
+                  "value); --objective expected / probability: sampled (the human drawn from "
+                  "the model, --seed; per step the move's probability and the exact value). A play "
+                  "that does not finish within --max-steps exits 3 (every "
                   "objective); cooperative (coop) strategies finish only with a helping human");
   app->add_option("--simulate", args->simulate,
                   "Play N rollouts against each human type (adversarial, cooperative, random, "

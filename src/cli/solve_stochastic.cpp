@@ -9,7 +9,9 @@
 
 #include "cli/resources.hpp"
 #include "cli/solve_outputs.hpp"
+#include "common/files.hpp"
 #include "io/report.hpp"
+#include "io/stochastic_strategy.hpp"
 #include "play/simulate.hpp"
 
 namespace quasar::cli {
@@ -45,6 +47,56 @@ std::string simulation_text(const play::Simulation& s) {
   return os.str();
 }
 
+/// The sampled rollout's steps with the names of the moves, their probabilities and the
+/// strategy's exact value before and after each step.
+nlohmann::json rollout_json(const io::RunResult& r, const play::SampledPlay& p,
+                            std::uint64_t seed) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (std::size_t i = 0; i < p.steps.size(); ++i) {
+    const play::SampledStep& st = p.steps[i];
+    const std::uint32_t t = r.mdp->out_target[st.outcome];
+    const std::int64_t after = st.spent + r.mdp->choice_cost[st.choice];
+    const Rational& before = io::stochastic_value(r, st.state, st.spent);
+    const Rational& next = io::stochastic_value(r, t, r.budget_probability ? after : 0);
+    steps.push_back({{"step", i + 1},
+                     {"robot", play::format_op(r.arena, r.product->graph.choice_op[st.choice])},
+                     {"cost", r.mdp->choice_cost[st.choice]},
+                     {"human", io::outcome_human(r, st.choice, t)},
+                     {"probability", r.mdp->out_prob[st.outcome].to_string()},
+                     {"energy", after},
+                     {"value_before", before.to_double()},
+                     {"value_before_exact", before.to_string()},
+                     {"value_after", next.to_double()},
+                     {"value_after_exact", next.to_string()}});
+  }
+  return {{"human", "sampled"}, {"seed", seed},      {"finished", p.finished},
+          {"cut", p.cut},       {"energy", p.spent}, {"steps", steps}};
+}
+
+std::string rollout_text(const io::RunResult& r, const play::SampledPlay& p, std::uint64_t seed) {
+  const char* what = r.expected && r.expected->initial_almost_sure ? "expected energy still to pay"
+                                                                   : "probability to finish";
+  std::ostringstream os;
+  os << "\nrollout (human sampled from the model, seed " << seed << "; value = " << what << "):\n";
+  for (std::size_t i = 0; i < p.steps.size(); ++i) {
+    const play::SampledStep& st = p.steps[i];
+    const std::uint32_t t = r.mdp->out_target[st.outcome];
+    const std::int64_t after = st.spent + r.mdp->choice_cost[st.choice];
+    os << "  " << (i + 1) << ". value " << approx(io::stochastic_value(r, st.state, st.spent))
+       << ": robot " << play::format_op(r.arena, r.product->graph.choice_op[st.choice]) << " (cost "
+       << r.mdp->choice_cost[st.choice] << "), human " << io::outcome_human(r, st.choice, t)
+       << " (probability " << r.mdp->out_prob[st.outcome].to_string() << "), energy " << after
+       << "\n";
+  }
+  os << "  end: "
+     << (p.finished ? "task finished"
+         : p.cut    ? "cut at --max-steps"
+                    : "task not finished")
+     << ", energy " << p.spent << ", value "
+     << approx(io::stochastic_value(r, p.end, r.budget_probability ? p.spent : 0)) << "\n";
+  return os.str();
+}
+
 }  // namespace
 
 int report_stochastic_run(const io::RunResult& r, const StochasticReportArgs& a) {
@@ -57,10 +109,30 @@ int report_stochastic_run(const io::RunResult& r, const StochasticReportArgs& a)
                      : play::simulate_budget(*r.mdp, *r.budget_probability, so);
   }
   const auto& check = r.stochastic_check;
+  std::optional<play::SampledPlay> rollout;
+  if (a.rollout && r.winning())
+    rollout = play::sample_play(*r.mdp, r.expected ? &*r.expected : nullptr,
+                                r.budget_probability ? &*r.budget_probability : nullptr, a.seed,
+                                a.max_steps);
+  // Strategy files: written atomically, then (--verify) read back and re-checked.
+  std::vector<std::string> written;
+  std::vector<synth::StochasticCheck> file_checks;
+  for (const auto& path : a.strategy_out) {
+    const std::string text = io::stochastic_strategy_json(r).dump(1) + "\n";
+    write_file_atomic(path, text);
+    written.push_back(path);
+    if (a.verify)
+      file_checks.push_back(io::check_stochastic_strategy_file(r, nlohmann::json::parse(text)));
+  }
   if (a.json) {
     nlohmann::json j = io::result_json(r);
     for (const auto& n : a.notes) j["warnings"].push_back(n);
     if (sim) j["simulation"] = simulation_json(*sim, a.seed);
+    if (rollout) j["rollout"] = rollout_json(r, *rollout, a.seed);
+    j["strategy_files"] = written;
+    nlohmann::json fc = nlohmann::json::array();
+    for (const auto& c : file_checks) fc.push_back({{"ok", c.ok}, {"message", c.message}});
+    if (!file_checks.empty()) j["strategy_file_checks"] = fc;
     j["memory_mb"] = peak_memory_mb();
     std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
   } else {
@@ -101,13 +173,32 @@ int report_stochastic_run(const io::RunResult& r, const StochasticReportArgs& a)
          << "\n";
     os << time_line(r);
     if (check) os << verified_line(check->ok, check->message);
+    for (std::size_t i = 0; i < written.size(); ++i) {
+      os << "strategy:    written to " << written[i] << "\n";
+      if (i < file_checks.size())
+        os << "             re-checked from the file: "
+           << verified_line(file_checks[i].ok, file_checks[i].message).substr(13);
+    }
     if (sim) os << simulation_text(*sim);
+    if (a.rollout && !r.winning()) os << "rollout:     none (no strategy finishes)\n";
+    if (rollout) os << rollout_text(r, *rollout, a.seed);
     std::cout << os.str();
   }
+  for (const auto& c : file_checks)
+    if (!c.ok) {
+      std::cerr << "quasar: internal error: the strategy file does not check: " << c.message
+                << "\n";
+      return 1;
+    }
   if (check && !check->ok) {
     std::cerr << "quasar: internal error: stochastic strategy verification failed: "
               << check->message << "\n";
     return 1;
+  }
+  if (rollout && rollout->cut) {
+    std::cerr << "quasar: the sampled rollout did not finish within --max-steps " << a.max_steps
+              << "\n";
+    return 3;
   }
   return r.winning() ? 0 : 2;
 }

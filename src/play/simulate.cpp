@@ -7,17 +7,22 @@
 namespace quasar::play {
 namespace {
 
-/// One outcome of choice c, drawn with the MDP's probabilities.
-std::uint32_t draw(const synth::StochasticMdp& m, const std::vector<double>& prob, std::uint32_t c,
-                   std::mt19937_64& rng) {
+/// One outcome (index) of choice c, drawn with the MDP's probabilities.
+std::uint32_t draw_outcome(const synth::StochasticMdp& m, const std::vector<double>& prob,
+                           std::uint32_t c, std::mt19937_64& rng) {
   const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
   double acc = 0;
   const std::uint32_t last = m.out_begin[c + 1] - 1;
   for (std::uint32_t o = m.out_begin[c]; o < last; ++o) {
     acc += prob[o];
-    if (u < acc) return m.out_target[o];
+    if (u < acc) return o;
   }
-  return m.out_target[last];
+  return last;
+}
+
+std::uint32_t draw(const synth::StochasticMdp& m, const std::vector<double>& prob, std::uint32_t c,
+                   std::mt19937_64& rng) {
+  return m.out_target[draw_outcome(m, prob, c, rng)];
 }
 
 class Tally {
@@ -108,6 +113,33 @@ Simulation simulate_budget(const synth::StochasticMdp& m, const synth::BudgetRes
     }
   }
   return tally.result(opt.plays, 0);
+}
+
+SampledPlay sample_play(const synth::StochasticMdp& m, const synth::ExpectedResult* expected,
+                        const synth::BudgetResult* budget, std::uint64_t seed,
+                        std::uint32_t max_steps) {
+  const std::vector<double> prob = probabilities(m);
+  std::mt19937_64 rng(seed);
+  SampledPlay play;
+  std::uint32_t s = m.initial;
+  std::int64_t spent = 0;
+  while (!m.goal[s]) {
+    if (play.steps.size() >= max_steps) {
+      play.cut = true;
+      break;
+    }
+    const std::uint32_t c =
+        expected ? expected->strategy[s] : budget->strategy[budget->index(s, spent)];
+    if (c == synth::kNoChoice || (budget && spent + m.choice_cost[c] > budget->budget)) break;
+    const std::uint32_t o = draw_outcome(m, prob, c, rng);
+    play.steps.push_back({s, spent, c, o});
+    spent += m.choice_cost[c];
+    s = m.out_target[o];
+  }
+  play.end = s;
+  play.spent = spent;
+  play.finished = m.goal[s] != 0;
+  return play;
 }
 
 }  // namespace quasar::play

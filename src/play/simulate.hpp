@@ -43,4 +43,28 @@ Simulation simulate_expected(const synth::StochasticMdp& mdp, const synth::Expec
 Simulation simulate_budget(const synth::StochasticMdp& mdp, const synth::BudgetResult& result,
                            const SimulateOptions& options);
 
+/// One step of a sampled play: at product state `state` with energy `spent`, the robot's
+/// product choice and the outcome drawn (its target and exact probability).
+struct SampledStep {
+  std::uint32_t state = 0;
+  std::int64_t spent = 0;
+  std::uint32_t choice = synth::kNoChoice;
+  std::uint32_t outcome = 0;  ///< index into the MDP's outcomes
+};
+
+/// `--rollout sampled --seed S`: one play of the strategy (expected: `expected`; else the
+/// budget strategy), the human drawn from the MDP. `end` is the last product state and
+/// `spent` its energy; finished: it is a goal (within the budget).
+struct SampledPlay {
+  std::vector<SampledStep> steps;
+  std::uint32_t end = 0;
+  std::int64_t spent = 0;
+  bool finished = false;
+  bool cut = false;  ///< stopped at max_steps
+};
+
+SampledPlay sample_play(const synth::StochasticMdp& mdp, const synth::ExpectedResult* expected,
+                        const synth::BudgetResult* budget, std::uint64_t seed,
+                        std::uint32_t max_steps);
+
 }  // namespace quasar::play

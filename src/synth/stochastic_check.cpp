@@ -66,7 +66,8 @@ std::string induced_chain(const game::ProductGame& product, const game::Arena& a
     ch.goal.push_back(product.accepting[s]);
     ch.cost.push_back(0);
     if (product.accepting[s]) continue;
-    if (product.graph.choice_begin[s] == product.graph.choice_begin[s + 1]) continue;  // stuck: no finish
+    if (product.graph.choice_begin[s] == product.graph.choice_begin[s + 1])
+      continue;  // stuck: no finish
     const std::uint32_t c = s < sigma.size() ? sigma[s] : kNoChoice;
     if (c < product.graph.choice_begin[s] || c >= product.graph.choice_begin[s + 1])
       return "the strategy has no valid choice at reachable product state " + std::to_string(s);
@@ -156,7 +157,8 @@ StochasticCheck check_expected(const game::ProductGame& product, const game::Are
                                const Deadline& deadline) {
   StochasticCheck out;
   Chain ch;
-  if (std::string why = induced_chain(product, arena, human, res.strategy, ch, deadline); !why.empty()) {
+  if (std::string why = induced_chain(product, arena, human, res.strategy, ch, deadline);
+      !why.empty()) {
     out.message = why;
     return out;
   }

@@ -128,8 +128,8 @@ class StochasticAdds {
         if (after > budget) continue;
         if (!mix[std::size_t(after)].valid())
           mix[std::size_t(after)] = average(level[std::size_t(after)]);
-        best = dd::max(best, m_.and_abstract(AddOp::max, r.rel, mix[std::size_t(after)],
-                                             g_.t_set()));
+        best =
+            dd::max(best, m_.and_abstract(AddOp::max, r.rel, mix[std::size_t(after)], g_.t_set()));
       }
       level[std::size_t(e)] = m_.ite(goal_, one, m_.ite(domain_, best, zero));
     }
@@ -168,8 +168,8 @@ class StochasticAdds {
     const Add u = m_.vector_compose(v, g_.dfa_step());
     const Add ut = m_.permute(u, g_.swap_xt()), uy = m_.permute(u, g_.swap_xy());
     const Add sum = m_.abstract(AddOp::plus, m_.apply(AddOp::times, h01_, uy), g_.y_set());
-    const Add pass = m_.apply(AddOp::times, m_.add_const(pd_ - pn_),
-                              m_.apply(AddOp::times, n_, ut));
+    const Add pass =
+        m_.apply(AddOp::times, m_.add_const(pd_ - pn_), m_.apply(AddOp::times, n_, ut));
     const Add mixed = m_.apply(AddOp::plus, pass, m_.apply(AddOp::times, m_.add_const(pn_), sum));
     return m_.ite(has_human_, m_.apply(AddOp::div, mixed, den_), ut);
   }
@@ -183,7 +183,7 @@ class StochasticAdds {
 };
 
 std::unique_ptr<game::SymbolicGame> stochastic_symbolic_game(const SolveInput& in,
-                                                            const SolveSettings& s) {
+                                                             const SolveSettings& s) {
   if (in.arena.turns == game::TurnModel::alternating)
     throw Error(ErrorKind::usage,
                 "the symbolic engine of --objective expected / probability encodes the reactive "
@@ -192,8 +192,7 @@ std::unique_ptr<game::SymbolicGame> stochastic_symbolic_game(const SolveInput& i
   game::SymbolicGameOptions go;
   go.tr = TrMode::partitioned;
   go.form = game::RelationForm::full;
-  return std::make_unique<game::SymbolicGame>(in.arena, in.dfa, in.dfa_view.props, go,
-                                              s.deadline);
+  return std::make_unique<game::SymbolicGame>(in.arena, in.dfa, in.dfa_view.props, go, s.deadline);
 }
 
 /// The product state's assignment (its game state's values and DFA state).
@@ -280,8 +279,8 @@ void solve_stochastic_symbolic_budget(const SolveInput& in, const SolveSettings&
     const StochasticAdds adds(*g, sp);
     const Add v = adds.budget_probability(*s.budget.budget, s.deadline);
     rep.value_rounds = std::uint32_t(*s.budget.budget + 1);
-    const Value v0 = g->manager().eval(
-        v, g->assignment(in.arena.initial_state(), in.dfa.initial()).span());
+    const Value v0 =
+        g->manager().eval(v, g->assignment(in.arena.initial_state(), in.dfa.initial()).span());
     rep.lower_bound = Rational(v0, kScale);
     rep.exact_model = adds_are_the_model(*out.product, *s.human, sp);
   }

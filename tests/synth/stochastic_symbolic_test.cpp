@@ -37,7 +37,8 @@ SolveOutput run_row(const GameCase& s, Objective o, Engine e, const HumanDistrib
 void expect_close_below(const std::optional<Rational>& bound, const Rational& value) {
   ASSERT_TRUE(bound.has_value());
   EXPECT_LE(*bound, value);
-  EXPECT_LE((value - *bound).to_double(), 1e-3) << bound->to_string() << " vs " << value.to_string();
+  EXPECT_LE((value - *bound).to_double(), 1e-3)
+      << bound->to_string() << " vs " << value.to_string();
 }
 
 TEST(StochasticSymbolic, AgreesWithExplicitOnRandomGames) {

@@ -68,7 +68,8 @@ json position_json(const RunResult& r, const Pos& p, std::size_t id, Walk& walk)
     return j;
   }
   const std::uint32_t op = r.product->graph.choice_op[c];
-  j["action"] = {{"name", play::format_op(r.arena, op)}, {"op", op}, {"cost", r.mdp->choice_cost[c]}};
+  j["action"] = {
+      {"name", play::format_op(r.arena, op)}, {"op", op}, {"cost", r.mdp->choice_cost[c]}};
   j["successors"] = successors_json(r, c, r.budget_probability ? after : 0, walk);
   return j;
 }
@@ -102,7 +103,7 @@ json stochastic_strategy_json(const RunResult& r) {
   j["weights"] = weights;
   if (r.budget_probability) j["budget"] = r.budget_probability->budget;
   j["what"] = r.expected && r.expected->initial_almost_sure ? "expected energy still to pay"
-              : r.expected ? "probability to finish"
+              : r.expected                                  ? "probability to finish"
                            : "probability to finish within the budget";
   Walk walk;
   walk.add({r.product->graph.initial, 0});
@@ -129,7 +130,8 @@ synth::StochasticCheck check_stochastic_strategy_file(const RunResult& r, const 
   if (!r.mdp || !(r.expected || r.budget_probability))
     throw Error(ErrorKind::usage, "stochastic strategy file: the run is not stochastic");
   try {
-    if (f.at("format") != kStochasticStrategyFormat) return failed("format is not " + std::string(kStochasticStrategyFormat));
+    if (f.at("format") != kStochasticStrategyFormat)
+      return failed("format is not " + std::string(kStochasticStrategyFormat));
     if (f.at("objective") != to_string(r.scenario.objective)) return failed("another objective");
     if (Rational::parse(f.at("intervention_probability").get<std::string>(), "P") !=
         r.human.intervention)
@@ -152,8 +154,8 @@ synth::StochasticCheck check_stochastic_strategy_file(const RunResult& r, const 
     for (const json& pos : f.at("positions")) {
       const auto vals = pos.at("values").get<std::vector<std::uint32_t>>();
       const std::int64_t gs = states.find(vals);
-      const auto it = product_of.find({std::uint32_t(std::max<std::int64_t>(gs, 0)),
-                                       pos.at("dfa").get<std::uint32_t>()});
+      const auto it = product_of.find(
+          {std::uint32_t(std::max<std::int64_t>(gs, 0)), pos.at("dfa").get<std::uint32_t>()});
       if (gs < 0 || it == product_of.end())
         return failed("position " + pos.at("id").dump() + " is not a state of the product");
       const std::int64_t e = r.budget_probability ? pos.at("spent").get<std::int64_t>() : 0;

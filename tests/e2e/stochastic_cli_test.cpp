@@ -2,6 +2,7 @@
 // stochastic` as a user runs them: exit codes, the JSON keys of docs/formats.md, the
 // sampled plays, the exported files, and errors that name the option.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -46,6 +47,44 @@ TEST(StochasticCli, ProbabilityWithinABudget) {
   // Budget 0: no finish is possible: probability 0, exit 2.
   const Result zero = run({"solve", kWorld, "--objective", "probability", "--budget", "0"});
   EXPECT_EQ(zero.code, 2) << zero.err;
+}
+
+TEST(StochasticCli, StrategyFileRolloutAndSymbolicEngine) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("quasar-stoch-cli-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string out = (dir / "s.json").string();
+  const Result r = run({"solve", kWorld, "--objective", "probability", "--budget", "8", "--verify",
+                        "--strategy-out", out, "--rollout", "sampled", "--seed", "5", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = json_of(r);
+  ASSERT_EQ(j["strategy_file_checks"].size(), 1U);
+  EXPECT_EQ(j["strategy_file_checks"][0]["ok"], true) << j["strategy_file_checks"].dump();
+  EXPECT_EQ(j["rollout"]["human"], "sampled");
+  EXPECT_LE(j["rollout"]["energy"].get<int>(), 8);
+  for (const auto& st : j["rollout"]["steps"]) EXPECT_TRUE(st.contains("probability"));
+  std::ifstream in(out);
+  const auto file = nlohmann::json::parse(in);
+  EXPECT_EQ(file["format"], "quasar-stochastic-strategy/1");
+  EXPECT_EQ(file["positions"][0]["spent"], 0);  // the energy spent is the memory
+  // The symbolic engine: the same exact value, its ADD bound below it.
+  const Result e = run(
+      {"solve", kWorld, "--objective", "expected", "--engine", "symbolic", "--verify", "--json"});
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto ej = json_of(e);
+  EXPECT_EQ(ej["value_exact"], "6");
+  EXPECT_EQ(ej["engine"], "symbolic");
+  EXPECT_LE(ej["symbolic"]["lower_bound"].get<double>(), 6.0);
+  EXPECT_EQ(ej["symbolic"]["proposal_optimal"], true);
+  // DOT strategies and --rollout sampled without the stochastic human are errors.
+  Result bad =
+      run({"solve", kWorld, "--objective", "expected", "--strategy-out", (dir / "s.dot").string()});
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("JSON strategy files only"), std::string::npos) << bad.err;
+  bad = run({"solve", kWorld, "--objective", "minmax", "--rollout", "sampled"});
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("--rollout sampled"), std::string::npos) << bad.err;
+  fs::remove_all(dir);
 }
 
 TEST(StochasticCli, ErrorsNameTheOption) {

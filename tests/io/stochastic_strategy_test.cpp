@@ -1,11 +1,12 @@
 // The stochastic strategy file (io/stochastic_strategy.hpp) re-checked from its text by
 // the independent checker, mutations of it rejected, and the sampled rollout
 // (play::sample_play) following the strategy through the MDP's outcomes.
+#include "io/stochastic_strategy.hpp"
+
 #include <gtest/gtest.h>
 
 #include "io/pipeline.hpp"
 #include "io/scenario.hpp"
-#include "io/stochastic_strategy.hpp"
 #include "play/simulate.hpp"
 
 namespace quasar::io {
@@ -104,7 +105,8 @@ TEST(StochasticRollout, SampledPlayFollowsTheStrategyAndTheModel) {
   // The budget strategy never exceeds its budget.
   const auto b = run("1", synth::Objective::probability, 8);
   for (std::uint64_t seed = 0; seed < 50; ++seed) {
-    const play::SampledPlay p = play::sample_play(*b->mdp, nullptr, &*b->budget_probability, seed, 1000);
+    const play::SampledPlay p =
+        play::sample_play(*b->mdp, nullptr, &*b->budget_probability, seed, 1000);
     EXPECT_LE(p.spent, 8);
   }
 }

@@ -16,9 +16,9 @@ namespace {
 using Outcomes = std::map<std::uint32_t, Rational>;  // target -> probability
 
 /// The distribution after robot choice c, from the definition (docs/semantics.md §8).
-Outcomes responses(const game::ProductGame& pg, const game::Arena& arena,
+Outcomes responses(const game::ProductGame& product, const game::Arena& arena,
                    const HumanDistribution& human, std::uint32_t c) {
-  const game::GameGraph& g = pg.graph;
+  const game::GameGraph& g = product.graph;
   Rational weights;
   std::uint32_t passes = 0;
   for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r) {
@@ -50,7 +50,7 @@ struct Chain {
 };
 
 /// The chain σ induces from the initial state; "" or the reason it is not a strategy.
-std::string induced_chain(const game::ProductGame& pg, const game::Arena& arena,
+std::string induced_chain(const game::ProductGame& product, const game::Arena& arena,
                           const HumanDistribution& human, const std::vector<std::uint32_t>& sigma,
                           Chain& ch, const Deadline& deadline) {
   auto add = [&](std::uint32_t s) {
@@ -58,20 +58,21 @@ std::string induced_chain(const game::ProductGame& pg, const game::Arena& arena,
     if (fresh) ch.states.push_back(s);
     return it->second;
   };
-  add(pg.graph.initial);
+  add(product.graph.initial);
   for (std::size_t i = 0; i < ch.states.size(); ++i) {
     if ((i & 255) == 255) deadline.check("the stochastic strategy check");
     const std::uint32_t s = ch.states[i];
     ch.next.emplace_back();
-    ch.goal.push_back(pg.accepting[s]);
+    ch.goal.push_back(product.accepting[s]);
     ch.cost.push_back(0);
-    if (pg.accepting[s]) continue;
-    if (pg.graph.choice_begin[s] == pg.graph.choice_begin[s + 1]) continue;  // stuck: no finish
+    if (product.accepting[s]) continue;
+    if (product.graph.choice_begin[s] == product.graph.choice_begin[s + 1])
+      continue;  // stuck: no finish
     const std::uint32_t c = s < sigma.size() ? sigma[s] : kNoChoice;
-    if (c < pg.graph.choice_begin[s] || c >= pg.graph.choice_begin[s + 1])
+    if (c < product.graph.choice_begin[s] || c >= product.graph.choice_begin[s + 1])
       return "the strategy has no valid choice at reachable product state " + std::to_string(s);
-    ch.cost[i] = pg.graph.choice_cost[c];
-    for (const auto& [t, p] : responses(pg, arena, human, c)) {
+    ch.cost[i] = product.graph.choice_cost[c];
+    for (const auto& [t, p] : responses(product, arena, human, c)) {
       const std::uint32_t j = add(t);
       ch.next[i].emplace_back(j, p);
     }
@@ -151,12 +152,13 @@ std::string fail_value(const char* what, const Rational& got, const Rational& wa
 
 }  // namespace
 
-StochasticCheck check_expected(const game::ProductGame& pg, const game::Arena& arena,
+StochasticCheck check_expected(const game::ProductGame& product, const game::Arena& arena,
                                const HumanDistribution& human, const ExpectedResult& res,
                                const Deadline& deadline) {
   StochasticCheck out;
   Chain ch;
-  if (std::string why = induced_chain(pg, arena, human, res.strategy, ch, deadline); !why.empty()) {
+  if (std::string why = induced_chain(product, arena, human, res.strategy, ch, deadline);
+      !why.empty()) {
     out.message = why;
     return out;
   }
@@ -212,33 +214,33 @@ StochasticCheck check_expected(const game::ProductGame& pg, const game::Arena& a
   return out;
 }
 
-StochasticCheck check_budget(const game::ProductGame& pg, const game::Arena& arena,
+StochasticCheck check_budget(const game::ProductGame& product, const game::Arena& arena,
                              const HumanDistribution& human, const BudgetResult& res,
                              const Deadline& deadline) {
   StochasticCheck out;
   out.recomputed = true;
   // mass[e][s]: probability of being at s having spent e, under the strategy.
   std::vector<std::map<std::uint32_t, Rational>> mass(std::size_t(res.budget) + 1);
-  mass[0][pg.graph.initial] = Rational(1);
+  mass[0][product.graph.initial] = Rational(1);
   Rational finished;
   for (std::int64_t e = 0; e <= res.budget; ++e) {
     deadline.check("the stochastic strategy check");
     for (const auto& [s, p] : mass[std::size_t(e)]) {
       ++out.chain_states;
-      if (pg.accepting[s]) {
+      if (product.accepting[s]) {
         finished += p;
         continue;
       }
       const std::uint32_t c = res.strategy.at(res.index(s, e));
       if (c == kNoChoice) continue;  // the strategy gives up here
-      if (c < pg.graph.choice_begin[s] || c >= pg.graph.choice_begin[s + 1]) {
+      if (c < product.graph.choice_begin[s] || c >= product.graph.choice_begin[s + 1]) {
         out.message = "the strategy's choice at product state " + std::to_string(s) +
                       " is not one of its choices";
         return out;
       }
-      const std::int64_t after = e + pg.graph.choice_cost[c];
-      if (pg.graph.choice_cost[c] < 1 || after > res.budget) continue;  // out of budget: lost
-      for (const auto& [t, q] : responses(pg, arena, human, c))
+      const std::int64_t after = e + product.graph.choice_cost[c];
+      if (product.graph.choice_cost[c] < 1 || after > res.budget) continue;  // out of budget: lost
+      for (const auto& [t, q] : responses(product, arena, human, c))
         mass[std::size_t(after)][t] += p * q;
     }
     mass[std::size_t(e)].clear();

@@ -361,3 +361,45 @@ def test_admissible_objectives_through_the_strategy_contract():
         r.strategy.actions(strategy["states"][0]["atoms"])  # positions carry memory
     be = quasar.solve(example("iros23/simple_problem.json"), objective="best-effort", budget=13)
     assert be.rollout("adversarial")["reached"]
+
+
+def _position(e):
+    return (e.kind, e.file, e.line, e.column)
+
+
+def test_every_exception_type_with_its_position(tmp_path):
+    # issue 20: every quasar.Error subclass Python can meet, raised by a real run, with its
+    # kind, and file/line/column where the error has a place in a file (None elsewhere).
+    game = example("tests/games/minmax-2.json")
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"problem": "p.pddl",\n  "task": "F(a)",\n  "weight": }\n')
+    with pytest.raises(quasar.InputError) as e:  # a scenario's JSON
+        quasar.solve(str(bad))
+    assert _position(e.value) == ("input", str(bad), 3, 13)
+    with pytest.raises(quasar.InputError) as e:  # a formula
+        quasar.solve(game, task="F(p01 &")
+    assert _position(e.value) == ("input", "<task>", 1, 8)
+    with pytest.raises(quasar.UsageError) as e:
+        quasar.solve(game, objective="maxmin")
+    assert _position(e.value) == ("usage", None, None, None)
+    missing = str(tmp_path / "missing.json")
+    with pytest.raises(quasar.FileError) as e:
+        quasar.solve(missing)
+    assert _position(e.value) == ("io", missing, None, None)
+    assert str(e.value) == f"{missing}: cannot read scenario file: No such file or directory"
+    with pytest.raises(quasar.TimeLimitError) as e:
+        quasar.solve(example("aria-lab/scenario.json"), timeout=1e-9)
+    assert _position(e.value) == ("time_limit", None, None, None)
+    assert isinstance(e.value, TimeoutError)
+    with pytest.raises(quasar.NodeLimitError) as e:
+        quasar.solve(game, engine="symbolic", node_limit=50)
+    assert _position(e.value) == ("node_limit", None, None, None)
+    assert "50 nodes" in e.value.message
+    with pytest.raises(quasar.MemoryLimitError) as e:  # a budget too large to unroll
+        quasar.solve(game, objective="admissible-winning", budget=2**31 - 1)
+    assert _position(e.value) == ("memory_limit", None, None, None)
+    assert isinstance(e.value, MemoryError)
+    # InternalError is a bug: no input raises it; it is still a quasar.Error.
+    for t in (quasar.InputError, quasar.UsageError, quasar.FileError, quasar.TimeLimitError,
+              quasar.NodeLimitError, quasar.MemoryLimitError, quasar.InternalError):
+        assert issubclass(t, quasar.Error)

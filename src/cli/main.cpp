@@ -15,15 +15,21 @@
 
 namespace {
 
-/// How errors are reported: under --json also on stdout; and whether --memory-limit was
-/// given (only then is a memory-kind error "memory limit reached": without it the limit
-/// hit is a state count, a budget or the machine's memory).
+/// How errors are reported: under --json also on stdout; and the --memory-limit given, as
+/// written: a failed allocation is "memory limit reached" under it and "out of memory"
+/// without it; a state count or a budget over its limit is "size limit reached".
 struct Mode {
   bool json = false;
-  bool memory_limit = false;
+  std::optional<std::string> memory_limit;
 };
 
-const char* kind_name(quasar::ErrorKind k, bool memory_limit_given) {
+/// A failed allocation (std::bad_alloc, or the DD store's own message for one), as opposed
+/// to a count over its limit.
+bool allocation_failed(std::string_view what) {
+  return what.starts_with("an allocation failed");
+}
+
+std::string kind_name(quasar::ErrorKind k, const Mode& mode, std::string_view what) {
   switch (k) {
     case quasar::ErrorKind::input:
       return "input error";
@@ -34,7 +40,9 @@ const char* kind_name(quasar::ErrorKind k, bool memory_limit_given) {
     case quasar::ErrorKind::time_limit:
       return "time limit reached";
     case quasar::ErrorKind::memory_limit:
-      return memory_limit_given ? "memory limit reached" : "size limit reached";
+      if (!allocation_failed(what)) return "size limit reached";
+      if (!mode.memory_limit) return "out of memory";
+      return "memory limit reached (--memory-limit " + *mode.memory_limit + " MiB)";
     case quasar::ErrorKind::io:
       return "i/o error";
     case quasar::ErrorKind::internal:
@@ -50,7 +58,7 @@ const char* kind_name(quasar::ErrorKind k, bool memory_limit_given) {
 int report(Mode mode, quasar::ErrorKind kind, const std::string& what, const std::string& message,
            const std::optional<quasar::SourceLoc>& loc) {
   // "time limit reached during ..." already says what kind it is: do not say it twice.
-  const std::string_view head = kind_name(kind, mode.memory_limit);
+  const std::string head = kind_name(kind, mode, what);
   if (std::string_view(what).starts_with(head))
     std::cerr << "quasar: " << what << '\n';
   else
@@ -117,7 +125,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg(argv[i]);
     if (arg == "--json") mode.json = true;
-    if (arg == "--memory-limit" || arg.starts_with("--memory-limit=")) mode.memory_limit = true;
+    if (arg == "--memory-limit" && i + 1 < argc) mode.memory_limit = argv[i + 1];
+    if (arg.starts_with("--memory-limit=")) mode.memory_limit = std::string(arg.substr(15));
   }
   try {
     app.parse(argc, argv);
@@ -138,8 +147,7 @@ int main(int argc, char** argv) {
   } catch (const quasar::Error& e) {
     return report(mode, e.kind(), e.what(), e.message(), e.location());
   } catch (const std::bad_alloc&) {
-    const char* what = mode.memory_limit ? "an allocation failed (--memory-limit)"
-                                         : "out of memory (an allocation failed)";
+    const char* what = "an allocation failed";
     return report(mode, quasar::ErrorKind::memory_limit, what, what, std::nullopt);
   } catch (const std::exception& e) {
     return report(mode, quasar::ErrorKind::internal, e.what(), e.what(), std::nullopt);

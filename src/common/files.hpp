@@ -15,26 +15,29 @@
 
 namespace quasar {
 
-/// The whole file. Error(io) "cannot read <what> '<path>': <reason>" if it cannot be opened
-/// or read, or "… is a directory" (a directory opens as an empty stream on Linux), or is
-/// not a regular file (a device or FIFO), or the path holds a NUL (from Python).
+/// The whole file. Error(io) located at the file, "<path>: cannot read <what>: <reason>", if
+/// it cannot be opened or read, or "… is a directory" (a directory opens as an empty stream
+/// on Linux), or is not a regular file (a device or FIFO); unlocated if the path is empty or
+/// holds a NUL (from Python).
 inline std::string read_text_file(const std::string& path, const std::string& what = "file") {
-  const std::string head = "cannot read " + what + " '" + path + "': ";
   if (path.empty()) throw Error(ErrorKind::io, "cannot read " + what + ": empty path");
   if (path.find('\0') != std::string::npos)
     throw Error(ErrorKind::io, "cannot read " + what + ": the path contains a NUL character");
+  // The file is the error's location (the CLI's --json "file", Python's FileError.file).
+  auto fail = [&](const std::string& why) {
+    return Error(ErrorKind::io, SourceLoc{path, 0, 0}, "cannot read " + what + ": " + why);
+  };
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw Error(ErrorKind::io, head + std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw Error(ErrorKind::io, head + "is a directory");
+  if (::stat(path.c_str(), &st) != 0) throw fail(std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw fail("is a directory");
   // /dev/zero would be read until memory runs out and a FIFO blocks forever: inputs are
   // regular files (symbolic links to them included), checked before any read.
-  if (!S_ISREG(st.st_mode))
-    throw Error(ErrorKind::io, head + "not a regular file (a device, FIFO or socket)");
+  if (!S_ISREG(st.st_mode)) throw fail("not a regular file (a device, FIFO or socket)");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorKind::io, head + std::strerror(errno));
+  if (!in) throw fail(std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
-  if (in.bad()) throw Error(ErrorKind::io, head + "read error");
+  if (in.bad()) throw fail("read error");
   return ss.str();
 }
 

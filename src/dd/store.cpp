@@ -183,7 +183,7 @@ void Manager::Impl::grow_table() {
     HugeArray<std::uint64_t> fresh(table.size() * 2);
     table.swap(fresh);
   } catch (const std::bad_alloc&) {
-    throw Error(ErrorKind::memory_limit, "out of memory growing the unique table");
+    throw Error(ErrorKind::memory_limit, "an allocation failed growing the unique table");
   }
   table_mask = table.size() - 1;
   rebuild_table();
@@ -213,7 +213,7 @@ void Manager::Impl::grow() {
   try {
     nodes.resize(want);
   } catch (const std::bad_alloc&) {
-    throw Error(ErrorKind::memory_limit, "out of memory growing the decision-diagram store");
+    throw Error(ErrorKind::memory_limit, "an allocation failed growing the decision-diagram store");
   }
   // Keep the cache about as large as the node store (results stay reusable longer).
   const std::uint64_t want_cache = pow2_at_least(want);

@@ -27,7 +27,8 @@ bool starts_with_ci(const std::string& s, const std::string& prefix) {
 }
 
 // "on(b0, l1)", "(on b0 l1)", "ON(B0,L1)" -> "on(b0,l1)"; anything else lower-cased and
-// stripped of blanks.
+// stripped of the blanks next to '(', ',' and ')'. A blank between two words stays
+// ("on(b0 l1)" matches no atom, and the message names it as written).
 std::string canonical_atom_spelling(const std::string& raw) {
   std::string s;
   for (char c : raw) s += std::isspace(static_cast<unsigned char>(c)) ? ' ' : c;
@@ -56,10 +57,27 @@ std::string canonical_atom_spelling(const std::string& raw) {
     }
     return out;
   }
+  auto is_mark = [](char c) { return c == '(' || c == ',' || c == ')'; };
   std::string out;
-  for (char c : s)
-    if (c != ' ') out += c;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != ' ') {
+      out += s[i];
+      continue;
+    }
+    const std::size_t next = s.find_first_not_of(' ', i);  // s is trimmed: never npos
+    if (!out.empty() && !is_mark(out.back()) && !is_mark(s[next])) out += ' ';
+    i = next - 1;
+  }
   if (out.size() > 2 && out.ends_with("()")) out.resize(out.size() - 2);
+  return out;
+}
+
+/// "on(b0,l1)" for "on(b0 l1)" (arguments separated by blanks), else empty.
+std::string comma_spelling(const std::string& want) {
+  const auto open = want.find('(');
+  if (open == std::string::npos || want.find(' ', open) == std::string::npos) return "";
+  std::string out = want;
+  std::replace(out.begin() + std::ptrdiff_t(open), out.end(), ' ', ',');
   return out;
 }
 
@@ -294,7 +312,10 @@ Proposition resolve_proposition(const pddl::Task& task, const std::string& name,
                    [](const auto& x, const auto& y) { return x.first < y.first; });
   std::string msg = "unknown atomic proposition '" + name + "'";
   if (target != name) msg += " (alias of '" + target + "')";
-  msg += ": no ground atom of the task is spelled '" + want + "'";
+  if (const std::string commas = comma_spelling(want); !commas.empty())
+    msg += ": arguments are separated by commas (\"" + commas + "\")";
+  else
+    msg += ": no ground atom of the task is spelled '" + want + "'";
   if (!cands.empty()) {
     msg += "; closest: ";
     for (std::size_t i = 0; i < std::min<std::size_t>(3, cands.size()); ++i)

@@ -59,12 +59,12 @@ TEST(Facade, StrategyQueriesAgreeWithTheOutcome) {
   const auto states = r.strategy();
   ASSERT_FALSE(states.empty());
   EXPECT_EQ(states[0].value, 9);
-  std::size_t checked = 0;
   for (const auto& s : states) {
     EXPECT_EQ(r.optimal_actions(s.atoms, s.dfa, s.k), s.optimal);
     EXPECT_EQ(r.value_at(s.atoms, s.dfa, s.k), s.value);
     if (s.accepting) {
       EXPECT_TRUE(s.optimal.empty());
+      EXPECT_EQ(s.value, 0);
     } else {
       ASSERT_TRUE(s.action.has_value());
       EXPECT_EQ(*s.action, s.optimal.front());
@@ -72,9 +72,9 @@ TEST(Facade, StrategyQueriesAgreeWithTheOutcome) {
     // Each successor's DFA state is the DFA step on its atoms.
     for (const auto& succ : s.successors)
       EXPECT_EQ(states[succ.to].dfa, r.dfa_step(s.dfa, states[succ.to].atoms));
-    ++checked;
   }
-  EXPECT_GT(checked, 1u);
+  // The outcome of the min-max strategy: 16 states (as `quasar solve --strategy-out` writes).
+  EXPECT_EQ(states.size(), 16u);
   const auto j = nlohmann::json::parse(r.strategy_json());
   EXPECT_EQ(j["format"], "quasar-strategy/1");
   EXPECT_EQ(j["states"].size(), states.size());
@@ -101,11 +101,17 @@ TEST(Facade, RolloutsPlayTheStrategy) {
   EXPECT_EQ(adv.policy, "adversarial");
   // Against the worst human the min-max strategy spends exactly the min budget (§8.1).
   EXPECT_EQ(adv.total_cost, 9);
+  // The other humans cost 5: the cooperative value of this game (§8.1, CooperativeGame
+  // formula 2), which the min-max strategy realises here against every non-hostile human.
   for (const char* p : {"cooperative", "pass", "random"}) {
     const quasar::Rollout ro = r.rollout(p, 7);
     EXPECT_TRUE(ro.reached) << p;
-    EXPECT_LE(ro.total_cost, 9) << p;
+    EXPECT_EQ(ro.total_cost, 5) << p;
+    std::int64_t sum = 0;
+    for (const auto& st : ro.steps) sum += st.cost;
+    EXPECT_EQ(sum, ro.total_cost) << p;
   }
+  EXPECT_EQ(quasar::solve(scenario("examples/tests/games/coop-2.json")).value(), 5);
   const auto j = nlohmann::json::parse(r.rollout_json("pass"));
   EXPECT_EQ(j["format"], "quasar-rollout/1");
   EXPECT_EQ(j["reached"], true);
@@ -181,8 +187,9 @@ TEST(Facade, RegretThroughThePipeline) {
   const quasar::Rollout play = r.rollout("adversarial");
   EXPECT_TRUE(play.reached);
   ASSERT_TRUE(play.regret.has_value());
-  EXPECT_LE(*play.regret, 7);
-  EXPECT_LE(play.total_cost, 10);  // never beyond the budget
+  // The adversarial human meets the regret value: utility 8 against a best alternative 1.
+  EXPECT_EQ(*play.regret, 7);
+  EXPECT_EQ(play.total_cost, 8);  // within the budget 10
   quasar::SolveOptions o;
   o.budget = 8;
   EXPECT_EQ(

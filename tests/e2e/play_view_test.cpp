@@ -365,8 +365,9 @@ namespace {
 TEST(AriaDemo, GameSizeEqualsTheReferenceDemoBranch) {
   // A golden quasar produced itself (REFERENCE-SEMANTICS.md §9.12 describes the demo
   // branch's rules but states no size): 90,369 states and 496,507 edges, by the explicit
-  // explorer. Not yet re-derived by an independent path: the symbolic engine's
-  // reachable_states for this scenario is 90,242, a difference not yet explained.
+  // explorer. Re-derived by the symbolic engine's reachability in Goldens.AriaDemoGameAndProduct
+  // (tests/io/goldens_test.cpp), which also explains the 90,242 the symbolic engine reports:
+  // that is the reachable product (it stops where the task is done), not the game.
   const Result r = run({"game", src("examples/aria-lab/demo.json"), "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

@@ -266,4 +266,105 @@ TEST(TrustMessages, ChooseRobotByName) {
   EXPECT_NE(bad.out.find("'transit(zz)' is not a choice here"), std::string::npos) << bad.out;
 }
 
+// What a memory-kind error says: an allocation that fails under --memory-limit is "memory
+// limit reached" naming the limit (never "out of memory": the DD store said "memory limit
+// reached: out of memory growing the unique table"); without --memory-limit no message says
+// "memory limit" (a state count or a budget over its limit is a "size limit"); a bad value is
+// the option's range, not a 300-digit number.
+TEST(TrustMessages, MemoryLimitMessagesNameTheLimit) {
+  ::setenv("ASAN_OPTIONS", "allocator_may_return_null=1", 1);
+  const std::string big = src("examples/iros23/varying_boxes/p03.json");
+  const std::string game = src("examples/tests/games/minmax-2.json");
+  for (const char* engine : {"explicit", "symbolic"}) {
+    const Result r = run({"solve", big, "--engine", engine, "--memory-limit", "40"});
+    EXPECT_EQ(r.code, 1) << engine << ": " << r.err;
+    EXPECT_NE(r.err.find("quasar: memory limit reached (--memory-limit 40 MiB): an allocation "
+                         "failed"),
+              std::string::npos)
+        << engine << ": " << r.err;
+    EXPECT_EQ(r.err.find("out of memory"), std::string::npos) << engine << ": " << r.err;
+    const auto j = json_of(run({"solve", big, "--engine", engine, "--memory-limit=40", "--json"}));
+    EXPECT_EQ(j["error"]["kind"], "memory_limit") << j;
+  }
+  ::unsetenv("ASAN_OPTIONS");
+  // Limits that are not --memory-limit, with and without it given.
+  for (const bool given : {false, true}) {
+    std::vector<std::vector<std::string>> runs = {
+        {"game", game, "--max-states", "2"},
+        {"solve", game, "--objective", "regret", "--algorithm", "vi", "--budget", "5000"},
+        {"solve", game, "--objective", "regret", "--engine", "symbolic", "--budget", "5000"}};
+    for (auto& args : runs) {
+      if (given) args.insert(args.end(), {"--memory-limit", "3000"});
+      const Result r = run(args);
+      EXPECT_EQ(r.code, 1) << args[1] << r.err;
+      EXPECT_EQ(r.err.find("memory limit"), std::string::npos) << r.err;
+      EXPECT_EQ(r.err.find("out of memory"), std::string::npos) << r.err;
+    }
+  }
+  EXPECT_NE(run({"game", game, "--max-states", "2"})
+                .err.find("quasar: size limit reached: game exploration exceeded 2 states"),
+            std::string::npos);
+  for (const char* sub : {"solve", "game", "export", "play"}) {
+    const Result r = run({sub, game, "--memory-limit", "0"});
+    EXPECT_EQ(r.code, 1) << sub;
+    EXPECT_NE(r.err.find("--memory-limit: an integer from 1..1099511627776 is needed, got '0'"),
+              std::string::npos)
+        << sub << ": " << r.err;
+  }
+}
+
+// An atom with arguments in a formula: a comma outside quotes says to quote the atom, and
+// arguments separated by a blank are named as written (it said "no ground atom is spelled
+// 'on(b0l1)'", a spelling the user never wrote).
+TEST(TrustMessages, AtomSpellingsAreNamedAsWritten) {
+  const std::string game = src("examples/tests/games/minmax-2.json");
+  const Result comma = run({"solve", game, "--task", "F(on(b0,l1))"});
+  EXPECT_EQ(comma.code, 1);
+  EXPECT_NE(comma.err.find("unexpected character ',' (an atom with arguments is one "
+                           "proposition: quote it, \"on(b0,l1)\")"),
+            std::string::npos)
+      << comma.err;
+  const Result blank = run({"solve", game, "--task", "F(\"on(b0 l1)\")"});
+  EXPECT_EQ(blank.code, 1);
+  EXPECT_EQ(blank.err.find("on(b0l1)"), std::string::npos) << blank.err;
+  EXPECT_NE(blank.err.find("unknown atomic proposition 'on(b0 l1)': arguments are separated by "
+                           "commas (\"on(b0,l1)\")"),
+            std::string::npos)
+      << blank.err;
+  // The PDDL spelling and blanks around the commas still name the atom.
+  const Result pddl =
+      run({"solve", game, "--task", "F(\"(on b0 l1)\" & XF(\"on( b1 , l7 )\"))", "--json"});
+  EXPECT_EQ(json_of(pddl).value("value", -1), 9) << pddl.err;
+}
+
+// The ARIA LAB scenarios' "expect" values are quasar's own (the reference did not run
+// them: REFERENCE-SEMANTICS.md §8.3). Each is re-derived by a second path: the demo by the
+// reference pipeline (--algorithm vi: G^u and G^br unrolled) instead of the scenario's
+// `fast`, the five-box world (where vi takes ~50 s) by the independent regret checker
+// (--verify: the strategy replayed against every human behaviour, optimality certified on
+// G^br).
+TEST(TrustGolden, AriaExpectValuesRederived) {
+  const auto demo =
+      json_of(run({"solve", src("examples/aria-lab/demo.json"), "--algorithm", "vi", "--json"}));
+  EXPECT_EQ(demo["algorithm"], "vi");
+  EXPECT_EQ(demo["value"], 5);
+  EXPECT_EQ(demo["min_budget"], 19);
+  EXPECT_EQ(demo["budget"], 24);
+  const auto lab =
+      json_of(run({"solve", src("examples/aria-lab/scenario.json"), "--verify", "--json"}));
+  EXPECT_EQ(lab["value"], 12);
+  EXPECT_EQ(lab["min_budget"], 28);
+  EXPECT_EQ(lab["budget"], 35);
+  EXPECT_EQ(lab["verified"], true) << lab;
+  EXPECT_NE(lab.value("verify_message", "").find("regret 12 on every human behaviour"),
+            std::string::npos)
+      << lab;
+  const auto sc =
+      nlohmann::json::parse(quasar::test::read_file(src("examples/aria-lab/scenario.json")));
+  EXPECT_EQ(sc["expect"], (nlohmann::json{{"value", 12}, {"min_budget", 28}, {"budget", 35}}));
+  const auto dm =
+      nlohmann::json::parse(quasar::test::read_file(src("examples/aria-lab/demo.json")));
+  EXPECT_EQ(dm["expect"], (nlohmann::json{{"value", 5}}));
+}
+
 }  // namespace

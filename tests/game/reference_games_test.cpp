@@ -49,6 +49,9 @@ TEST(ReferenceGames, ReactiveEdgeCounts) {
       {"iros23/varying_locs/p00.pddl", 2287, 18171},
       {"iros23/varying_locs/p01.pddl", 3937, 51348},
       {"iros23/varying_budget/p00.pddl", 2287, 18171},
+      // quasar's own numbers (§8.3 did not measure p02): re-derived by the hand-built
+      // fixture (VaryingLocsP02FixtureRederived) and the symbolic engine
+      // (tests/io/goldens_test.cpp).
       {"iros23/varying_locs/p02.pddl", 6337, 123207},
   };
   for (const auto& v : vectors) {
@@ -87,6 +90,21 @@ TEST(ReferenceGames, AlternatingBoundedEdgeCounts) {
     EXPECT_EQ(reference_edges(g.graph, TurnModel::alternating), v.edges);
     EXPECT_EQ(g.num_vars, a.task.variables.size() + 1);
   }
+}
+
+// varying_locs/p02's sizes above are quasar's own: the hand-built fixture task (§2's rules
+// written in tests/game/franka_fixture.hpp, not translated from PDDL) explores to the same
+// 6,337 states and 123,207 edges.
+TEST(ReferenceGames, VaryingLocsP02FixtureRederived) {
+  const testing::FrankaProblem p02{{"l0", "l1", "l2", "l3"},
+                                   {"l6", "l7", "l8", "l9", "l10"},
+                                   "else",
+                                   {"l0", "l6", "l1"},
+                                   {},
+                                   {}};
+  const ExplicitGame g = explore(make_arena(testing::franka_task(p02, 3), {}));
+  EXPECT_EQ(g.graph.num_states(), 6337u);
+  EXPECT_EQ(g.graph.num_edges(), 123207u);
 }
 
 // The translated domain and the hand-built fixture define the same game: same reachable

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <optional>
+#include <span>
 #include <string>
 
 #include "io/scenario.hpp"
@@ -213,6 +214,23 @@ TEST(Pipeline, CompactStoreIsTheDefaultAndAgrees) {
   sc.explicit_store = quasar::settings::ExplicitStore::graph;
   auto g = quasar::io::run_pipeline(sc, ro);
   EXPECT_EQ(g->solution->iterations(), r->solution->iterations());
+  // The two stores agree on the value and the optimal actions of every reachable product
+  // state (not only on the initial value and the iteration count).
+  ASSERT_TRUE(g->game && g->product);
+  const auto& pg = *g->product;
+  ASSERT_FALSE(pg.game_state.empty());
+  std::size_t finite = 0;
+  for (std::size_t p = 0; p < pg.game_state.size(); ++p) {
+    const std::span<const std::uint32_t> state(
+        g->game->state_values.data() + std::size_t(pg.game_state[p]) * g->game->num_vars,
+        g->game->num_vars);
+    const auto z = pg.dfa_state[p];
+    const auto v = g->solution->value(state, z);
+    EXPECT_EQ(r->solution->value(state, z), v) << "product state " << p;
+    EXPECT_EQ(r->solution->optimal_ops(state, z), g->solution->optimal_ops(state, z)) << p;
+    if (v != kInf) ++finite;
+  }
+  EXPECT_GT(finite, pg.game_state.size() / 2);  // a guard: not a comparison of infinities only
   // Dijkstra needs the graph store; symbolic engines have no explicit store.
   sc.explicit_store = quasar::settings::ExplicitStore::compact;
   sc.algorithm = quasar::io::Algorithm::dijkstra;

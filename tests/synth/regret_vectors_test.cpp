@@ -3,7 +3,10 @@
 // iteration counts and the robot's optimal first actions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
+#include <utility>
+#include <vector>
 
 #include "regret_test_util.hpp"
 
@@ -38,6 +41,30 @@ void check_counts(const RegretGraphCounts& got, const RegretGraphCounts& want) {
   EXPECT_EQ(got.fp_layer, want.fp_layer);
 }
 
+/// The min-max value iteration of REFERENCE-SEMANTICS.md §5.1, written here from its
+/// definition (synchronous, W_0 = 0 on accepting states and ∞ elsewhere, stop at the first k
+/// with W_k = W_{k-1}) on the product graph, independently of the engines: (k, W_k(initial)).
+std::pair<std::uint32_t, Value> jacobi_minmax(const game::ProductGame& pg) {
+  const game::GameGraph& g = pg.graph;
+  std::vector<Value> w(g.num_states(), kInf);
+  for (std::uint32_t p = 0; p < g.num_states(); ++p)
+    if (pg.accepting[p]) w[p] = 0;
+  for (std::uint32_t k = 1;; ++k) {
+    std::vector<Value> next = w;
+    for (std::uint32_t p = 0; p < g.num_states(); ++p) {
+      if (pg.accepting[p]) continue;
+      for (std::uint32_t c = g.choice_begin[p]; c < g.choice_begin[p + 1]; ++c) {
+        Value worst = 0;
+        for (std::uint32_t r = g.resp_begin[c]; r < g.resp_begin[c + 1]; ++r)
+          worst = std::max(worst, w[g.resp_target[r]]);
+        if (worst != kInf) next[p] = std::min(next[p], g.choice_cost[c] + worst);
+      }
+    }
+    if (next == w) return {k, w[g.initial]};
+    w = std::move(next);
+  }
+}
+
 void run_vector(const Vector& v, RegretAlgorithm alg) {
   auto s = franka_case(v.problem, v.f, v.formula);
   RegretOptions o;
@@ -62,9 +89,12 @@ void run_vector(const Vector& v, RegretAlgorithm alg) {
   ASSERT_TRUE(r.best_alternatives);
   EXPECT_EQ(*r.best_alternatives, v.ba_set);
   if (alg == RegretAlgorithm::reference) {
-    if (v.minmax_iters) {
-      EXPECT_EQ(r.iterations.minmax, v.minmax_iters);
-    }
+    // §8.2 states no min-max layer count for these problems: the §5.1 iteration written
+    // above gives it (and gives the reference's 12 on the §8.3 instances, IrosIterations).
+    const auto [k, value] = jacobi_minmax(*s->product);
+    EXPECT_EQ(value, v.min_budget);
+    EXPECT_EQ(k, v.minmax_iters);
+    EXPECT_EQ(r.iterations.minmax, v.minmax_iters);
     EXPECT_EQ(r.iterations.coop, v.coop_iters);
     EXPECT_EQ(r.iterations.regret, v.regret_iters);
   }
@@ -86,7 +116,7 @@ Vector f2() {
           {438, 168, 2223, range(0, 9), 12},
           range(1, 10),
           7,
-          0,
+          8,
           4,
           5};
 }
@@ -100,13 +130,13 @@ Vector f3() {
           {1028, 368, 5625, range(0, 14), 18},
           range(1, 15),
           11,
-          0,
+          8,
           4,
           5};
 }
 Vector issue3() {
   return {kProblem1, 3, kFormula, 4, 5, {12, 4, 30, {1, 3, 4}, 8}, {12, 4, 30, {0, 1, 2}, 8},
-          {1, 3, 4}, 1, 0,        4, 5};
+          {1, 3, 4}, 1, 8,        4, 5};
 }
 
 class RegretVectors : public ::testing::TestWithParam<RegretAlgorithm> {};
@@ -119,6 +149,24 @@ TEST_P(RegretVectors, F3) {
 }
 TEST_P(RegretVectors, Issue3) {
   run_vector(issue3(), GetParam());
+}
+
+// §8.3 "fixed-point layer counts (min-max game; cooperative game on G^u; regret game on
+// G^br)" of simple_problem (= problem_1 with F(p01)) and varying_boxes/p00, f = 3: 12; 7
+// (hybrid, the explicit engine's definition); 7. The §5.1 iteration above gives 12 as well.
+TEST(RegretIterations, IrosIterations) {
+  for (const auto& problem : {game::testing::regret_problem_1(), game::testing::iros_boxes_p00()}) {
+    auto s = franka_case(problem, 3, "F(p01)");
+    SCOPED_TRACE(s->game->graph.num_states());
+    RegretOptions o;
+    o.algorithm = RegretAlgorithm::reference;
+    const RegretReport r = solve_regret_explicit(input_of(*s), o)->report();
+    EXPECT_EQ(r.min_budget, 12);
+    EXPECT_EQ(r.iterations.minmax, 12u);
+    EXPECT_EQ(r.iterations.coop, 7u);
+    EXPECT_EQ(r.iterations.regret, 7u);
+    EXPECT_EQ(jacobi_minmax(*s->product), (std::pair<std::uint32_t, Value>{12, 12}));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, RegretVectors,

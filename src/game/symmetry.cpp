@@ -330,7 +330,8 @@ Symmetry find_symmetry(const Arena& arena, std::span<const Proposition> props,
   sym.mention_begin_.resize(nc);
   sym.mentions_.resize(nc);
   for (std::uint32_t c = 0; c < nc; ++c) {
-    const std::uint32_t last = c + 1 < nc ? sym.first_swap_[c + 1] : std::uint32_t(sym.swaps_.size());
+    const std::uint32_t last =
+        c + 1 < nc ? sym.first_swap_[c + 1] : std::uint32_t(sym.swaps_.size());
     const std::vector<std::uint32_t> own = orbits(sym.first_swap_[c], last);
     std::vector<std::int64_t> member(task.objects.size(), -1);
     for (std::uint32_t i = 0; i < sym.classes_[c].size(); ++i) member[sym.classes_[c][i]] = i;

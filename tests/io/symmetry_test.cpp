@@ -2,6 +2,8 @@
 // representative's invariance over an orbit, the operator map back, and the reduced
 // pipeline against the unreduced one (the explicit oracle) on generated worlds — random
 // sizes, task on some boxes — and on the reference vectors, every explicit row, checked.
+#include "game/symmetry.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,7 +14,6 @@
 #include <string>
 
 #include "game/compiled_ops.hpp"
-#include "game/symmetry.hpp"
 #include "io/generate.hpp"
 #include "io/pipeline.hpp"
 #include "io/scenario.hpp"
@@ -106,7 +107,8 @@ TEST(Symmetry, FindsTheBoxesAndPlacesTheTaskDoesNotName) {
   EXPECT_EQ(all.count("ee"), 0u);
   // Every class holds objects of one type.
   for (const auto& c : sym.classes())
-    for (std::uint32_t o : c) EXPECT_EQ(arena.task.objects[o].types, arena.task.objects[c[0]].types);
+    for (std::uint32_t o : c)
+      EXPECT_EQ(arena.task.objects[o].types, arena.task.objects[c[0]].types);
 }
 
 TEST(Symmetry, RepresentativeIsOneStatePerOrbitAndOperatorsMapBack) {
@@ -168,7 +170,8 @@ TEST(Symmetry, ReducedRunsAgreeWithTheOracleOnRandomWorlds) {
     const Objective objectives[] = {Objective::minmax, Objective::coop, Objective::qual};
     sc.objective = objectives[i % 3];
     for (const auto& row : quasar::synth::solver_rows()) {
-      if (row.engine != quasar::synth::Engine::explicit_state || !row.objectives.contains(sc.objective))
+      if (row.engine != quasar::synth::Engine::explicit_state ||
+          !row.objectives.contains(sc.objective))
         continue;
       Scenario s = sc;
       s.algorithm = row.algorithm;
@@ -216,7 +219,8 @@ TEST(Symmetry, OnWarnsWhereItDoesNotApplyAndOffReportsNothing) {
   ASSERT_TRUE(r->symmetry.has_value());
   EXPECT_EQ(r->symmetry->symmetry, nullptr);
   bool warned = false;
-  for (const auto& n : r->notes) warned = warned || n.find("--symmetry on applies") != std::string::npos;
+  for (const auto& n : r->notes)
+    warned = warned || n.find("--symmetry on applies") != std::string::npos;
   EXPECT_TRUE(warned);
   EXPECT_FALSE(run(sc, SymmetryMode::off)->symmetry.has_value());
   const auto j = quasar::io::symmetry_json(*r->symmetry);

@@ -328,6 +328,32 @@ TEST(GenerateCli, TaskBoxesNamesOnlyTheFirstKBoxes) {
   for (const auto& d : {all, k3, k1}) fs::remove_all(d);
 }
 
+// --symmetry on: the same value, the quotient's sizes, the "symmetry" object; a bad mode
+// names the option.
+TEST(SolveCli, SymmetryOnReportsTheReductionAndKeepsTheValue) {
+  const std::string w = src("examples/iros23/varying_boxes/p01.json");
+  const Result off = run({"solve", w, "--json"});
+  const Result on = run({"solve", w, "--json", "--symmetry", "on", "--verify"});
+  ASSERT_EQ(off.code, 0) << off.err;
+  ASSERT_EQ(on.code, 0) << on.err;
+  const auto a = json_of(off), b = json_of(on);
+  EXPECT_EQ(a["value"], b["value"]);
+  EXPECT_EQ(a["iterations"], b["iterations"]);
+  EXPECT_EQ(b["verified"], true);
+  EXPECT_FALSE(a.contains("symmetry"));
+  ASSERT_TRUE(b.contains("symmetry"));
+  EXPECT_EQ(b["symmetry"]["reduced"], true);
+  EXPECT_EQ(b["symmetry"]["states_before"], a["game"]["states"]);
+  EXPECT_EQ(b["symmetry"]["states_after"], b["game"]["states"]);
+  EXPECT_LT(b["game"]["states"].get<std::uint64_t>(), a["game"]["states"].get<std::uint64_t>());
+  const Result text = run({"solve", w, "--symmetry", "auto"});
+  EXPECT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("symmetry:"), std::string::npos) << text.out;
+  const Result bad = run({"solve", w, "--symmetry", "maybe"});
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("--symmetry"), std::string::npos) << bad.err;
+}
+
 TEST(GenerateCli, BadOptionsNameTheOption) {
   const fs::path d = fresh_dir("gen-bad");
   struct Case {

@@ -40,10 +40,10 @@ const char* symmetry_mode_name(SymmetryMode m);
 
 /// The swap of two objects as it acts on the game: variables, their values and operators.
 struct Transposition {
-  std::uint32_t a = 0, b = 0;             ///< object indices (task.objects)
+  std::uint32_t a = 0, b = 0;            ///< object indices (task.objects)
   std::vector<std::uint32_t> var_map;    ///< per game-state variable (counter: itself)
   std::vector<std::uint32_t> value_map;  ///< (value_base[v] + value of v) → value of var_map[v]
-  std::vector<std::uint32_t> op_map;      ///< operator → operator
+  std::vector<std::uint32_t> op_map;     ///< operator → operator
 };
 
 class Symmetry {
@@ -87,9 +87,9 @@ class Symmetry {
   std::uint32_t nv_ = 0;
   std::vector<std::vector<std::uint32_t>> classes_;
   std::vector<std::string> object_names_;
-  std::vector<Transposition> swaps_;            ///< class c's adjacent swaps from first_swap_[c]
-  std::vector<std::uint32_t> first_swap_;       ///< per class
-  std::vector<std::uint32_t> value_base_;       ///< per var: offset of its values
+  std::vector<Transposition> swaps_;       ///< class c's adjacent swaps from first_swap_[c]
+  std::vector<std::uint32_t> first_swap_;  ///< per class
+  std::vector<std::uint32_t> value_base_;  ///< per var: offset of its values
   /// Per class c and (var, value) pair: the members of c the value names (or whose own
   /// variable it is), each with its pattern in mode 0 (every class abstracted) and mode 1
   /// (only c abstracted): mentions_[c][mention_begin_[c][pair] .. [pair + 1]).

@@ -26,8 +26,8 @@ struct SymmetryInfo {
   std::shared_ptr<const game::Symmetry> symmetry;
   /// The quotient game of graph-store rows (the compact row keeps its own in RunResult::compact).
   std::shared_ptr<game::ExplicitGame> quotient;
-  std::uint64_t states_after = 0;               ///< game states solved
-  std::optional<std::uint64_t> states_before;   ///< real game states, when it was explored
+  std::uint64_t states_after = 0;              ///< game states solved
+  std::optional<std::uint64_t> states_before;  ///< real game states, when it was explored
   std::uint64_t product_states_after = 0;
   double detect_seconds = 0;
 };

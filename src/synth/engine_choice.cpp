@@ -12,10 +12,14 @@ namespace quasar::synth {
 WorldEstimate estimate_world(const game::Arena& arena, const ltlf::Dfa& dfa) {
   WorldEstimate e;
   e.game_states = 1;
-  for (std::uint32_t size : arena.state_domain_sizes()) {
+  const std::vector<std::uint32_t> sizes = arena.state_domain_sizes();
+  for (std::size_t v = 0; v < sizes.size(); ++v) {
     ++e.state_variables;
-    if (size >= 3) ++e.multi_valued;
-    e.game_states *= size;  // a double: an estimate, it may exceed any integer type
+    // The human-bound counter (the last variable, when bounded) multiplies the states but
+    // adds a few bits the diagrams hardly feel: not counted as multi-valued.
+    const bool counter = arena.human_bound && v + 1 == sizes.size();
+    if (sizes[v] >= 3 && !counter) ++e.multi_valued;
+    e.game_states *= sizes[v];  // a double: an estimate, it may exceed any integer type
   }
   e.dfa_states = dfa.num_states();
   e.robot_operators = arena.robot_ops.size();

@@ -95,3 +95,19 @@ TEST(EngineChoicePipeline, StochasticRunsOnTheExplicitEngine) {
 }
 
 }  // namespace
+
+namespace {
+
+// The human-bound counter multiplies the states but is not a multi-valued variable: a world
+// of 3 boxes with a bound has 4, as without one.
+TEST(EngineChoicePipeline, TheBoundCounterIsNotMultiValued) {
+  Scenario sc = quasar::io::load_scenario(example("iros23/varying_locs/p00.json"));
+  sc.human_bound = 2;
+  auto r = quasar::io::run_pipeline(sc);
+  ASSERT_TRUE(r->engine_choice.has_value());
+  EXPECT_EQ(r->engine_choice->estimate.state_variables, 5u);
+  EXPECT_EQ(r->engine_choice->estimate.multi_valued, 4u);
+  EXPECT_EQ(r->engine_choice->estimate.game_states, 18.0 * 8 * 8 * 8 * 3);
+}
+
+}  // namespace

@@ -188,6 +188,7 @@ int run_analyze(const AnalyzeArgs& a, CLI::App* app) {
   apply_solver_options(a.solver, *app, sc);
   io::AnalyzeOptions o;
   o.max_human_bound = a.max_human_bound;
+  o.threads = solver_threads(a.solver);
   if (app->count("--timeout"))
     o.deadline = Deadline::after_seconds(parse_timeout(a.timeout, "--timeout"));
   if (!a.jobs_file.empty()) {

@@ -186,6 +186,7 @@ int run_play(const PlayArgs& a, CLI::App* app) {
   ro.deadline = apply_limits(a.limits, *app);
   ro.node_limit = a.limits.node_limit;
   ro.verify = false;
+  ro.threads = solver_threads(a.solver);
   ro.need_explicit_game = true;
   StderrProgress progress;
   ro.progress = &progress;

@@ -440,6 +440,7 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   ro.deadline = apply_limits(a.limits, *app);
   ro.node_limit = a.limits.node_limit;
   ro.verify = a.verify;
+  ro.threads = solver_threads(a.solver);
   ro.all_optimal = a.all_optimal;
   ro.need_explicit_game = policy.has_value() || a.simulate > 0 || !a.out.strategy_out.empty() ||
                           a.explain || !a.html.empty();

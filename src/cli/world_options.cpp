@@ -11,6 +11,7 @@
 #include "cli/resources.hpp"
 #include "common/error.hpp"
 #include "game/arena.hpp"
+#include "game/parallel.hpp"
 #include "io/solver_table.hpp"
 #include "pddl/pddl.hpp"
 
@@ -110,6 +111,11 @@ void add_solver_options(CLI::App* app, SolverArgs& a) {
                   "Explicit engine's game storage: compact (human responses generated per "
                   "post-robot state, product never built; default for vi) | graph (every "
                   "response and the product stored: the oracle; always used by dijkstra)");
+  app->add_option("--threads", a.threads,
+                  "Threads of the explicit pipeline's game exploration (both stores) and of "
+                  "analyze's sweep points; default the machine's cores; results are the same "
+                  "for every count")
+      ->check(CLI::Range(1u, 1024u));
   app->add_option("--state-order", a.state_order,
                   "Symbolic engine's state-bit order: automatic (the boxes' bits interleaved "
                   "when there are more than 4 places per box; default) | by-variable | "
@@ -166,6 +172,10 @@ io::Scenario world_scenario(const WorldArgs& a, const CLI::App& app, TaskUse tas
 
 void print_warnings(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "quasar: warning: " << w << '\n';
+}
+
+unsigned solver_threads(const SolverArgs& a) {
+  return a.threads != 0 ? a.threads : game::detail::machine_threads();
 }
 
 void print_engine_choice(const io::RunResult& run) {

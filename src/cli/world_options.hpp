@@ -40,7 +40,11 @@ struct SolverArgs {
   std::string state_order;
   std::string human_model, intervention_probability;
   std::vector<std::string> human_weights;
+  unsigned threads = 0;  ///< --threads; 0 = not given (the machine's cores)
 };
+
+/// The explicit pipeline's thread count: --threads, else the machine's cores.
+unsigned solver_threads(const SolverArgs& args);
 
 /// Registers the solver options on `app`.
 void add_solver_options(CLI::App* app, SolverArgs& args);

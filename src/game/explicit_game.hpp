@@ -150,6 +150,9 @@ struct ExploreOptions {
   /// build_product indexes (game state, DFA state) pairs in a dense table while
   /// |S|·|Z| <= this many (4 bytes each), in a hash index beyond.
   std::uint64_t dense_product_limit = std::uint64_t(1) << 24;
+  /// Threads that compute successors (explore, build_compact_game); the states are
+  /// numbered as with one, so every result is the same for every count.
+  unsigned threads = 1;
 };
 
 /// Forward BFS of the arena's game from its initial state (state 0). States are numbered

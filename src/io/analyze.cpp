@@ -8,6 +8,7 @@
 
 #include "common/checked.hpp"
 #include "common/error.hpp"
+#include "game/parallel.hpp"
 #include "io/explain.hpp"
 #include "io/pipeline.hpp"
 #include "play/bound_sweep.hpp"
@@ -56,13 +57,14 @@ struct World {
   dd::Value min_budget() const { return run->solution->initial_value(); }
 };
 
-World solve_world(const Scenario& base, const Deadline& deadline) {
+World solve_world(const Scenario& base, const Deadline& deadline, unsigned threads = 1) {
   Scenario s = base;
   s.objective = synth::Objective::minmax;
   RunOptions ro;
   ro.verify = false;
   ro.need_explicit_game = true;
   ro.deadline = deadline;
+  ro.threads = threads;
   return World{run_pipeline(s, ro)};
 }
 
@@ -101,16 +103,41 @@ void set_bounds(const play::BoundSweep& sw, std::vector<BoundPoint>& out, bool& 
 
 /// The serial stopping rule of by_budget: B from the min budget up until the regret equals
 /// the floor (its value at B_max) at a B ≥ the default budget, then B_max. `regret(B)`
-/// gives the regret at one budget.
+/// gives the regret at one budget. With threads, `threads` budgets at a time are solved
+/// at once and the rule read in order over them: the same points as with one.
 template <class RegretAt>
-std::vector<BudgetPoint> budget_sweep(const AnalysisPlan& p, RegretAt regret) {
+std::vector<BudgetPoint> budget_sweep(const AnalysisPlan& p, RegretAt regret, unsigned threads) {
   std::vector<BudgetPoint> out;
   const dd::Value floor = regret(p.top_budget);
-  for (std::int64_t b = p.min_budget; b < p.top_budget; ++b) {
-    out.push_back({b, regret(b)});
-    if (out.back().regret == floor && b >= *p.default_budget) break;
+  for (std::int64_t b = p.min_budget; b < p.top_budget;) {
+    const auto n = static_cast<std::size_t>(std::min<std::int64_t>(threads, p.top_budget - b));
+    std::vector<dd::Value> values(n);
+    game::detail::parallel_runs(threads, n, [&](std::size_t, std::size_t i0, std::size_t i1) {
+      for (std::size_t i = i0; i < i1; ++i) values[i] = regret(b + std::int64_t(i));
+    });
+    for (std::size_t i = 0; i < n; ++i, ++b) {
+      out.push_back({b, values[i]});
+      if (values[i] == floor && b >= *p.default_budget) {
+        out.push_back({p.top_budget, floor});
+        return out;
+      }
+    }
   }
   out.push_back({p.top_budget, floor});
+  return out;
+}
+
+/// The minimum budget of every goal, `threads` goals solved at once.
+std::vector<GoalPoint> goal_points(const Scenario& base, const std::vector<std::string>& goals,
+                                   const AnalyzeOptions& o) {
+  std::vector<dd::Value> values(goals.size());
+  game::detail::parallel_runs(o.threads, goals.size(),
+                              [&](std::size_t, std::size_t i0, std::size_t i1) {
+                                for (std::size_t i = i0; i < i1; ++i)
+                                  values[i] = goal_value(base, goals[i], o.deadline);
+                              });
+  std::vector<GoalPoint> out;
+  for (std::size_t i = 0; i < goals.size(); ++i) out.push_back({goals[i], values[i]});
   return out;
 }
 
@@ -150,14 +177,16 @@ AnalysisPlan plan_analysis(const Scenario& scenario, const AnalyzeOptions& o) {
 Analysis analyze(const Scenario& scenario, const AnalyzeOptions& o) {
   Analysis a;
   const Scenario base = base_of(scenario);
-  const World w = solve_world(base, o.deadline);
+  const unsigned threads = std::max(1u, o.threads);
+  const World w = solve_world(base, o.deadline, threads);
   set_bounds(bound_sweep(w, o), a.by_human_bound, a.bound_stable);
   const AnalysisPlan p = plan_of(scenario, w);
   a.min_budget = p.min_budget;
   a.default_budget = p.default_budget;
   if (p.min_budget != dd::kInf)
-    a.by_budget = budget_sweep(p, [&](std::int64_t b) { return regret_at(w, b, o.deadline); });
-  for (const auto& g : p.goals) a.by_goal.push_back({g, goal_value(base, g, o.deadline)});
+    a.by_budget = budget_sweep(
+        p, [&](std::int64_t b) { return regret_at(w, b, o.deadline); }, threads);
+  a.by_goal = goal_points(base, p.goals, o);
   a.by_goal.push_back({scenario.task, a.min_budget});
   return a;
 }
@@ -324,11 +353,15 @@ Analysis merge_shards(const std::vector<AnalysisShard>& shards,
   }
   // Every point is now known once (each shard computed exactly its own indices).
   if (p.min_budget != dd::kInf)
-    a.by_budget = budget_sweep(p, [&](std::int64_t b) {
-      const auto& v = regret[static_cast<std::size_t>(b - p.min_budget)];
-      if (!v) throw Error(ErrorKind::input, "--merge: budget " + std::to_string(b) + " is missing");
-      return *v;
-    });
+    a.by_budget = budget_sweep(
+        p,
+        [&](std::int64_t b) {
+          const auto& v = regret[static_cast<std::size_t>(b - p.min_budget)];
+          if (!v)
+            throw Error(ErrorKind::input, "--merge: budget " + std::to_string(b) + " is missing");
+          return *v;
+        },
+        1);
   for (std::size_t i = 0; i < p.goals.size(); ++i) {
     if (!goal[i]) throw Error(ErrorKind::input, "--merge: goal " + p.goals[i] + " is missing");
     a.by_goal.push_back({p.goals[i], *goal[i]});

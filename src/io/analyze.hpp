@@ -22,6 +22,7 @@ namespace quasar::io {
 struct AnalyzeOptions {
   std::uint32_t max_human_bound = 10;  ///< K = 0 … this (fewer when a K is lost)
   Deadline deadline;
+  unsigned threads = 1;  ///< sweep points solved at once (results as with one)
 };
 
 struct BoundPoint {

@@ -363,6 +363,7 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     game::ExploreOptions explore_options;
     explore_options.deadline = opt.deadline;
     explore_options.progress = opt.progress;
+    explore_options.threads = opt.threads;
     {
       synth::PhaseTimer t(r->times, "explore", nullptr);  // game::explore reports its own phase
       r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, explore_options));
@@ -377,6 +378,7 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
     game::ExploreOptions explore_options;
     explore_options.deadline = opt.deadline;
     explore_options.progress = opt.progress;
+    explore_options.threads = opt.threads;
     r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, explore_options));
   }
   synth::SolveSettings ss;
@@ -389,6 +391,7 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   ss.deadline = opt.deadline;
   ss.node_limit = opt.node_limit;
   ss.progress = opt.progress;
+  ss.threads = opt.threads;
   synth::SolveOutput out =
       synth::solve(req->choice, synth::SolveInput{r->arena, r->dfa, r->dfa_view, r->game}, ss);
   r->times.insert(r->times.end(), out.times.begin(), out.times.end());

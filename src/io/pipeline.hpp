@@ -43,6 +43,9 @@ struct RunOptions {
   bool count_graphs = false;
   /// Regret, symbolic engine: reproduce the reference's §9.4 cooperative iteration count.
   bool utility_zero_code = false;
+  /// Threads of the explicit game's exploration (game::ExploreOptions::threads); results
+  /// are the same for every count.
+  unsigned threads = 1;
 };
 
 /// Everything a run produced. Not movable (the DFA view refers to the DFA); members are

@@ -17,8 +17,9 @@ namespace quasar::synth {
 /// What the choice reads: counted on the arena and the DFA, before any state is explored.
 struct WorldEstimate {
   std::uint64_t state_variables = 0;  ///< game-state variables (with the human-bound counter)
-  /// Variables with 3 or more values (an object's place, the robot's mode): the symbolic
-  /// engine's diagrams grow with their number, the explicit state count with their product.
+  /// Variables with 3 or more values (an object's place, the robot's mode; not the
+  /// human-bound counter): the symbolic engine's diagrams grow with their number, the
+  /// explicit state count with their product.
   std::uint64_t multi_valued = 0;
   double game_states = 0;  ///< product of the variables' value counts (an upper bound)
   std::uint64_t dfa_states = 0;

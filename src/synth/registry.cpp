@@ -30,6 +30,7 @@ game::ExploreOptions explore_options(const SolveSettings& s) {
   game::ExploreOptions explore_options;
   explore_options.deadline = s.deadline;
   explore_options.progress = s.progress;
+  explore_options.threads = s.threads;
   return explore_options;
 }
 

@@ -89,6 +89,7 @@ struct SolveSettings {
   Deadline deadline;
   std::uint64_t node_limit = 0;
   Progress* progress = nullptr;
+  unsigned threads = 1;  ///< explicit rows: game::ExploreOptions::threads
 };
 
 /// What a solver produced (one of solution / regret / admissible) and what it built.

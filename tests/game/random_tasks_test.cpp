@@ -10,7 +10,9 @@
 #include <set>
 #include <tuple>
 
+#include "game/compact_game.hpp"
 #include "game/explicit_game.hpp"
+#include "game/load.hpp"
 
 namespace quasar::game {
 namespace {
@@ -167,6 +169,66 @@ TEST(RandomTasks, ExploreMatchesTheTurnModelDefinitions) {
       }
   }
   EXPECT_GT(wide_cases, 20);  // the multi-word keys were exercised on non-trivial games
+}
+
+
+// --threads: explore() and build_compact_game() number states as with one thread, so every
+// array is the same for 1, 2 and 4 threads (random tasks of every turn model, and a
+// reference world large enough for many blocks of the queue).
+void expect_same_games(const Arena& a, const std::string& what) {
+  SCOPED_TRACE(what);
+  ExploreOptions one;
+  one.max_states = 200000;
+  const ExplicitGame g1 = explore(a, one);
+  const CompactGame c1 = build_compact_game(a, one);
+  for (unsigned threads : {2u, 4u}) {
+    ExploreOptions eo = one;
+    eo.threads = threads;
+    const ExplicitGame g = explore(a, eo);
+    EXPECT_EQ(g.state_values, g1.state_values) << threads;
+    EXPECT_EQ(g.graph.choice_begin, g1.graph.choice_begin) << threads;
+    EXPECT_EQ(g.graph.choice_op, g1.graph.choice_op) << threads;
+    EXPECT_EQ(g.graph.choice_cost, g1.graph.choice_cost) << threads;
+    EXPECT_EQ(g.graph.resp_begin, g1.graph.resp_begin) << threads;
+    EXPECT_EQ(g.graph.resp_target, g1.graph.resp_target) << threads;
+    EXPECT_EQ(g.graph.resp_op, g1.graph.resp_op) << threads;
+    const CompactGame c = build_compact_game(a, eo);
+    EXPECT_EQ(c.reachable, c1.reachable) << threads;
+    EXPECT_EQ(c.state_values, c1.state_values) << threads;
+    EXPECT_EQ(c.choice_begin, c1.choice_begin) << threads;
+    EXPECT_EQ(c.choice_end, c1.choice_end) << threads;
+    EXPECT_EQ(c.human_begin, c1.human_begin) << threads;
+    EXPECT_EQ(c.human_end, c1.human_end) << threads;
+    EXPECT_EQ(c.choice_op, c1.choice_op) << threads;
+    EXPECT_EQ(c.target, c1.target) << threads;
+    EXPECT_EQ(c.excl_begin, c1.excl_begin) << threads;
+    EXPECT_EQ(c.excl_pos, c1.excl_pos) << threads;
+    EXPECT_EQ(c.human_target, c1.human_target) << threads;
+    EXPECT_EQ(c.human_op, c1.human_op) << threads;
+    EXPECT_EQ(c.num_reachable, c1.num_reachable) << threads;
+  }
+}
+
+TEST(RandomTasks, ThreadCountsGiveTheSameGames) {
+  std::mt19937 rng(777);
+  for (int trial = 0; trial < 40; ++trial) {
+    pddl::Task task = random_task(rng, trial % 4 == 0);
+    for (TurnModel turns : {TurnModel::reactive, TurnModel::sequential, TurnModel::alternating})
+      for (int bound : {-1, 2}) {
+        if (turns == TurnModel::alternating && bound < 0) continue;
+        ArenaOptions o;
+        o.turns = turns;
+        if (bound >= 0) o.human_bound = static_cast<std::uint32_t>(bound);
+        expect_same_games(make_arena(task, o), "trial " + std::to_string(trial) + " " +
+                                                   turn_model_name(turns) + " bound " +
+                                                   std::to_string(bound));
+      }
+  }
+  // varying_locs/p00: 2287 states, so the queue runs through many blocks.
+  const std::string dir = std::string(QUASAR_SOURCE_DIR);
+  expect_same_games(load_arena(dir + "/domains/franka-hri.pddl",
+                               dir + "/examples/iros23/varying_locs/p00.pddl", {}),
+                    "varying_locs/p00");
 }
 
 }  // namespace

@@ -200,3 +200,19 @@ TEST(AnalyzeShards, MissingRepeatedOrForeignShardsAreErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// --threads: the goals and the budget points solved at once give the serial analysis.
+TEST(Analyze, ThreadCountsGiveTheSameAnalysis) {
+  for (const char* rel :
+       {"tests/games/minmax-2.json", "tests/games/minmax-arch1.json", "explain/blockable.json"}) {
+    SCOPED_TRACE(rel);
+    const io::Scenario sc = scenario(rel);
+    const nlohmann::json serial = io::analysis_json(io::analyze(sc, {3, {}, 1}));
+    for (unsigned threads : {2u, 3u, 8u})
+      EXPECT_EQ(io::analysis_json(io::analyze(sc, {3, {}, threads})), serial) << threads;
+  }
+}
+
+}  // namespace

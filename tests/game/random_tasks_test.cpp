@@ -171,7 +171,6 @@ TEST(RandomTasks, ExploreMatchesTheTurnModelDefinitions) {
   EXPECT_GT(wide_cases, 20);  // the multi-word keys were exercised on non-trivial games
 }
 
-
 // --threads: explore() and build_compact_game() number states as with one thread, so every
 // array is the same for 1, 2 and 4 threads (random tasks of every turn model, and a
 // reference world large enough for many blocks of the queue).

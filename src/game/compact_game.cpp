@@ -299,8 +299,9 @@ struct Explorer {
       if (options.progress) options.progress->step(qi, 0);
       // A block of the queue: phase A in parallel, then phase B in queue order.
       const std::size_t n = std::min<std::size_t>(queue.size() - qi, 256 * threads);
+      // Every run is cleared: a block smaller than the thread count leaves some unused.
+      for (Prepared& p : preps) p.clear();
       detail::parallel_runs(threads, n, [&](std::size_t r, std::size_t b, std::size_t e) {
-        preps[r].clear();
         prepare(queue.data() + qi + b, e - b, preps[r]);
       });
       for (const Prepared& p : preps) {

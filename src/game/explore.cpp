@@ -161,8 +161,9 @@ ExplicitGame explore(const Arena& arena, const ExploreOptions& options) {
     if (options.progress) options.progress->step(id, 0);
     // A block of the queue: phase A in parallel, then phase B (interning) in order.
     const std::uint32_t last = id + std::min<std::uint32_t>(store.size() - id, 256 * threads);
+    // Every run is cleared: a block smaller than the thread count leaves some unused.
+    for (Expanded& x : runs) x.clear();
     detail::parallel_runs(threads, last - id, [&](std::size_t r, std::size_t b, std::size_t e) {
-      runs[r].clear();
       ctx.expand(id + static_cast<std::uint32_t>(b), id + static_cast<std::uint32_t>(e), runs[r]);
     });
     for (const Expanded& x : runs) {

@@ -155,6 +155,10 @@ struct ExploreOptions {
   /// explore / build_compact_game: intern every state as its orbit's representative (the
   /// quotient game; game/symmetry.hpp). Null: the real game.
   const Symmetry* symmetry = nullptr;
+  /// Threads that compute successors (explore; build_compact_game runs on one: its threaded
+  /// version did not yet carry the symmetry hooks); the states are numbered as with one, so
+  /// every result is the same for every count.
+  unsigned threads = 1;
 };
 
 /// Forward BFS of the arena's game from its initial state (state 0). States are numbered

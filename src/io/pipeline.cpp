@@ -346,6 +346,7 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   game::ExploreOptions explore_options;
   explore_options.deadline = opt.deadline;
   explore_options.progress = opt.progress;
+  explore_options.threads = opt.threads;
   if ((row.needs_game && !sym) || opt.verify || opt.need_explicit_game) {
     synth::PhaseTimer t(r->times, "explore", nullptr);  // game::explore reports its own phase
     r->game = std::make_shared<game::ExplicitGame>(game::explore(r->arena, explore_options));
@@ -371,6 +372,7 @@ std::unique_ptr<RunResult> run_pipeline(const Scenario& sc, const RunOptions& op
   ss.node_limit = opt.node_limit;
   ss.progress = opt.progress;
   ss.symmetry = sym.get();
+  ss.threads = opt.threads;
   synth::SolveOutput out =
       synth::solve(req.choice, synth::SolveInput{r->arena, r->dfa, r->dfa_view, solve_game}, ss);
   r->times.insert(r->times.end(), out.times.begin(), out.times.end());

@@ -48,6 +48,9 @@ struct RunOptions {
   bool utility_zero_code = false;
   /// Symmetry reduction of the explicit min-max / coop / qual engines (io/symmetry_run.hpp).
   game::SymmetryMode symmetry = game::SymmetryMode::off;
+  /// Threads of the explicit game's exploration (game::ExploreOptions::threads); results
+  /// are the same for every count.
+  unsigned threads = 1;
 };
 
 /// Everything a run produced. Not movable (the DFA view refers to the DFA); members are

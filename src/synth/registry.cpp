@@ -31,6 +31,7 @@ game::ExploreOptions explore_options(const SolveSettings& s) {
   explore_options.deadline = s.deadline;
   explore_options.progress = s.progress;
   explore_options.symmetry = s.symmetry;
+  explore_options.threads = s.threads;
   return explore_options;
 }
 

@@ -95,6 +95,7 @@ struct SolveSettings {
   Progress* progress = nullptr;
   /// Explicit rows: explore the quotient (the compact row; graph rows get it as the game).
   const game::Symmetry* symmetry = nullptr;
+  unsigned threads = 1;  ///< explicit rows: game::ExploreOptions::threads
 };
 
 /// What a solver produced (one of solution / regret / admissible / expected /

@@ -291,24 +291,55 @@ AdmissibleResult solve_refined(const game::TurnGame& game, const AdmissibleOptio
   return r;
 }
 
-}  // namespace
-
-AdmissibleResult solve_admissible(const game::TurnGame& game, const AdmissibleOptions& options) {
-  if (options.ranking == AdmissibleRanking::refined) return solve_refined(game, options);
-  const auto checked = [&](std::optional<std::int64_t> min) {
+/// B from the options, checked: budget_of(min budget) when set, else options.budget.
+std::function<std::int64_t(std::optional<std::int64_t>)> checked_budget(
+    const AdmissibleOptions& options) {
+  return [&options](std::optional<std::int64_t> min) {
     const std::int64_t b = options.budget_of ? options.budget_of(min) : options.budget;
     if (b < 0) throw Error(ErrorKind::usage, "the budget must be >= 0");
     if (b > (std::int64_t(1) << 40)) throw Error(ErrorKind::usage, "the budget must be <= 2^40");
     return b;
   };
+}
+
+AdmissibleResult solve_with(const game::TurnGame& game, const AdmissibleOptions& options,
+                            const admissible_detail::BudgetValues& values_ref);
+
+}  // namespace
+
+AdmissibleResult solve_admissible(const game::TurnGame& game, const AdmissibleOptions& options) {
+  if (options.ranking == AdmissibleRanking::refined) return solve_refined(game, options);
   const bool winning = options.objective == AdmissibleObjective::admissible_winning;
   std::unique_ptr<admissible_detail::BudgetValues> values;
   if (options.backend == AdmissibleBackend::fast) {
-    values = admissible_detail::fast_values(game, checked, winning, options.deadline);
+    values =
+        admissible_detail::fast_values(game, checked_budget(options), winning, options.deadline);
   } else {
-    const std::int64_t b = checked(options.budget_of ? min_budget(game) : std::nullopt);
+    const std::int64_t b =
+        checked_budget(options)(options.budget_of ? min_budget(game) : std::nullopt);
     values = admissible_detail::unrolled_values(game, b, winning, options.deadline);
   }
+  return solve_with(game, options, *values);
+}
+
+AdmissibleResult solve_admissible_with_values(const game::TurnGame& game,
+                                              const AdmissibleOptions& options,
+                                              std::vector<std::int64_t> aval,
+                                              std::vector<std::int64_t> cval) {
+  if (options.ranking == AdmissibleRanking::refined)
+    throw Error(ErrorKind::usage, "the refined ranking is not available with given values");
+  const bool winning = options.objective == AdmissibleObjective::admissible_winning;
+  const auto values = admissible_detail::given_values(
+      game, std::move(aval), std::move(cval), checked_budget(options), winning, options.deadline);
+  return solve_with(game, options, *values);
+}
+
+namespace {
+
+AdmissibleResult solve_with(const game::TurnGame& game, const AdmissibleOptions& options,
+                            const admissible_detail::BudgetValues& values_ref) {
+  const auto* values = &values_ref;
+  const bool winning = options.objective == AdmissibleObjective::admissible_winning;
   AdmissibleOptions resolved = options;
   resolved.budget = values->resolved_budget;
   const std::int64_t b = values->resolved_budget;
@@ -328,6 +359,8 @@ AdmissibleResult solve_admissible(const game::TurnGame& game, const AdmissibleOp
   r.strategy = Builder(game, *values, resolved).run();
   return r;
 }
+
+}  // namespace
 
 std::vector<std::vector<std::uint32_t>> allowed_by_state(const game::TurnGame& game,
                                                          const PermissiveStrategy& strategy) {

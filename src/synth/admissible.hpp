@@ -127,6 +127,14 @@ std::optional<std::int64_t> cooperative_value(const game::TurnGame& game);
 /// if a value would overflow.
 AdmissibleResult solve_admissible(const game::TurnGame& game, const AdmissibleOptions& options);
 
+/// The same (plain ranking, fast rules) from given unbounded min-max and cooperative values
+/// per state (admissible_detail::kNoValue = the target cannot be reached): the symbolic
+/// engine computes them on decision diagrams.
+AdmissibleResult solve_admissible_with_values(const game::TurnGame& game,
+                                              const AdmissibleOptions& options,
+                                              std::vector<std::int64_t> aval,
+                                              std::vector<std::int64_t> cval);
+
 /// For each state: the successor states allowed at some reachable robot position of it
 /// (memory projected away), ascending, without duplicates; empty for human states.
 std::vector<std::vector<std::uint32_t>> allowed_by_state(const game::TurnGame& game,

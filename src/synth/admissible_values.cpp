@@ -155,15 +155,24 @@ class FastValues : public BudgetValues {
  public:
   FastValues(const TurnGame& g,
              const std::function<std::int64_t(std::optional<std::int64_t>)>& budget_of,
-             bool winning_coop, const Deadline& deadline)
+             bool winning_coop, const Deadline& deadline,
+             std::optional<std::pair<std::vector<std::int64_t>, std::vector<std::int64_t>>> given =
+                 std::nullopt)
       : g_(g), winning_coop_(winning_coop), reverse_(reverse_of(g)) {
-    a_ = dijkstra(g, reverse_, true, &iterations_adversarial);
+    if (given) {
+      a_ = std::move(given->first);
+      c_ = std::move(given->second);
+      if (a_.size() != g.num_states() || c_.size() != g.num_states())
+        throw Error(ErrorKind::internal, "admissible: given values do not fit the game");
+    } else {
+      a_ = dijkstra(g, reverse_, true, &iterations_adversarial);
+    }
     const std::int64_t a0 = a_[g.initial];
     b_ = budget_of(a0 == kNoValue ? std::nullopt : std::optional<std::int64_t>(a0));
     if (b_ < 0) throw Error(ErrorKind::usage, "the budget must be >= 0");
     resolved_budget = b_;
     deadline.check("admissible values");
-    c_ = dijkstra(g, reverse_, false, &iterations_cooperative);
+    if (!given) c_ = dijkstra(g, reverse_, false, &iterations_cooperative);
     not_exact_ = not_exact_set();
     if (winning_coop) winning_coop_table(deadline);
   }
@@ -371,6 +380,14 @@ std::unique_ptr<BudgetValues> fast_values(
     bool winning_coop, const Deadline& deadline) {
   return std::make_unique<FastValues>(game, budget_of, winning_coop, deadline);
 }
+std::unique_ptr<BudgetValues> given_values(
+    const TurnGame& game, std::vector<std::int64_t> aval, std::vector<std::int64_t> cval,
+    const std::function<std::int64_t(std::optional<std::int64_t>)>& budget_of, bool winning_coop,
+    const Deadline& deadline) {
+  return std::make_unique<FastValues>(game, budget_of, winning_coop, deadline,
+                                      std::make_pair(std::move(aval), std::move(cval)));
+}
+
 std::unique_ptr<BudgetValues> unrolled_values(const TurnGame& game, std::int64_t budget,
                                               bool winning_coop, const Deadline& deadline) {
   return std::make_unique<UnrolledValues>(game, budget, winning_coop, deadline);

@@ -34,6 +34,12 @@ std::unique_ptr<BudgetValues> fast_values(
     const game::TurnGame& game,
     const std::function<std::int64_t(std::optional<std::int64_t>)>& budget_of, bool winning_coop,
     const Deadline& deadline);
+/// The same from given unbounded min-max and cooperative values per state (kNoValue =
+/// unreachable), e.g. a symbolic engine's.
+std::unique_ptr<BudgetValues> given_values(
+    const game::TurnGame& game, std::vector<std::int64_t> aval, std::vector<std::int64_t> cval,
+    const std::function<std::int64_t(std::optional<std::int64_t>)>& budget_of, bool winning_coop,
+    const Deadline& deadline);
 std::unique_ptr<BudgetValues> unrolled_values(const game::TurnGame& game, std::int64_t budget,
                                               bool winning_coop, const Deadline& deadline);
 

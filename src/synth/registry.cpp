@@ -6,6 +6,7 @@
 
 #include "common/checked.hpp"
 #include "common/error.hpp"
+#include "synth/admissible_symbolic.hpp"
 #include "synth/compact.hpp"
 #include "synth/explicit.hpp"
 #include "synth/full_product.hpp"
@@ -170,7 +171,7 @@ constexpr auto kVi =
 
 // The order is --list-engines'; within one engine and objective the first row that fits a
 // request is chosen when it names neither algorithm nor store, unless another is_default.
-const std::array<SolverRow, 9> kRows{{
+const std::array<SolverRow, 10> kRows{{
     {.name = "explicit-compact",
      .engine = Engine::explicit_state,
      .algorithm = A::vi,
@@ -271,6 +272,17 @@ const std::array<SolverRow, 9> kRows{{
      .summary = "permissive strategies on the reachable product as a turn-based game with a "
                 "budget",
      .solve = solve_admissible_row},
+    {.name = "admissible-symbolic",
+     .engine = Engine::symbolic,
+     .algorithm = A::cost_layered,
+     .objectives = {O::admissible, O::admissible_winning, O::best_effort},
+     .is_default = true,
+     .needs_game = true,
+     .takes_budget = true,
+     .iterations = "cost layers of the min-max and the cooperative sweep",
+     .summary = "min-max and cooperative values on BDD cost layers, the permissive strategy "
+                "extracted on the reachable product",
+     .solve = solve_admissible_symbolic_row},
 }};
 
 bool fits(const SolverRow& r, Objective o, Engine e) {

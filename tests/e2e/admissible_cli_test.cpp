@@ -81,10 +81,13 @@ TEST(AdmissibleCli, PddlWorld) {
   EXPECT_EQ(j["value"], 12);
   EXPECT_EQ(j["budget"], 15);
   EXPECT_EQ(j["verified"], true);
+  // The symbolic engine (row admissible-symbolic): the same strategy, certified.
   const Result s = run({"solve", src("examples/iros23/simple_problem.json"), "--objective",
-                        "admissible", "--engine", "symbolic"});
-  EXPECT_EQ(s.code, 1);
-  EXPECT_NE(s.err.find("explicit engine only"), std::string::npos) << s.err;
+                        "admissible", "--engine", "symbolic", "--json", "--verify"});
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_EQ(json_of(s)["value"], 12);
+  EXPECT_EQ(json_of(s)["admissible"], j["admissible"]);
+  EXPECT_EQ(json_of(s)["verified"], true);
 }
 
 // --ranking refined: budget-free, regions per reachable state, certified; the wrong

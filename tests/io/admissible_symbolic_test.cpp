@@ -44,7 +44,8 @@ bool same_strategy(const quasar::synth::PermissiveStrategy& a,
 /// Both engines on `sc` for the three objectives at B = budget (nullopt: 1.25 x min).
 int compare(Scenario sc, std::optional<std::int64_t> budget) {
   int compared = 0;
-  for (Objective o : {Objective::admissible, Objective::admissible_winning, Objective::best_effort}) {
+  for (Objective o :
+       {Objective::admissible, Objective::admissible_winning, Objective::best_effort}) {
     sc.objective = o;
     sc.budget = budget;
     const auto e = run(sc, quasar::synth::Engine::explicit_state);
@@ -56,9 +57,9 @@ int compare(Scenario sc, std::optional<std::int64_t> budget) {
     EXPECT_EQ(s->admissible->exists, e->admissible->exists);
     EXPECT_TRUE(same_strategy(s->admissible->strategy, e->admissible->strategy))
         << quasar::settings::name(o);
-    const auto check = quasar::synth::check_admissible(*s->turn_game, s->admissible->objective,
-                                                       s->admissible->budget, false,
-                                                       s->admissible->strategy);
+    const auto check =
+        quasar::synth::check_admissible(*s->turn_game, s->admissible->objective,
+                                        s->admissible->budget, false, s->admissible->strategy);
     EXPECT_TRUE(check.ok) << check.message;
     ++compared;
   }
@@ -86,8 +87,9 @@ TEST(AdmissibleSymbolic, RandomTasksAgreeWithExplicit) {
   for (int i = 0; i < 12; ++i) {
     Scenario sc = base;
     const std::string a = atoms[rng() % 6], b = atoms[rng() % 6];
-    sc.task = i % 3 == 0 ? "F(" + a + ")" : i % 3 == 1 ? "F(" + a + " & F(" + b + "))"
-                                                       : "F(" + a + ") & F(" + b + ")";
+    sc.task = i % 3 == 0   ? "F(" + a + ")"
+              : i % 3 == 1 ? "F(" + a + " & F(" + b + "))"
+                           : "F(" + a + ") & F(" + b + ")";
     SCOPED_TRACE(sc.task);
     compared += compare(sc, std::int64_t(rng() % 25));
   }

@@ -54,8 +54,7 @@ std::unique_ptr<Solution> symbolic_values(const SolveInput& in, const SolveSetti
 
 }  // namespace
 
-void solve_admissible_symbolic_row(const SolveInput& in, const SolveSettings& s,
-                                   SolveOutput& out) {
+void solve_admissible_symbolic_row(const SolveInput& in, const SolveSettings& s, SolveOutput& out) {
   if (s.admissible_ranking == AdmissibleRanking::refined)
     throw Error(ErrorKind::usage,
                 "--ranking refined: explicit engine only (the symbolic admissible engine "
@@ -70,7 +69,8 @@ void solve_admissible_symbolic_row(const SolveInput& in, const SolveSettings& s,
     PhaseTimer t(out.times, "product", nullptr);
     game::ExploreOptions eo;
     eo.deadline = s.deadline;
-    out.product = std::make_shared<game::ProductGame>(game::build_product(*in.game, in.dfa_view, eo));
+    out.product =
+        std::make_shared<game::ProductGame>(game::build_product(*in.game, in.dfa_view, eo));
     out.turn_game = std::make_shared<game::TurnGame>(game::product_turn_game(*out.product));
   }
   PhaseTimer t(out.times, "solve (strategy)", s.progress);
@@ -79,11 +79,13 @@ void solve_admissible_symbolic_row(const SolveInput& in, const SolveSettings& s,
   ao.count_unrolled = s.count_graphs;
   ao.deadline = s.deadline;
   const BudgetChoice choice = s.budget;
-  ao.budget_of = [choice](std::optional<std::int64_t> min) { return admissible_budget(min, choice); };
+  ao.budget_of = [choice](std::optional<std::int64_t> min) {
+    return admissible_budget(min, choice);
+  };
   const auto& tg = *out.turn_game;
-  out.admissible = solve_admissible_with_values(
-      tg, ao, turn_values(*in.game, *out.product, tg, *minmax, true),
-      turn_values(*in.game, *out.product, tg, *coop, false));
+  out.admissible =
+      solve_admissible_with_values(tg, ao, turn_values(*in.game, *out.product, tg, *minmax, true),
+                                   turn_values(*in.game, *out.product, tg, *coop, false));
   out.admissible->iterations_adversarial = minmax->iterations();
   out.admissible->iterations_cooperative = coop->iterations();
 }

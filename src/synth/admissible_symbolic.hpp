@@ -8,7 +8,6 @@
 
 namespace quasar::synth {
 
-void solve_admissible_symbolic_row(const SolveInput& in, const SolveSettings& s,
-                                   SolveOutput& out);
+void solve_admissible_symbolic_row(const SolveInput& in, const SolveSettings& s, SolveOutput& out);
 
 }  // namespace quasar::synth

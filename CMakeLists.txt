@@ -192,6 +192,12 @@ if(QUASAR_BUILD_TESTS)
              COMMAND ${QUASAR_DEBIAN_PYTHON} -B -m pytest -q -p no:cacheprovider
                      ${CMAKE_SOURCE_DIR}/bench/figures/test_figures.py)
     set_tests_properties(figures_unit PROPERTIES LABELS "e2e;figures;slow")
+    # The robot-types figure (bench/figures/robot_types.py): its parsing and a quick run.
+    add_test(NAME figures_robot_types
+             COMMAND ${CMAKE_COMMAND} -E env QUASAR_BINARY=$<TARGET_FILE:quasar>
+                     ${QUASAR_DEBIAN_PYTHON} -B -m pytest -q -p no:cacheprovider
+                     ${CMAKE_SOURCE_DIR}/bench/figures/test_robot_types.py)
+    set_tests_properties(figures_robot_types PROPERTIES LABELS "e2e;figures")
   endif()
   # docs/cli.md is the binary's --help (scripts/cli-doc.sh regenerates it).
   add_test(NAME cli_doc

@@ -48,6 +48,7 @@ bench: build
 PYTHON ?= /usr/bin/python3
 figures: build
 	$(PYTHON) bench/figures/figures.py
+	$(PYTHON) bench/figures/robot_types.py
 
 figures-quick: build
 	$(PYTHON) bench/figures/figures.py --quick

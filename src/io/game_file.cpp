@@ -89,6 +89,7 @@ bool is_game_file(const std::string& path) {
   // loader then reports it as "not a regular file").
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return false;
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".tra") == 0) return true;
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   std::ostringstream ss;
@@ -175,6 +176,8 @@ game::TurnGame parse_game_json(const json& j, const std::string& source) {
 }
 
 game::TurnGame read_game_file(const std::string& path) {
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".tra") == 0)
+    return read_prism_game(path);
   return parse_game_json(read_json_file(path, "game file"), path);
 }
 

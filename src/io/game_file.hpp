@@ -28,7 +28,15 @@ bool is_game_file(const std::string& path);
 /// negative, non-integer or too large (> 2^40) weight, no or several initial states, or
 /// "accepting" lists that disagree with the states' flags.
 game::TurnGame parse_game_json(const nlohmann::json& j, const std::string& source);
+/// A quasar-game/1 file, or (path ending in ".tra") PRISM-games' explicit turn-based SMG:
+/// read_prism_game.
 game::TurnGame read_game_file(const std::string& path);
+/// PRISM-games' explicit files of a turn-based SMG with 2 players: FILE.tra ("N:2 C T",
+/// then "s:p c t 1 [action]"; player 0 the robot, 1 the human; deterministic choices
+/// only), FILE.trew (choice costs "s c t r", non-negative integers; absent lines cost 0)
+/// and FILE.lab (labels "init" — one state — and "goal" — the targets). Error(input) with
+/// file:line for anything else.
+game::TurnGame read_prism_game(const std::string& tra_path);
 
 struct GameSolveOptions {
   settings::Objective objective = settings::Objective::minmax;

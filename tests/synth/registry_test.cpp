@@ -112,8 +112,8 @@ TEST(Registry, MismatchesNameWhatWouldFit) {
   EXPECT_EQ(usage_message(request(O::regret, Engine::symbolic, A::fast)),
             "the fast algorithm runs on the explicit engine only (--objective regret on the "
             "symbolic engine: --algorithm vi)");
-  EXPECT_EQ(usage_message(request(O::admissible, Engine::symbolic)),
-            "--objective admissible runs on the explicit engine only");
+  // --objective admissible on the symbolic engine is the admissible-symbolic row now
+  // (tests/io/admissible_symbolic_test.cpp).
   EXPECT_EQ(usage_message(request(O::minmax, Engine::symbolic, A::vi, ExplicitStore::graph)),
             "--explicit-store applies to the explicit engine only");
   EXPECT_EQ(usage_message(

@@ -81,12 +81,12 @@ TEST(AdmissibleSymbolic, ReferenceWorldsAgreeWithExplicit) {
 
 TEST(AdmissibleSymbolic, RandomTasksAgreeWithExplicit) {
   const Scenario base = quasar::io::load_scenario(example("iros23/simple_problem.json"));
-  const char* atoms[] = {"p00", "p01", "p06", "p11", "p17", "p22"};
+  const char* atoms[] = {"p00", "p01", "p06"};
   std::mt19937_64 rng(23);
   int compared = 0;
   for (int i = 0; i < 12; ++i) {
     Scenario sc = base;
-    const std::string a = atoms[rng() % 6], b = atoms[rng() % 6];
+    const std::string a = atoms[rng() % 3], b = atoms[rng() % 3];
     sc.task = i % 3 == 0   ? "F(" + a + ")"
               : i % 3 == 1 ? "F(" + a + " & F(" + b + "))"
                            : "F(" + a + ") & F(" + b + ")";

@@ -33,7 +33,9 @@ Lines read_lines(const std::string& path) {
   throw Error(ErrorKind::input, SourceLoc{f.path, int(i + 1), 1}, what);
 }
 
-bool skip(const std::string& s) { return s.empty() || s[0] == '#'; }
+bool skip(const std::string& s) {
+  return s.empty() || s[0] == '#';
+}
 
 std::vector<std::string> fields(const std::string& s) {
   std::istringstream is(s);
@@ -67,7 +69,8 @@ game::TurnGame read_prism_game(const std::string& tra_path) {
     fail(tra, i, "expected the turn-based SMG header \"states:players choices transitions\"");
   const std::uint64_t n = number(tra, i, head[0].substr(0, head[0].find(':')), "the state count");
   const std::uint64_t players = number(tra, i, head[0].substr(head[0].find(':') + 1), "players");
-  if (players != 2) fail(tra, i, "a robot-against-human game has 2 players, not " + std::to_string(players));
+  if (players != 2)
+    fail(tra, i, "a robot-against-human game has 2 players, not " + std::to_string(players));
   if (n == 0 || n > (std::uint64_t(1) << 30)) fail(tra, i, "the state count must be 1 .. 2^30");
   std::vector<int> owner(n, -1);
   std::map<std::pair<std::uint32_t, std::uint64_t>, std::size_t> choice_of;
@@ -81,12 +84,15 @@ game::TurnGame read_prism_game(const std::string& tra_path) {
     const auto p = number(tra, i, w[0].substr(w[0].find(':') + 1), "player");
     const auto c = number(tra, i, w[1], "choice"), t = number(tra, i, w[2], "target");
     if (s >= n || t >= n) fail(tra, i, "state out of range (" + std::to_string(n) + " states)");
-    if (p > 1) fail(tra, i, "player " + std::to_string(p) + ": only players 0 (robot) and 1 (human)");
+    if (p > 1)
+      fail(tra, i, "player " + std::to_string(p) + ": only players 0 (robot) and 1 (human)");
     if (owner[s] >= 0 && owner[s] != int(p)) fail(tra, i, "state " + w[0] + " changes owner");
     owner[s] = int(p);
     if (w[3] != "1" && w[3] != "1.0")
-      fail(tra, i, "probability " + w[3] + ": only deterministic choices (probability 1) are a "
-                   "turn-based game");
+      fail(tra, i,
+           "probability " + w[3] +
+               ": only deterministic choices (probability 1) are a "
+               "turn-based game");
     if (!choice_of.emplace(std::make_pair(std::uint32_t(s), c), choices.size()).second)
       fail(tra, i, "choice " + w[1] + " of state " + std::to_string(s) + " has several targets");
     choices.push_back({std::uint32_t(s), std::uint32_t(t), 0});

@@ -32,11 +32,11 @@ std::string write_prism(const game::TurnGame& g, const std::string& name) {
     const int p = g.eve[s] ? 0 : 1;
     if (g.edge_begin[s] == g.edge_begin[s + 1]) tra << s << ":" << p << " 0 " << s << " 1\n";
     for (std::uint32_t e = g.edge_begin[s]; e < g.edge_begin[s + 1]; ++e) {
-      tra << s << ":" << p << " " << (e - g.edge_begin[s]) << " " << g.edge_dst[e] << " 1 a"
-          << e << "\n";
+      tra << s << ":" << p << " " << (e - g.edge_begin[s]) << " " << g.edge_dst[e] << " 1 a" << e
+          << "\n";
       if (g.edge_weight[e] != 0)
-        trew << s << " " << (e - g.edge_begin[s]) << " " << g.edge_dst[e] << " "
-             << g.edge_weight[e] << "\n";
+        trew << s << " " << (e - g.edge_begin[s]) << " " << g.edge_dst[e] << " " << g.edge_weight[e]
+             << "\n";
     }
   }
   lab << "0=\"init\" 1=\"deadlock\" 2=\"goal\"\n";

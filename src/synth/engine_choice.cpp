@@ -97,13 +97,14 @@ EngineChoice choose_engine(const std::vector<SolverChoice>& candidates, Objectiv
                " engine has a solver for this request";
     return c;
   }
-  if (settings::is_stochastic(objective)) {
-    // Both engines certify the value on the same explicit chain; the explicit one does not
-    // pay for the ADD fixpoint that only proposes the policy.
+  if (settings::is_stochastic(objective) || objective == Objective::admissible ||
+      objective == Objective::admissible_winning || objective == Objective::best_effort) {
+    // The symbolic rows of these objectives still build the explicit product (to certify
+    // the stochastic value on its chain, to extract the permissive strategy): the explicit
+    // row does the same work without the decision diagrams.
     c.choice = *explicit_row;
     c.reason = std::string("--objective ") + settings::name(objective) +
-               ": the explicit engine (the symbolic one proposes a policy, then certifies it "
-               "on the explicit chain)";
+               ": the explicit engine (the symbolic one also builds the explicit product)";
     return c;
   }
   if (objective == Objective::regret) {

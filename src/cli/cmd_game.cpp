@@ -50,151 +50,189 @@ class Stopwatch {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-int run_game(const GameArgs& a, CLI::App* app) {
-  const io::Scenario sc = world_scenario(a.world, *app, TaskUse::optional);
-  game::ExploreOptions eo;
-  eo.deadline = apply_limits(a.limits, *app);
-  eo.max_states = a.max_states;
-  const std::string& domain = sc.domain;
-
+/// The built game and the time of each phase.
+struct BuiltGame {
+  game::Arena arena;
+  std::vector<std::string> warnings;
+  game::ExplicitGame game;
+  std::optional<game::ProductGame> product;
+  std::uint32_t dfa_states = 0;
   std::map<std::string, double> times;
-  Stopwatch sw;
   double total = 0;
+};
+
+BuiltGame build_game(const io::Scenario& sc, const game::ExploreOptions& explore_options) {
+  BuiltGame out;
+  Stopwatch sw;
   auto phase = [&](const char* name) {
     double t = sw.lap();
-    times[name] = t;
-    total += t;
+    out.times[name] = t;
+    out.total += t;
   };
-
-  game::Arena arena = io::load_world(sc, eo.deadline);
-  const std::vector<std::string> warnings = io::world_warnings(arena);
-  print_warnings(warnings);  // on stderr under --json too, as every subcommand does
+  out.arena = io::load_world(sc, explore_options.deadline);
+  const game::Arena& arena = out.arena;
+  out.warnings = io::world_warnings(arena);
+  print_warnings(out.warnings);  // on stderr under --json too, as every subcommand does
   phase("translate");
-  game::ExplicitGame g = game::explore(arena, eo);
+  out.game = game::explore(arena, explore_options);
   phase("explore");
-
-  std::optional<game::ProductGame> prod;
-  std::uint32_t dfa_states = 0;
   if (!sc.task.empty()) {
     // The same task automaton as `solve`: syntax errors named <task>, a constant atom
     // noted and fixed rather than an error.
     dd::Manager mgr;
     std::vector<std::pair<std::string, bool>> constants;
-    const ltlf::Dfa dfa = io::task_dfa(sc, arena, mgr, eo.deadline, constants);
+    const ltlf::Dfa dfa = io::task_dfa(sc, arena, mgr, explore_options.deadline, constants);
     for (const auto& [atom, v] : constants) print_warnings({io::constant_atom_note(atom, v)});
-    dfa_states = dfa.num_states();
+    out.dfa_states = dfa.num_states();
     game::DfaView view = game::dfa_view(dfa, arena.task, io::scenario_aliases(sc, arena.task));
     phase("dfa");
-    prod = game::build_product(g, view, eo);
+    out.product = game::build_product(out.game, view, explore_options);
     phase("product");
   }
+  return out;
+}
 
-  // Ground operators per action name.
+/// What the report lists about the world: ground operators per action name, the state
+/// variables with their sizes and bits, and the edge count as the reference counts it.
+struct GameSizes {
   std::map<std::string, std::uint64_t> robot_by_action, human_by_action;
-  for (auto op : arena.robot_ops) ++robot_by_action[arena.task.operators[op].name];
-  for (auto op : arena.human_ops) ++human_by_action[arena.task.operators[op].name];
-  const std::vector<std::uint32_t> sizes = arena.state_domain_sizes();
+  std::vector<std::uint32_t> sizes;
   std::vector<std::string> var_names;
-  for (const auto& v : arena.task.variables) var_names.push_back(v.name);
-  if (arena.human_bound) var_names.push_back("human-bound-counter");
   unsigned total_bits = 0;
-  for (auto s : sizes) total_bits += bits_for(s);
-  const std::uint64_t edges = game::reference_edges(g.graph, arena.turns);
-  const double explore_s = times["explore"];
+  std::uint64_t edges = 0;
+};
 
-  if (a.json) {
-    nlohmann::json j;
-    j["domain"] = domain;
-    j["problem"] = sc.problem;
-    j["turns"] = game::turn_model_name(arena.turns);
-    j["human_bound"] = arena.human_bound ? nlohmann::json(*arena.human_bound) : nlohmann::json();
-    j["robot_operators"] = arena.robot_ops.size();
-    j["human_operators"] = arena.human_ops.size();
-    j["robot_operators_by_action"] = robot_by_action;
-    j["human_operators_by_action"] = human_by_action;
-    nlohmann::json owners = nlohmann::json::array();
-    for (const auto& o : arena.owners)
-      owners.push_back({{"action", o.action},
-                        {"owner", o.human ? "human" : "robot"},
-                        {"reason", o.reason},
-                        {"operators", o.operators}});
-    j["actions"] = owners;
-    nlohmann::json vars = nlohmann::json::array();
-    for (std::size_t i = 0; i < sizes.size(); ++i)
-      vars.push_back({{"name", var_names[i]}, {"size", sizes[i]}, {"bits", bits_for(sizes[i])}});
-    j["variables"] = vars;
-    j["state_bits"] = total_bits;
-    j["states"] = g.graph.num_states();
-    j["edges"] = edges;
-    j["choices"] = g.graph.num_choices();
-    j["responses"] = g.graph.num_edges();
-    if (prod) {
-      j["product"] = {{"states", prod->graph.num_states()},
-                      {"edges", game::reference_edges(prod->graph, arena.turns)},
-                      {"accepting", prod->num_accepting()},
-                      {"dfa_states", dfa_states}};
-    } else {
-      j["product"] = nullptr;
-    }
-    j["warnings"] = warnings;
-    nlohmann::json t = times;
-    t["total"] = total;
-    j["time_s"] = t;
-    j["memory_mb"] = peak_memory_mb();
-    std::cout << j.dump(2) << '\n';
-    return 0;
-  }
+GameSizes game_sizes(const BuiltGame& b) {
+  const game::Arena& arena = b.arena;
+  GameSizes out;
+  for (auto op : arena.robot_ops) ++out.robot_by_action[arena.task.operators[op].name];
+  for (auto op : arena.human_ops) ++out.human_by_action[arena.task.operators[op].name];
+  out.sizes = arena.state_domain_sizes();
+  for (const auto& v : arena.task.variables) out.var_names.push_back(v.name);
+  if (arena.human_bound) out.var_names.push_back("human-bound-counter");
+  for (auto s : out.sizes) out.total_bits += bits_for(s);
+  out.edges = game::reference_edges(b.game.graph, arena.turns);
+  return out;
+}
 
-  auto list = [](const std::map<std::string, std::uint64_t>& m) {
-    std::string s;
-    for (const auto& [k, v] : m) s += (s.empty() ? "" : ", ") + k + " " + std::to_string(v);
-    return s;
-  };
-  std::cout << "domain            " << domain << '\n'
-            << "problem           " << sc.problem << '\n'
-            << "turn model        " << game::turn_model_name(arena.turns);
-  if (arena.human_bound) std::cout << ", human bound " << *arena.human_bound;
-  std::cout << '\n'
-            << "robot operators   " << arena.robot_ops.size() << " (" << list(robot_by_action)
-            << ")\n"
-            << "human operators   " << arena.human_ops.size() << " (" << list(human_by_action)
-            << ")\n"
-            << "actions           (owner: why)\n";
+void print_game_json(const io::Scenario& sc, const BuiltGame& b, const GameSizes& z) {
+  const game::Arena& arena = b.arena;
+  const game::GameGraph& graph = b.game.graph;
+  nlohmann::json j;
+  j["domain"] = sc.domain;
+  j["problem"] = sc.problem;
+  j["turns"] = game::turn_model_name(arena.turns);
+  j["human_bound"] = arena.human_bound ? nlohmann::json(*arena.human_bound) : nlohmann::json();
+  j["robot_operators"] = arena.robot_ops.size();
+  j["human_operators"] = arena.human_ops.size();
+  j["robot_operators_by_action"] = z.robot_by_action;
+  j["human_operators_by_action"] = z.human_by_action;
+  nlohmann::json owners = nlohmann::json::array();
   for (const auto& o : arena.owners)
-    std::cout << "  " << o.action << "  " << (o.human ? "human" : "robot") << ": " << o.reason
-              << " (" << o.operators << " operators)\n";
-  std::cout << "variables         " << sizes.size() << " (" << total_bits << " bits)\n";
-  for (std::size_t i = 0; i < sizes.size(); ++i)
-    std::cout << "  " << var_names[i] << "  size " << sizes[i] << ", " << bits_for(sizes[i])
-              << " bits\n";
-  std::cout << "states            " << g.graph.num_states() << '\n'
-            << "edges             " << edges;
-  if (edges != g.graph.num_edges()) std::cout << " (" << g.graph.num_edges() << " responses)";
-  std::cout << '\n';
-  if (explore_s > 0) {
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "%.3g states/s, %.3g edges/s", g.graph.num_states() / explore_s,
-                  g.graph.num_edges() / explore_s);
-    std::cout << "exploration       " << buf << '\n';
+    owners.push_back({{"action", o.action},
+                      {"owner", o.human ? "human" : "robot"},
+                      {"reason", o.reason},
+                      {"operators", o.operators}});
+  j["actions"] = owners;
+  nlohmann::json vars = nlohmann::json::array();
+  for (std::size_t i = 0; i < z.sizes.size(); ++i)
+    vars.push_back(
+        {{"name", z.var_names[i]}, {"size", z.sizes[i]}, {"bits", bits_for(z.sizes[i])}});
+  j["variables"] = vars;
+  j["state_bits"] = z.total_bits;
+  j["states"] = graph.num_states();
+  j["edges"] = z.edges;
+  j["choices"] = graph.num_choices();
+  j["responses"] = graph.num_edges();
+  if (b.product) {
+    j["product"] = {{"states", b.product->graph.num_states()},
+                    {"edges", game::reference_edges(b.product->graph, arena.turns)},
+                    {"accepting", b.product->num_accepting()},
+                    {"dfa_states", b.dfa_states}};
+  } else {
+    j["product"] = nullptr;
   }
-  if (prod)
-    std::cout << "dfa states        " << dfa_states << '\n'
-              << "product states    " << prod->graph.num_states() << '\n'
-              << "product edges     " << game::reference_edges(prod->graph, arena.turns) << '\n'
-              << "product accepting " << prod->num_accepting() << '\n';
+  j["warnings"] = b.warnings;
+  nlohmann::json t = b.times;
+  t["total"] = b.total;
+  j["time_s"] = t;
+  j["memory_mb"] = peak_memory_mb();
+  std::cout << j.dump(2) << '\n';
+}
+
+/// The "time (s)" line: the phases that ran, then the total.
+void print_times(const BuiltGame& b) {
   std::cout << "time (s)          ";
   bool first = true;
   for (const char* p : {"translate", "explore", "dfa", "product"}) {
-    auto it = times.find(p);
-    if (it == times.end()) continue;
+    auto it = b.times.find(p);
+    if (it == b.times.end()) continue;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%s%s %.4f", first ? "" : ", ", p, it->second);
     std::cout << buf;
     first = false;
   }
   char buf[64];
-  std::snprintf(buf, sizeof buf, ", total %.4f\n", total);
+  std::snprintf(buf, sizeof buf, ", total %.4f\n", b.total);
   std::cout << buf;
+}
+
+void print_game_text(const io::Scenario& sc, const BuiltGame& b, const GameSizes& z) {
+  const game::Arena& arena = b.arena;
+  const game::GameGraph& graph = b.game.graph;
+  auto list = [](const std::map<std::string, std::uint64_t>& m) {
+    std::string s;
+    for (const auto& [k, v] : m) s += (s.empty() ? "" : ", ") + k + " " + std::to_string(v);
+    return s;
+  };
+  std::cout << "domain            " << sc.domain << '\n'
+            << "problem           " << sc.problem << '\n'
+            << "turn model        " << game::turn_model_name(arena.turns);
+  if (arena.human_bound) std::cout << ", human bound " << *arena.human_bound;
+  std::cout << '\n'
+            << "robot operators   " << arena.robot_ops.size() << " (" << list(z.robot_by_action)
+            << ")\n"
+            << "human operators   " << arena.human_ops.size() << " (" << list(z.human_by_action)
+            << ")\n"
+            << "actions           (owner: why)\n";
+  for (const auto& o : arena.owners)
+    std::cout << "  " << o.action << "  " << (o.human ? "human" : "robot") << ": " << o.reason
+              << " (" << o.operators << " operators)\n";
+  std::cout << "variables         " << z.sizes.size() << " (" << z.total_bits << " bits)\n";
+  for (std::size_t i = 0; i < z.sizes.size(); ++i)
+    std::cout << "  " << z.var_names[i] << "  size " << z.sizes[i] << ", " << bits_for(z.sizes[i])
+              << " bits\n";
+  std::cout << "states            " << graph.num_states() << '\n'
+            << "edges             " << z.edges;
+  if (z.edges != graph.num_edges()) std::cout << " (" << graph.num_edges() << " responses)";
+  std::cout << '\n';
+  const double explore_s = b.times.at("explore");
+  if (explore_s > 0) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%.3g states/s, %.3g edges/s", graph.num_states() / explore_s,
+                  graph.num_edges() / explore_s);
+    std::cout << "exploration       " << buf << '\n';
+  }
+  if (b.product)
+    std::cout << "dfa states        " << b.dfa_states << '\n'
+              << "product states    " << b.product->graph.num_states() << '\n'
+              << "product edges     " << game::reference_edges(b.product->graph, arena.turns)
+              << '\n'
+              << "product accepting " << b.product->num_accepting() << '\n';
+  print_times(b);
+}
+
+int run_game(const GameArgs& a, CLI::App* app) {
+  const io::Scenario sc = world_scenario(a.world, *app, TaskUse::optional);
+  game::ExploreOptions explore_options;
+  explore_options.deadline = apply_limits(a.limits, *app);
+  explore_options.max_states = a.max_states;
+  const BuiltGame built = build_game(sc, explore_options);
+  const GameSizes sizes = game_sizes(built);
+  if (a.json)
+    print_game_json(sc, built, sizes);
+  else
+    print_game_text(sc, built, sizes);
   return 0;
 }
 

@@ -25,6 +25,7 @@
 // over-budget action (the reference's §8.2 numbers), summed from ADDs over x (exact when
 // distinct human moves lead to distinct states, as in every PDDL game here).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <limits>
 #include <map>
@@ -349,46 +350,39 @@ class SymbolicRegretSolution final : public RegretSolution {
 
 }  // namespace
 
-std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
-                                                      const RegretOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto t_start = Clock::now();
-  auto us_since = [](Clock::time_point t) {
-    return std::uint64_t(
-        std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - t).count());
-  };
-  Progress* progress = options.progress;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::uint64_t us_between(Clock::time_point from, Clock::time_point to) {
+  return std::uint64_t(std::chrono::duration_cast<std::chrono::microseconds>(to - from).count());
+}
+
+/// Phase 1: the min budget (the symbolic min-max game on the reference domain, §5.1).
+void solve_min_budget(const RegretInput& input, const RegretOptions& options,
+                      RegretReport& report) {
+  SymbolicOptions symbolic_options;
+  symbolic_options.objective = Objective::minmax;
+  symbolic_options.tr = options.tr;
+  symbolic_options.domain = ProductDomain::full;
+  symbolic_options.deadline = options.deadline;
+  symbolic_options.node_limit = options.node_limit;
+  symbolic_options.progress = options.progress;
+  if (options.progress) options.progress->phase("min budget");
+  const auto minmax =
+      solve_symbolic(input.arena, input.dfa, input.dfa_view.props, symbolic_options);
+  report.min_budget = minmax->initial_value();
+  report.iterations.minmax = minmax->iterations();
+}
+
+/// The symbolic game and the utility counter with its relations U_c (and the cooperative
+/// layer's U_c, §9.4).
+Encoding make_encoding(const RegretInput& input, const RegretOptions& options, Value budget) {
   dd::Manager& m = input.dfa.manager();
-  RegretReport report;
-
-  // 1. Min budget (the symbolic min-max game on the reference domain, §5.1).
-  {
-    SymbolicOptions so;
-    so.objective = Objective::minmax;
-    so.tr = options.tr;
-    so.domain = ProductDomain::full;
-    so.deadline = options.deadline;
-    so.node_limit = options.node_limit;
-    so.progress = progress;
-    if (progress) progress->phase("min budget");
-    const auto mb = solve_symbolic(input.arena, input.dfa, input.dfa_view.props, so);
-    report.min_budget = mb->initial_value();
-    report.iterations.minmax = mb->iterations();
-  }
-  if (report.min_budget == kInf) return std::make_unique<SymbolicRegretSolution>(std::move(report));
-  const Value budget = resolve_budget(report.min_budget, options.budget);
-  check_unrolled_budget(budget, options.budget, "the symbolic regret engine",
-                        "--engine explicit --algorithm fast");
-  if (budget >= (Value{1} << 30))
-    throw Error(ErrorKind::usage, "budget B = " + std::to_string(budget) +
-                                      " is too large for the symbolic regret engine (< 2^30)");
-  report.budget = budget;
-
-  const dd::ScopedLimits limits(m, options.node_limit, options.deadline);
   Encoding e;
   e.m = &m;
   e.budget = budget;
-  if (progress) progress->phase("symbolic game");
+  if (options.progress) options.progress->phase("symbolic game");
   e.g = std::make_unique<game::SymbolicGame>(input.arena, input.dfa, input.dfa_view.props,
                                              options.tr, options.deadline);
   const game::SymbolicGame& g = *e.g;
@@ -420,14 +414,309 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
     e.util_coop[r.cost] =
         zero_code ? uc | (over & Counter::code(m, e.u.nxt, std::uint64_t(budget))) : uc;
   }
+  return e;
+}
+
+/// W* of a value iteration and V* (per cost: the last step's values at (x, t, …)).
+struct Values {
+  Add w;
+  std::map<std::int64_t, Add> v;
+  std::uint32_t iterations = 0;
+};
+
+/// Phase 3: cooperative values on G^u (min-min; leaves worth their utility).
+Values cooperative_values(const Encoding& e, const Layered& utility_graph,
+                          const RegretOptions& options) {
+  dd::Manager& m = *e.m;
+  const game::SymbolicGame& g = *e.g;
+  if (options.progress) options.progress->phase("cooperative values");
+  auto norm_u = [&](const Add& w) {
+    return m.ite(utility_graph.leaves, e.u_number, m.ite(utility_graph.expanded, w, m.add_inf()));
+  };
+  Values out;
+  auto coop_step = [&](const Add& w) {
+    const Add w1 = m.vector_compose(w, g.dfa_step());
+    out.v.clear();
+    for (const auto& [c, uc] : e.util_coop) out.v[c] = responses(e, shift(e, w1, uc), false);
+    Add best = m.add_inf();
+    for (const auto& r : g.robot_relations())
+      best = dd::min(best, m.and_abstract(AddOp::min, r.rel, out.v.at(r.cost), g.t_set()));
+    return best;
+  };
+  auto [w, iterations] = iterate(m, coop_step, norm_u, options, "cooperative values");
+  out.iterations = iterations;
+  if (out.v.empty()) coop_step(w);  // W* = W_0: the lookups still need V*
+  out.w = std::move(w);
+  return out;
+}
+
+/// The enabled robot choices (operator, successor bits t) of one expanded game state x.
+struct StateChoices {
+  struct Choice {
+    std::uint32_t op;
+    std::vector<bool> t;
+  };
+  std::vector<bool> x;
+  std::vector<Choice> choices;
+};
+
+/// Every game state of the expanded G^u with its enabled robot choices.
+std::vector<StateChoices> expanded_choices(const Encoding& e, const Layered& utility_graph,
+                                           const dd::VarSet& z_and_u_set,
+                                           std::span<const std::uint32_t> robot_ops,
+                                           const RegretOptions& options) {
+  dd::Manager& m = *e.m;
+  const game::SymbolicGame& g = *e.g;
+  const std::size_t nx = g.x_vars().size();
+  std::vector<StateChoices> states;
+  std::unordered_map<std::vector<bool>, std::uint32_t> index;
+  const Bdd xs = m.exists(utility_graph.expanded, z_and_u_set);
+  for (std::uint32_t a : robot_ops) {
+    options.deadline.check("best alternatives");
+    m.for_each_minterm(g.operator_relation(a) & xs, e.x_and_t, [&](std::span<const bool> bits) {
+      std::vector<bool> x(bits.begin(), bits.begin() + std::ptrdiff_t(nx));
+      auto [it, fresh] = index.emplace(x, std::uint32_t(states.size()));
+      if (fresh) states.push_back(StateChoices{std::move(x), {}});
+      states[it->second].choices.push_back(StateChoices::Choice{
+          a, std::vector<bool>(bits.begin() + std::ptrdiff_t(nx), bits.end())});
+    });
+  }
+  return states;
+}
+
+/// Phase 4's result: per robot operator, best-alternative value → its (x, z, u) set; and
+/// the distinct finite values, ascending.
+struct Alternatives {
+  std::map<std::uint32_t, std::map<Value, Bdd>> sets;
+  std::set<Value> finite;
+  dd::VarSet z_and_u_set;  ///< its cube is held to the end: see ResponseRelations::b_min
+};
+
+/// Phase 4: best alternatives, the explicit loop of §6.3 with cVal looked up in the ADD.
+Alternatives best_alternatives(const Encoding& e, const RegretInput& input,
+                               const Layered& utility_graph, const Values& coop,
+                               std::span<const std::uint32_t> robot_ops,
+                               const RegretOptions& options) {
+  dd::Manager& m = *e.m;
+  const game::SymbolicGame& g = *e.g;
+  if (options.progress) options.progress->phase("best alternatives");
+  std::vector<Var> z_and_u = g.z_vars();
+  z_and_u.insert(z_and_u.end(), e.u.cur.begin(), e.u.cur.end());
+  Alternatives out;
+  out.z_and_u_set = m.var_set(z_and_u);
+  const std::size_t nx = g.x_vars().size();
+  const std::vector<StateChoices> states =
+      expanded_choices(e, utility_graph, out.z_and_u_set, robot_ops, options);
+  game::Assignment a(m.num_vars());
+  std::vector<bool> z_and_u_bits(z_and_u.size());
+  // Per choice of the current game state: best-alternative value -> its (z, u) set; folded
+  // into out.sets with the state's x cube once per state (far fewer OR-s than per (s, z, u)).
+  std::vector<std::map<Value, Bdd>> local;
+  std::uint64_t done = 0;
+  for (const StateChoices& s : states) {
+    options.deadline.check("best alternatives");
+    if (options.progress) options.progress->step(++done, states.size());
+    for (std::size_t i = 0; i < nx; ++i) a[g.x_vars()[i]] = s.x[i];
+    const Bdd xcube = m.cube(g.x_vars(), s.x);
+    local.assign(s.choices.size(), {});
+    m.for_each_minterm(m.cofactor(utility_graph.expanded, xcube), z_and_u,
+                       [&](std::span<const bool> bits) {
+                         for (std::size_t i = 0; i < z_and_u.size(); ++i)
+                           a[z_and_u[i]] = z_and_u_bits[i] = bits[i];
+                         // The best alternative = min over the other choices of cVal: the smallest
+                         // or the second smallest.
+                         Value best = kInf, second = kInf;
+                         std::size_t best_i = 0;
+                         for (std::size_t i = 0; i < s.choices.size(); ++i) {
+                           const StateChoices::Choice& ch = s.choices[i];
+                           for (std::size_t j = 0; j < nx; ++j) a[g.t_vars()[j]] = ch.t[j];
+                           const Value cval = m.eval(coop.v.at(input.arena.cost(ch.op)), a.span());
+                           if (cval < best) {
+                             second = best;
+                             best = cval;
+                             best_i = i;
+                           } else if (cval < second) {
+                             second = cval;
+                           }
+                         }
+                         const Bdd here = m.cube(z_and_u, z_and_u_bits);
+                         for (std::size_t i = 0; i < s.choices.size(); ++i) {
+                           const Value alternative = i == best_i ? second : best;
+                           if (alternative != kInf) out.finite.insert(alternative);
+                           Bdd& set = local[i][alternative];
+                           set = set.valid() ? set | here : here;
+                         }
+                       });
+    for (std::size_t i = 0; i < s.choices.size(); ++i) {
+      for (const auto& [alternative, zset] : local[i]) {
+        Bdd& set = out.sets[s.choices[i].op][alternative];
+        const Bdd here = xcube & zset;
+        set = set.valid() ? set | here : here;
+      }
+    }
+  }
+  return out;
+}
+
+/// The best-alternative counter's index of a value in `values` (ascending, kInf last).
+std::uint64_t alternative_index(const std::vector<Value>& values, Value v) {
+  return std::uint64_t(std::lower_bound(values.begin(), values.end(), v) - values.begin());
+}
+
+/// Per robot operator: bn = min(b, best alternative(x, z, u)) on the expanded G^u, and the
+/// best alternative itself as an ADD (∞ elsewhere).
+struct ResponseRelations {
+  std::map<std::uint32_t, Bdd> relation;
+  std::map<std::uint32_t, Add> alternative;
+  /// bn = min(b, v) per best-alternative index v. Held until the solve ends, so that the
+  /// kernel's node counters (nodes created, peak) stay those of the engine before it was
+  /// split into phases (a diagram freed earlier may be collected and built again).
+  std::vector<Bdd> b_min;
+};
+
+/// Creates the best-alternative counter b (indices into `values`) and the relations that
+/// update it.
+ResponseRelations response_relations(Encoding& e, const Alternatives& alternatives,
+                                     const std::vector<Value>& values) {
+  dd::Manager& m = *e.m;
+  const game::SymbolicGame& g = *e.g;
+  e.b.create(m, bits_for(values.size()));
+  e.tbn_set = [&] {
+    std::vector<Var> v = g.t_vars();
+    v.insert(v.end(), e.b.nxt.begin(), e.b.nxt.end());
+    return m.var_set(v);
+  }();
+  ResponseRelations out;
+  std::vector<Bdd>& b_min = out.b_min;
+  b_min.resize(values.size());
+  for (std::uint64_t v = 0; v < values.size(); ++v) {
+    b_min[v] = m.bdd_false();
+    for (std::uint64_t i = 0; i < values.size(); ++i)
+      b_min[v] |= Counter::code(m, e.b.cur, i) & Counter::code(m, e.b.nxt, std::min(i, v));
+  }
+  for (const auto& [op, by_value] : alternatives.sets) {
+    Bdd r = m.bdd_false();
+    Add v = m.add_inf();
+    for (const auto& [val, set] : by_value) {
+      r |= set & b_min[alternative_index(values, val)];
+      v = m.ite(set, m.add_const(val), v);
+    }
+    out.relation[op] = r;
+    out.alternative[op] = v;
+  }
+  return out;
+}
+
+/// The robot relations of G^br per cost: R_a(x, t) ∧ the best-alternative update of a.
+std::vector<std::pair<Bdd, std::int64_t>> response_graph_relations(
+    const Encoding& e, const ResponseRelations& relations) {
+  dd::Manager& m = *e.m;
+  const game::SymbolicGame& g = *e.g;
+  std::vector<std::pair<Bdd, std::int64_t>> out;
+  for (const auto& r : g.robot_relations()) {
+    Bdd t = m.bdd_false();
+    for (std::uint32_t op : r.ops)
+      if (auto it = relations.relation.find(op); it != relations.relation.end())
+        t |= g.operator_relation(op) & it->second;
+    out.emplace_back(t, r.cost);
+  }
+  return out;
+}
+
+/// Leaf regret u − min(u, b) = max(u − b, 0) (0 for b = ∞) over (u, b).
+Add regret_leaf_values(const Encoding& e, const std::vector<Value>& values) {
+  dd::Manager& m = *e.m;
+  Add regret_leaf = m.add_const(0);
+  for (std::uint64_t i = 0; i + 1 < values.size(); ++i)
+    regret_leaf = m.ite(Counter::code(m, e.b.cur, i),
+                        dd::max(e.u_number - m.add_const(values[i]), m.add_const(0)), regret_leaf);
+  return regret_leaf;
+}
+
+/// Phase 6: min-max on G^br (leaves worth their regret, over budget losing).
+Values regret_values(const Encoding& e, const Layered& response_graph, const Add& regret_leaf,
+                     const std::vector<std::pair<Bdd, std::int64_t>>& response_rels,
+                     const RegretOptions& options) {
+  dd::Manager& m = *e.m;
+  const game::SymbolicGame& g = *e.g;
+  if (options.progress) options.progress->phase("regret game");
+  auto norm_regret = [&](const Add& w) {
+    return m.ite(response_graph.leaves, regret_leaf,
+                 m.ite(response_graph.expanded, w, m.add_inf()));
+  };
+  Values out;
+  auto regret_step = [&](const Add& w) {
+    const Add w1 = m.vector_compose(w, g.dfa_step());
+    out.v.clear();
+    for (const auto& [c, uc] : e.util)
+      out.v[c] = responses(e, m.permute(shift(e, w1, uc), e.b.swap), true);
+    Add best = m.add_inf();
+    for (const auto& [rel, cost] : response_rels)
+      best = dd::min(best, m.and_abstract(AddOp::min, rel, out.v.at(cost), e.tbn_set));
+    return best;
+  };
+  auto [w, iterations] = iterate(m, regret_step, norm_regret, options, "the regret game");
+  if (out.v.empty()) regret_step(w);
+  out.iterations = iterations;
+  out.w = std::move(w);
+  return out;
+}
+
+/// The engine's counters; `phase_us` = min budget, utility + coop, best alternatives,
+/// best response + regret.
+void fill_stats(RegretReport& report, const Encoding& e, const Add& w_regret,
+                const std::array<std::uint64_t, 4>& phase_us) {
+  dd::Manager& m = *e.m;
+  const game::SymbolicGame& g = *e.g;
+  const dd::Stats ks = m.stats();
+  auto& st = report.stats;
+  st.bool_vars = g.num_state_bits() + g.num_dfa_bits() + e.u.cur.size() + e.b.cur.size();
+  st.bool_vars_total = m.num_vars();
+  st.relations = g.robot_relations().size();
+  st.relation_nodes = g.relation_nodes();
+  st.product_states = std::uint64_t(g.num_product_states());
+  st.value_nodes = m.node_count(w_regret);
+  st.peak_nodes = ks.peak_live_nodes;
+  st.nodes_created = ks.nodes_created;
+  st.gc_count = ks.gc_count;
+  st.extra["utility_bits"] = e.u.cur.size();
+  st.extra["best_alternative_bits"] = e.b.cur.size();
+  st.extra["min_budget_us"] = phase_us[0];
+  st.extra["utility_and_coop_us"] = phase_us[1];
+  st.extra["best_alternative_us"] = phase_us[2];
+  st.extra["best_response_and_regret_us"] = phase_us[3];
+}
+
+}  // namespace
+
+std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
+                                                      const RegretOptions& options) {
+  const auto t_start = Clock::now();
+  Progress* progress = options.progress;
+  dd::Manager& m = input.dfa.manager();
+  RegretReport report;
+
+  // 1. Min budget, then B.
+  solve_min_budget(input, options, report);
+  if (report.min_budget == kInf) return std::make_unique<SymbolicRegretSolution>(std::move(report));
+  const Value budget = resolve_budget(report.min_budget, options.budget);
+  check_unrolled_budget(budget, options.budget, "the symbolic regret engine",
+                        "--engine explicit --algorithm fast");
+  if (budget >= (Value{1} << 30))
+    throw Error(ErrorKind::usage, "budget B = " + std::to_string(budget) +
+                                      " is too large for the symbolic regret engine (< 2^30)");
+  report.budget = budget;
+
+  const dd::ScopedLimits limits(m, options.node_limit, options.deadline);
+  Encoding e = make_encoding(input, options, budget);
+  const game::SymbolicGame& g = *e.g;
   std::vector<std::uint32_t> robot_ops = input.arena.robot_ops;
   std::sort(robot_ops.begin(), robot_ops.end());
   robot_ops.erase(std::unique(robot_ops.begin(), robot_ops.end()), robot_ops.end());
-
   const Degrees degree = degrees(e, robot_ops);
 
   // 2. Graph of utility.
-  const auto t_gu = Clock::now();
+  const auto t_utility = Clock::now();
   if (progress) progress->phase("graph of utility");
   std::vector<std::pair<Bdd, std::int64_t>> base_rels;
   for (const auto& r : g.robot_relations()) base_rels.emplace_back(r.rel, r.cost);
@@ -437,213 +726,48 @@ std::unique_ptr<RegretSolution> solve_regret_symbolic(const RegretInput& input,
   report.graph_of_utility = counts(e, utility_graph, degree, e.u_number, {});
 
   // 3. Cooperative values on G^u.
-  if (progress) progress->phase("cooperative values");
-  auto norm_u = [&](const Add& w) {
-    return m.ite(utility_graph.leaves, e.u_number, m.ite(utility_graph.expanded, w, m.add_inf()));
-  };
-  std::map<std::int64_t, Add> coop_v;  // per cost: V(x, t, z, u) of the last step
-  auto coop_step = [&](const Add& w) {
-    const Add w1 = m.vector_compose(w, g.dfa_step());
-    coop_v.clear();
-    for (const auto& [c, uc] : e.util_coop) coop_v[c] = responses(e, shift(e, w1, uc), false);
-    Add best = m.add_inf();
-    for (const auto& r : g.robot_relations())
-      best = dd::min(best, m.and_abstract(AddOp::min, r.rel, coop_v.at(r.cost), g.t_set()));
-    return best;
-  };
-  const auto [w_coop, coop_iters] = iterate(m, coop_step, norm_u, options, "cooperative values");
-  report.iterations.coop = coop_iters;
-  if (coop_v.empty()) coop_step(w_coop);  // W* = W_0: the lookups still need V*
-  const auto t_ba = Clock::now();
+  const Values coop = cooperative_values(e, utility_graph, options);
+  report.iterations.coop = coop.iterations;
+  const auto t_alternatives = Clock::now();
 
-  // 4. Best alternatives: the explicit loop of §6.3, cVal looked up in the ADD.
-  if (progress) progress->phase("best alternatives");
-  std::vector<Var> z_and_u = g.z_vars();
-  z_and_u.insert(z_and_u.end(), e.u.cur.begin(), e.u.cur.end());
-  const dd::VarSet z_and_u_set = m.var_set(z_and_u);
-  const std::size_t nx = g.x_vars().size();
-  struct Choice {
-    std::uint32_t op;
-    std::vector<bool> t;
-  };
-  struct StateChoices {
-    std::vector<bool> x;
-    std::vector<Choice> choices;
-  };
-  std::vector<StateChoices> states;
-  {
-    std::unordered_map<std::vector<bool>, std::uint32_t> index;
-    const Bdd xs = m.exists(utility_graph.expanded, z_and_u_set);
-    for (std::uint32_t a : robot_ops) {
-      options.deadline.check("best alternatives");
-      m.for_each_minterm(g.operator_relation(a) & xs, e.x_and_t, [&](std::span<const bool> bits) {
-        std::vector<bool> x(bits.begin(), bits.begin() + std::ptrdiff_t(nx));
-        auto [it, fresh] = index.emplace(x, std::uint32_t(states.size()));
-        if (fresh) states.push_back(StateChoices{std::move(x), {}});
-        states[it->second].choices.push_back(
-            Choice{a, std::vector<bool>(bits.begin() + std::ptrdiff_t(nx), bits.end())});
-      });
-    }
-  }
-  std::map<std::uint32_t, std::map<Value, Bdd>> alternative_sets;  // op -> ba value -> (x, z, u)
-  std::set<Value> finite_alternatives;
-  {
-    game::Assignment a(m.num_vars());
-    std::vector<bool> z_and_u_bits(z_and_u.size());
-    // Per choice of the current game state: ba value -> its (z, u) set; folded into
-    // ba_sets with the state's x cube once per state (far fewer OR-s than per (s, z, u)).
-    std::vector<std::map<Value, Bdd>> local;
-    std::uint64_t done = 0;
-    for (const StateChoices& s : states) {
-      options.deadline.check("best alternatives");
-      if (progress) progress->step(++done, states.size());
-      for (std::size_t i = 0; i < nx; ++i) a[g.x_vars()[i]] = s.x[i];
-      const Bdd xcube = m.cube(g.x_vars(), s.x);
-      local.assign(s.choices.size(), {});
-      m.for_each_minterm(
-          m.cofactor(utility_graph.expanded, xcube), z_and_u, [&](std::span<const bool> bits) {
-            for (std::size_t i = 0; i < z_and_u.size(); ++i)
-              a[z_and_u[i]] = z_and_u_bits[i] = bits[i];
-            // ba = min over the other choices of cVal: the smallest or the second smallest.
-            Value best = kInf, second = kInf;
-            std::size_t best_i = 0;
-            for (std::size_t i = 0; i < s.choices.size(); ++i) {
-              const Choice& ch = s.choices[i];
-              for (std::size_t j = 0; j < nx; ++j) a[g.t_vars()[j]] = ch.t[j];
-              const Value cval = m.eval(coop_v.at(input.arena.cost(ch.op)), a.span());
-              if (cval < best) {
-                second = best;
-                best = cval;
-                best_i = i;
-              } else if (cval < second) {
-                second = cval;
-              }
-            }
-            const Bdd here = m.cube(z_and_u, z_and_u_bits);
-            for (std::size_t i = 0; i < s.choices.size(); ++i) {
-              const Value alternative = i == best_i ? second : best;
-              if (alternative != kInf) finite_alternatives.insert(alternative);
-              Bdd& set = local[i][alternative];
-              set = set.valid() ? set | here : here;
-            }
-          });
-      for (std::size_t i = 0; i < s.choices.size(); ++i) {
-        for (const auto& [alternative, zset] : local[i]) {
-          Bdd& set = alternative_sets[s.choices[i].op][alternative];
-          const Bdd here = xcube & zset;
-          set = set.valid() ? set | here : here;
-        }
-      }
-    }
-  }
-  std::vector<Value> alternative_values(finite_alternatives.begin(), finite_alternatives.end());
+  // 4. Best alternatives, and the relations that carry them into b.
+  const Alternatives alternatives =
+      best_alternatives(e, input, utility_graph, coop, robot_ops, options);
+  std::vector<Value> alternative_values(alternatives.finite.begin(), alternatives.finite.end());
   report.best_alternatives = alternative_values;
   alternative_values.push_back(kInf);
-  auto b_index = [&](Value v) {
-    return std::uint64_t(std::lower_bound(alternative_values.begin(), alternative_values.end(), v) -
-                         alternative_values.begin());
-  };
-  e.b.create(m, bits_for(alternative_values.size()));
-  e.tbn_set = [&] {
-    std::vector<Var> v = g.t_vars();
-    v.insert(v.end(), e.b.nxt.begin(), e.b.nxt.end());
-    return m.var_set(v);
-  }();
-  // bn = min(b, v) per best-alternative index v.
-  std::vector<Bdd> b_min(alternative_values.size());
-  for (std::uint64_t v = 0; v < alternative_values.size(); ++v) {
-    b_min[v] = m.bdd_false();
-    for (std::uint64_t i = 0; i < alternative_values.size(); ++i)
-      b_min[v] |= Counter::code(m, e.b.cur, i) & Counter::code(m, e.b.nxt, std::min(i, v));
-  }
-  std::map<std::uint32_t, Bdd>
-      response_relations;  // op -> bn = min(b, ba_op(x, z, u)) on expanded G^u
-  std::map<std::uint32_t, Add> ba_add;
-  for (const auto& [op, by_value] : alternative_sets) {
-    Bdd r = m.bdd_false();
-    Add v = m.add_inf();
-    for (const auto& [val, set] : by_value) {
-      r |= set & b_min[b_index(val)];
-      v = m.ite(set, m.add_const(val), v);
-    }
-    response_relations[op] = r;
-    ba_add[op] = v;
-  }
-  const auto t_br = Clock::now();
+  ResponseRelations relations = response_relations(e, alternatives, alternative_values);
+  const auto t_response = Clock::now();
 
   // 5. Graph of best response.
   if (progress) progress->phase("graph of best response");
-  std::vector<std::pair<Bdd, std::int64_t>> response_rels;
-  for (const auto& r : g.robot_relations()) {
-    Bdd t = m.bdd_false();
-    for (std::uint32_t op : r.ops)
-      if (auto it = response_relations.find(op); it != response_relations.end())
-        t |= g.operator_relation(op) & it->second;
-    response_rels.emplace_back(t, r.cost);
-  }
-  const Bdd init_response = init_u & Counter::code(m, e.b.cur, b_index(kInf));
+  const std::vector<std::pair<Bdd, std::int64_t>> response_rels =
+      response_graph_relations(e, relations);
+  const Bdd init_response =
+      init_u & Counter::code(m, e.b.cur, alternative_index(alternative_values, kInf));
   const Layered response_graph =
       forward(e, init_response, response_rels, true, options, "the graph of best response");
-  // Leaf regret u − min(u, b) = max(u − b, 0) (0 for b = ∞).
-  Add regret_leaf = m.add_const(0);
-  for (std::uint64_t i = 0; i + 1 < alternative_values.size(); ++i)
-    regret_leaf = m.ite(Counter::code(m, e.b.cur, i),
-                        dd::max(e.u_number - m.add_const(alternative_values[i]), m.add_const(0)),
-                        regret_leaf);
+  const Add regret_leaf = regret_leaf_values(e, alternative_values);
   report.graph_of_best_response = counts(e, response_graph, degree, regret_leaf, e.b.cur);
 
   // 6. Min-max on G^br.
-  if (progress) progress->phase("regret game");
-  auto norm_br = [&](const Add& w) {
-    return m.ite(response_graph.leaves, regret_leaf,
-                 m.ite(response_graph.expanded, w, m.add_inf()));
-  };
-  std::map<std::int64_t, Add> br_v;
-  auto br_step = [&](const Add& w) {
-    const Add w1 = m.vector_compose(w, g.dfa_step());
-    br_v.clear();
-    for (const auto& [c, uc] : e.util)
-      br_v[c] = responses(e, m.permute(shift(e, w1, uc), e.b.swap), true);
-    Add best = m.add_inf();
-    for (const auto& [rel, cost] : response_rels)
-      best = dd::min(best, m.and_abstract(AddOp::min, rel, br_v.at(cost), e.tbn_set));
-    return best;
-  };
-  const auto [w_br, br_iters] = iterate(m, br_step, norm_br, options, "the regret game");
-  if (br_v.empty()) br_step(w_br);
-  report.iterations.regret = br_iters;
+  Values regret = regret_values(e, response_graph, regret_leaf, response_rels, options);
+  report.iterations.regret = regret.iterations;
   {
     game::Assignment a(m.num_vars());
     const auto s0 = input.arena.initial_state();
     a = g.assignment(s0, input.dfa.initial());
-    report.coop_value = m.eval(w_coop, a.span());
-    e.b.put(a, e.b.cur, b_index(kInf));
-    report.regret = m.eval(w_br, a.span());
+    report.coop_value = m.eval(coop.w, a.span());
+    e.b.put(a, e.b.cur, alternative_index(alternative_values, kInf));
+    report.regret = m.eval(regret.w, a.span());
   }
-
-  const dd::Stats ks = m.stats();
-  auto& st = report.stats;
-  st.bool_vars = g.num_state_bits() + g.num_dfa_bits() + e.u.cur.size() + e.b.cur.size();
-  st.bool_vars_total = m.num_vars();
-  st.relations = g.robot_relations().size();
-  st.relation_nodes = g.relation_nodes();
-  st.product_states = std::uint64_t(g.num_product_states());
-  st.value_nodes = m.node_count(w_br);
-  st.peak_nodes = ks.peak_live_nodes;
-  st.nodes_created = ks.nodes_created;
-  st.gc_count = ks.gc_count;
-  st.extra["utility_bits"] = e.u.cur.size();
-  st.extra["best_alternative_bits"] = e.b.cur.size();
-  st.extra["min_budget_us"] =
-      std::uint64_t(std::chrono::duration_cast<std::chrono::microseconds>(t_gu - t_start).count());
-  st.extra["utility_and_coop_us"] =
-      std::uint64_t(std::chrono::duration_cast<std::chrono::microseconds>(t_ba - t_gu).count());
-  st.extra["best_alternative_us"] =
-      std::uint64_t(std::chrono::duration_cast<std::chrono::microseconds>(t_br - t_ba).count());
-  st.extra["best_response_and_regret_us"] = us_since(t_br);
-  return std::make_unique<SymbolicRegretSolution>(std::move(report), std::move(e), w_br,
-                                                  std::move(br_v), std::move(ba_add),
-                                                  std::move(alternative_values));
+  const auto t_end = Clock::now();
+  fill_stats(report, e, regret.w,
+             {us_between(t_start, t_utility), us_between(t_utility, t_alternatives),
+              us_between(t_alternatives, t_response), us_between(t_response, t_end)});
+  return std::make_unique<SymbolicRegretSolution>(
+      std::move(report), std::move(e), regret.w, std::move(regret.v),
+      std::move(relations.alternative), std::move(alternative_values));
 }
 
 }  // namespace quasar::synth

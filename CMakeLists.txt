@@ -200,6 +200,14 @@ if(QUASAR_BUILD_TESTS)
   # Every tracked C++ file is clang-formatted (scripts/check-format.sh --fix formats them).
   add_test(NAME clang_format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-format.sh)
   set_tests_properties(clang_format PROPERTIES LABELS "e2e;slow")
+  # No function in src/ over 120 lines (issue 19's rule; the script names the offenders).
+  find_program(QUASAR_PYTHON NAMES python3)
+  if(QUASAR_PYTHON)
+    add_test(NAME function_length
+             COMMAND ${QUASAR_PYTHON} -B ${CMAKE_SOURCE_DIR}/scripts/function-lengths.py
+                     ${CMAKE_SOURCE_DIR})
+    set_tests_properties(function_length PROPERTIES LABELS e2e)
+  endif()
   quasar_tests(api quasar_quasar)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_BINARY_DIR}/slow_labels.cmake")
 endif()

@@ -158,19 +158,9 @@ int run_play(const PlayArgs& a, CLI::App* app) {
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   apply_solver_options(a.solver, *app, sc);
   // The budget of regret and admissible objectives, as `solve` reads it.
-  if (app->count("--budget") > 0 && app->count("--reg-factor") > 0)
-    throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
-  if (app->count("--budget") > 0) {
-    sc.budget = a.budget;
-    sc.budget_name = "--budget";
-    sc.reg_factor.clear();
-  }
-  if (app->count("--reg-factor") > 0) {
-    if (a.reg_factor.empty())
-      throw Error(ErrorKind::usage, "--reg-factor: empty value (give a decimal >= 1, e.g. 1.25)");
-    sc.reg_factor = a.reg_factor;
-    sc.budget.reset();
-  }
+  apply_budget_options(a.budget, a.reg_factor, *app, sc);
+  if (app->count("--reg-factor") > 0 && a.reg_factor.empty())
+    throw Error(ErrorKind::usage, "--reg-factor: empty value (give a decimal >= 1, e.g. 1.25)");
   // Checked before the play: an interactive session must not end in "cannot write".
   check_run_files({{a.record, "--record"}, {a.html, "--html"}}, [&] {
     auto in = scenario_inputs(sc);

@@ -33,6 +33,7 @@
 #include "pddl/pddl.hpp"
 #include "play/play.hpp"
 #include "play/rollout.hpp"
+#include "synth/regret.hpp"
 
 namespace quasar::cli {
 namespace {
@@ -193,17 +194,7 @@ io::Scenario solve_scenario(const SolveArgs& a, CLI::App* app,
   auto given = [&](const char* name) { return app->count(name) > 0; };
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   apply_solver_options(a.solver, *app, sc);
-  if (given("--budget") && given("--reg-factor"))
-    throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
-  if (given("--budget")) {
-    sc.budget = a.budget;
-    sc.budget_name = "--budget";
-    sc.reg_factor.clear();  // the flag overrides the scenario's choice
-  }
-  if (given("--reg-factor")) {
-    sc.reg_factor = a.reg_factor;
-    sc.budget.reset();
-  }
+  apply_budget_options(a.budget, a.reg_factor, *app, sc);
   if (!a.rollout.empty()) policy = play::parse_policy(a.rollout);
   // Options that cannot apply are errors when the user expects them to change the result,
   // warnings when they only shape output that this run does not print.
@@ -423,8 +414,8 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
     return 0;
   }
   if (!a.world.scenario_file.empty() && io::is_game_file(a.world.scenario_file)) {
-    if (given("--budget") && given("--reg-factor"))
-      throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
+    synth::check_budget_or_factor(given("--budget"), given("--reg-factor"), "--budget",
+                                  "--reg-factor");
     GameSolveArgs g{a.solver.objective,          std::nullopt, a.reg_factor, a.json, a.verify,
                     apply_limits(a.limits, *app)};
     if (given("--budget")) g.budget = a.budget;

@@ -13,6 +13,7 @@
 #include "game/arena.hpp"
 #include "io/solver_table.hpp"
 #include "pddl/pddl.hpp"
+#include "synth/regret.hpp"
 
 namespace quasar::cli {
 
@@ -204,6 +205,21 @@ void apply_solver_options(const SolverArgs& a, const CLI::App& app, io::Scenario
       throw Error(ErrorKind::usage,
                   "--state-order applies to the symbolic engine only (add --engine symbolic)");
     sc.state_order = settings::parse<settings::StateOrder>(a.state_order);
+  }
+}
+
+void apply_budget_options(std::int64_t budget, const std::string& reg_factor, const CLI::App& app,
+                          io::Scenario& sc) {
+  const bool given_budget = app.count("--budget") > 0, given_factor = app.count("--reg-factor") > 0;
+  synth::check_budget_or_factor(given_budget, given_factor, "--budget", "--reg-factor");
+  if (given_budget) {
+    sc.budget = budget;
+    sc.budget_name = "--budget";
+    sc.reg_factor.clear();  // the flag overrides the scenario's choice
+  }
+  if (given_factor) {
+    sc.reg_factor = reg_factor;
+    sc.budget.reset();
   }
 }
 

@@ -61,4 +61,9 @@ void apply_human_model_options(const std::string& model, const std::string& prob
 /// Applies the solver flags given on `app` to `sc` (flags override the file).
 void apply_solver_options(const SolverArgs& args, const CLI::App& app, io::Scenario& sc);
 
+/// --budget / --reg-factor onto the scenario, as every subcommand that solves reads them: not
+/// both, and a flag overrides the file's choice of either.
+void apply_budget_options(std::int64_t budget, const std::string& reg_factor, const CLI::App& app,
+                          io::Scenario& sc);
+
 }  // namespace quasar::cli

@@ -348,8 +348,11 @@ void read_solver_keys(const json& j, Scenario& sc, const std::string& source_nam
     sc.explicit_store =
         as_usage_input(source_name, [&] { return settings::parse<settings::ExplicitStore>(st); });
   }
-  if (j.contains("budget") && j.contains("reg_factor"))
-    bad(source_name, "give \"budget\" or \"reg_factor\", not both");
+  as_usage_input(source_name, [&] {
+    synth::check_budget_or_factor(j.contains("budget"), j.contains("reg_factor"), "\"budget\"",
+                                  "\"reg_factor\"");
+    return 0;
+  });
   if (j.contains("budget")) {
     sc.budget = get_int(j["budget"], "budget", 0, kMaxBudget, source_name);
     sc.budget_name = "\"budget\" (" + source_name + ")";

@@ -18,6 +18,7 @@
 #include "ltlf/writers.hpp"
 #include "play/counter.hpp"
 #include "play/rollout.hpp"
+#include "synth/regret.hpp"
 
 #ifndef QUASAR_VERSION
 #define QUASAR_VERSION "unknown"
@@ -69,8 +70,8 @@ io::Scenario make_scenario(const Problem& p, const SolveOptions& o) {
     sc.product = settings::parse<settings::ProductDomain>(o.product);
   }
   if (!o.ltlf_backend.empty()) sc.ltlf_backend = o.ltlf_backend;
-  if (o.budget && !o.reg_factor.empty())
-    throw Error(ErrorKind::usage, "give a budget or a reg_factor, not both");
+  synth::check_budget_or_factor(o.budget.has_value(), !o.reg_factor.empty(), "a budget",
+                                "a reg_factor");
   if (o.budget) {
     if (*o.budget < 0 || *o.budget > io::kMaxBudget)
       throw Error(ErrorKind::usage, "budget must be an integer from 0 to " +

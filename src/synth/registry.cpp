@@ -417,8 +417,7 @@ std::string budget_objectives_text() {
 
 BudgetChoice check_budget(Objective objective, const std::optional<std::int64_t>& budget,
                           const std::string& budget_name, const std::string& reg_factor) {
-  if (budget && !reg_factor.empty())
-    throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
+  check_budget_or_factor(budget.has_value(), !reg_factor.empty(), "--budget", "--reg-factor");
   if (!takes_budget(objective) && (budget || !reg_factor.empty()))
     throw Error(ErrorKind::usage,
                 "--budget / --reg-factor need --objective " + budget_objectives_text());

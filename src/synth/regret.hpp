@@ -43,6 +43,7 @@
 #include <string>
 #include <vector>
 
+#include "common/error.hpp"
 #include "common/limits.hpp"
 #include "dd/dd.hpp"
 #include "game/arena.hpp"
@@ -69,6 +70,15 @@ struct RegFactor {
 /// Parses a plain decimal ("1.25", "2", "1.1"; no exponent) into a RegFactor; throws
 /// Error(usage) naming `option` when it is not one or is < 1.
 RegFactor parse_reg_factor(const std::string& text, const std::string& option = "--reg-factor");
+
+/// The one check that a budget and a factor are not both given: Error(usage) "give
+/// <budget_name> or <factor_name>, not both" (names as the caller's user writes them:
+/// "--budget" / "--reg-factor", a scenario file's "\"budget\"", the façade's "a budget").
+inline void check_budget_or_factor(bool budget, bool factor, const std::string& budget_name,
+                                   const std::string& factor_name) {
+  if (budget && factor)
+    throw Error(ErrorKind::usage, "give " + budget_name + " or " + factor_name + ", not both");
+}
 
 /// How B is chosen: a given budget, or ceil(factor × min budget) (§5.4).
 struct BudgetChoice {

@@ -195,3 +195,18 @@ TEST(Facade, RegretThroughThePipeline) {
                                   quasar::RegretMemory{1, std::nullopt}),
                quasar::Error);
 }
+
+TEST(Facade, BudgetOrFactorNotBoth) {
+  // The one budget-or-factor check, in the façade's words (its fields, not the CLI's flags).
+  quasar::SolveOptions o;
+  o.objective = "regret";
+  o.budget = 20;
+  o.reg_factor = "1.5";
+  try {
+    quasar::solve(scenario("examples/tests/games/minmax-2.json"), o);
+    FAIL() << "expected an error";
+  } catch (const quasar::Error& e) {
+    EXPECT_EQ(e.kind(), quasar::ErrorKind::usage);
+    EXPECT_STREQ(e.what(), "give a budget or a reg_factor, not both");
+  }
+}

@@ -458,6 +458,17 @@ TEST(SolveRegret, BudgetOptions) {
     EXPECT_NE(r.err.find(b.needle), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
   }
+  // `play` reads the two flags through the same function.
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"play", f2, "--budget", "10", "--reg-factor", "1.5"},
+        std::vector<std::string>{"play", f2, "--reg-factor", ""}}) {
+    const Result p = run(args);
+    EXPECT_EQ(p.code, 1);
+    EXPECT_NE(p.err.find(args.back() == "" ? "--reg-factor: empty value"
+                                           : "give --budget or --reg-factor, not both"),
+              std::string::npos)
+        << p.err;
+  }
   // --budget on a non-regret objective is an error.
   const Result r = run({"solve", f2, "--objective", "minmax", "--budget", "9"});
   EXPECT_EQ(r.code, 1);

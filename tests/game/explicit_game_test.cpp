@@ -1,13 +1,14 @@
 // The shared primitives of explicit games (explicit_game.hpp): state values, lookup by
 // values, reverse edges and "label a state, step the DFA"; and common/checked.hpp's
 // exact sum and value text.
+#include "game/explicit_game.hpp"
+
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include "common/checked.hpp"
 #include "common/error.hpp"
-#include "game/explicit_game.hpp"
 
 namespace quasar::game {
 namespace {

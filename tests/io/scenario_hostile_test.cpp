@@ -108,6 +108,15 @@ TEST(ScenarioHostile, KeysNamesAndRanges) {
               std::string::npos)
         << e.what();
   }
+  // A budget and a factor: the one budget-or-factor check, in the file's words, the file named.
+  try {
+    quasar::io::parse_scenario(head + " \"budget\": 20, \"reg_factor\": 1.5}", "", "s.json");
+    ADD_FAILURE() << "no error";
+  } catch (const quasar::Error& e) {
+    EXPECT_EQ(e.kind(), quasar::ErrorKind::input);
+    EXPECT_EQ(e.message(), "give \"budget\" or \"reg_factor\", not both");
+    EXPECT_NE(std::string(e.what()).find("s.json"), std::string::npos) << e.what();
+  }
   // Equal keys in different objects are fine; 2^53 itself is a valid weight.
   const auto sc = quasar::io::parse_scenario(
       head + R"js( "weight": 9007199254740992, "human": {"names": ["a"]}, "set": {"names": 1}})js",

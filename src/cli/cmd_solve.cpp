@@ -33,6 +33,7 @@
 #include "pddl/pddl.hpp"
 #include "play/play.hpp"
 #include "play/rollout.hpp"
+#include "synth/regret.hpp"
 
 namespace quasar::cli {
 namespace {
@@ -191,17 +192,7 @@ io::Scenario solve_scenario(const SolveArgs& a, CLI::App* app,
   auto given = [&](const char* name) { return app->count(name) > 0; };
   io::Scenario sc = world_scenario(a.world, *app, TaskUse::required);
   apply_solver_options(a.solver, *app, sc);
-  if (given("--budget") && given("--reg-factor"))
-    throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
-  if (given("--budget")) {
-    sc.budget = a.budget;
-    sc.budget_name = "--budget";
-    sc.reg_factor.clear();  // the flag overrides the scenario's choice
-  }
-  if (given("--reg-factor")) {
-    sc.reg_factor = a.reg_factor;
-    sc.budget.reset();
-  }
+  apply_budget_options(a.budget, a.reg_factor, *app, sc);
   const bool stochastic = settings::is_stochastic(sc.objective);
   // The stochastic objectives' rollout samples the human from the model (solve_stochastic).
   if (!a.rollout.empty() && a.rollout == "sampled" && !stochastic)
@@ -451,8 +442,8 @@ int run_solve(const SolveArgs& a, CLI::App* app) {
   if (refined && (given("--budget") || given("--reg-factor")))
     throw Error(ErrorKind::usage, "--ranking refined has no budget: drop --budget / --reg-factor");
   if (!a.world.scenario_file.empty() && io::is_game_file(a.world.scenario_file)) {
-    if (given("--budget") && given("--reg-factor"))
-      throw Error(ErrorKind::usage, "give --budget or --reg-factor, not both");
+    synth::check_budget_or_factor(given("--budget"), given("--reg-factor"), "--budget",
+                                  "--reg-factor");
     if (refined && a.solver.objective != "admissible")
       throw Error(ErrorKind::usage, "--ranking refined needs --objective admissible");
     GameSolveArgs g{a.solver.objective,          std::nullopt, a.reg_factor, a.json, a.verify,

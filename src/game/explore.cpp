@@ -5,8 +5,8 @@
 #include "common/error.hpp"
 #include "game/compiled_ops.hpp"
 #include "game/explicit_game.hpp"
-#include "game/symmetry.hpp"
 #include "game/parallel.hpp"
+#include "game/symmetry.hpp"
 
 namespace quasar::game {
 

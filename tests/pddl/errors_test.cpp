@@ -214,7 +214,11 @@ TEST(PddlErrors, MissingFileIsAnIoError) {
     FAIL();
   } catch (const quasar::Error& e) {
     EXPECT_EQ(e.kind(), quasar::ErrorKind::io);
-    EXPECT_NE(e.message().find("/nonexistent/d.pddl"), std::string::npos);
+    // The file is the error's location (what() leads with it), not part of the message.
+    ASSERT_TRUE(e.location());
+    EXPECT_EQ(e.location()->file, "/nonexistent/d.pddl");
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/d.pddl"), std::string::npos);
+    EXPECT_NE(e.message().find("cannot read"), std::string::npos);
   }
 }
 

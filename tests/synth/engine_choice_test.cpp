@@ -42,7 +42,10 @@ TEST(EngineChoice, CandidatesFollowTheRequest) {
   EXPECT_EQ(names(auto_candidates(request(O::qual))),
             (Names{"explicit-compact", "symbolic-cost-layered"}));
   EXPECT_EQ(names(auto_candidates(request(O::regret))), (Names{"regret-fast", "regret-symbolic"}));
-  EXPECT_EQ(names(auto_candidates(request(O::admissible))), (Names{"admissible"}));
+  EXPECT_EQ(names(auto_candidates(request(O::admissible))),
+            (Names{"admissible", "admissible-symbolic"}));
+  EXPECT_EQ(names(auto_candidates(request(O::expected))),
+            (Names{"stochastic-expected", "stochastic-symbolic-expected"}));
   // A named algorithm or store keeps the engines that have it.
   EXPECT_EQ(names(auto_candidates(request(O::minmax, A::dijkstra))), (Names{"explicit-dijkstra"}));
   EXPECT_EQ(names(auto_candidates(request(O::minmax, A::cost_layered))),
@@ -72,8 +75,8 @@ TEST(EngineChoice, NoEngineFitsGivesTheRegistrysMessage) {
             "the fast algorithm solves regret only (--objective minmax on the explicit engine: "
             "--algorithm vi or dijkstra)");
   EXPECT_EQ(usage_message(request(O::regret, A::cost_layered)),
-            "the cost-layered algorithm solves minmax, coop and qual only (--objective regret on "
-            "the symbolic engine: --algorithm vi)");
+            "the cost-layered algorithm solves minmax, coop, qual, admissible, admissible-winning "
+            "and best-effort only (--objective regret on the symbolic engine: --algorithm vi)");
   EXPECT_EQ(usage_message(request(O::minmax, A::dijkstra, ExplicitStore::compact)),
             "the compact explicit store runs vi only (--algorithm dijkstra needs another store)");
 }
@@ -115,6 +118,15 @@ TEST(EngineChoice, RegretAndSingleCandidates) {
   EXPECT_STREQ(c.choice.row->name, "explicit-dijkstra");
   EXPECT_EQ(c.reason, "only the explicit engine has a solver for this request");
   EXPECT_THROW(choose_engine({}, O::minmax, world(1, 1)), Error);
+  // Admissible and stochastic objectives stay explicit even where min-max would go symbolic
+  // (their symbolic rows also build the explicit product).
+  for (O o : {O::admissible, O::best_effort, O::expected}) {
+    const auto candidates = auto_candidates(request(o));
+    ASSERT_EQ(candidates.size(), 2u) << quasar::settings::name(o);
+    EXPECT_EQ(choose_engine(candidates, o, world(3, 1e15)).choice.row->engine,
+              Engine::explicit_state)
+        << quasar::settings::name(o);
+  }
 }
 
 }  // namespace

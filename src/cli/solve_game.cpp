@@ -11,6 +11,7 @@
 #include "common/settings.hpp"
 #include "io/game_file.hpp"
 #include "io/play_record.hpp"
+#include "io/report.hpp"
 #include "synth/admissible_check.hpp"
 
 namespace quasar::cli {
@@ -137,12 +138,8 @@ int report_admissible_run(const io::RunResult& run, const AdmissibleRunArgs& arg
     write_file_atomic(args.html, io::play_html(io::autoplay_json(run, policy, args.plays.seed,
                                                                  args.plays.max_steps)));
   }
-  json j = io::admissible_json(*run.turn_game, r, false);
-  j.erase("admissible_by_state");  // product-state names; the counts say it all
-  j["scenario"] = run.scenario.name.empty() ? json(nullptr) : json(run.scenario.name);
-  j["product"] = {{"states", run.product->graph.num_states()},
-                  {"turn_game_states", run.turn_game->num_states()},
-                  {"turn_game_edges", run.turn_game->num_edges()}};
+  // The one result JSON of a run (engine_choice and warnings included, as for every objective).
+  json j = io::result_json(run);
   json times = json::object();
   for (const auto& [k, v] : run.times) times[k] = v;
   j["times"] = times;

@@ -39,17 +39,10 @@ std::vector<std::int64_t> turn_values(const game::ExplicitGame& g, const game::P
 
 std::unique_ptr<Solution> symbolic_values(const SolveInput& in, const SolveSettings& s,
                                           Objective objective) {
-  SymbolicOptions so;
-  so.objective = objective;
-  so.algorithm = SymbolicAlgorithm::cost_layered;
-  so.domain = ProductDomain::reachable;
-  so.tr = s.tr;
-  so.relations = s.relations;
-  so.human_parts = s.human_parts;
-  so.deadline = s.deadline;
-  so.node_limit = s.node_limit;
-  so.progress = s.progress;
-  return solve_symbolic(in.arena, in.dfa, in.dfa_view.props, so);
+  SymbolicOptions options = symbolic_options(s, SymbolicAlgorithm::cost_layered);
+  options.objective = objective;
+  options.domain = ProductDomain::reachable;  // the strategy is read on the reachable product
+  return solve_symbolic(in.arena, in.dfa, in.dfa_view.props, options);
 }
 
 }  // namespace

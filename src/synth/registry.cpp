@@ -25,6 +25,23 @@ PhaseTimer::~PhaseTimer() {
   times_.emplace_back(name_, d.count());
 }
 
+SymbolicOptions symbolic_options(const SolveSettings& s, SymbolicAlgorithm algorithm) {
+  SymbolicOptions options;
+  options.objective = s.objective;
+  options.tr = s.tr;
+  options.algorithm = algorithm;
+  options.domain = s.domain;
+  options.order = s.order == settings::StateOrder::by_variable   ? game::StateOrder::by_variable
+                  : s.order == settings::StateOrder::interleaved ? game::StateOrder::interleaved
+                                                                 : game::StateOrder::automatic;
+  options.relations = s.relations;
+  options.human_parts = s.human_parts;
+  options.deadline = s.deadline;
+  options.node_limit = s.node_limit;
+  options.progress = s.progress;
+  return options;
+}
+
 namespace {
 
 game::ExploreOptions explore_options(const SolveSettings& s) {
@@ -81,21 +98,8 @@ void solve_explicit_compact(const SolveInput& in, const SolveSettings& s, SolveO
 void solve_symbolic_row(const SolveInput& in, const SolveSettings& s, SolveOutput& out,
                         SymbolicAlgorithm algorithm) {
   PhaseTimer t(out.times, "solve", s.progress);
-  SymbolicOptions symbolic_options;
-  symbolic_options.objective = s.objective;
-  symbolic_options.tr = s.tr;
-  symbolic_options.algorithm = algorithm;
-  symbolic_options.domain = s.domain;
-  symbolic_options.order =
-      s.order == settings::StateOrder::by_variable   ? game::StateOrder::by_variable
-      : s.order == settings::StateOrder::interleaved ? game::StateOrder::interleaved
-                                                     : game::StateOrder::automatic;
-  symbolic_options.relations = s.relations;
-  symbolic_options.human_parts = s.human_parts;
-  symbolic_options.deadline = s.deadline;
-  symbolic_options.node_limit = s.node_limit;
-  symbolic_options.progress = s.progress;
-  out.solution = solve_symbolic(in.arena, in.dfa, in.dfa_view.props, symbolic_options);
+  const SymbolicOptions options = symbolic_options(s, algorithm);
+  out.solution = solve_symbolic(in.arena, in.dfa, in.dfa_view.props, options);
   if (out.solution->initial_value() == kOverflowCost) throw value_overflow_error("symbolic engine");
 }
 

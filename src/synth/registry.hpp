@@ -28,6 +28,7 @@
 #include "synth/regret.hpp"
 #include "synth/solution.hpp"
 #include "synth/stochastic.hpp"
+#include "synth/symbolic_engine.hpp"
 
 namespace quasar::synth {
 
@@ -114,6 +115,9 @@ struct SolveOutput {
 };
 
 using SolveFunction = void (*)(const SolveInput&, const SolveSettings&, SolveOutput&);
+
+/// The symbolic engine's options for a row's settings (every symbolic row reads them here).
+SymbolicOptions symbolic_options(const SolveSettings& settings, SymbolicAlgorithm algorithm);
 
 /// One solver.
 struct SolverRow {
